@@ -1,0 +1,4 @@
+// Depth-only pass: the fixed function writes depth; no colour attachment.
+
+void main() {
+}

@@ -1,0 +1,10 @@
+# One library a stage of the data flow; each links only stages upstream of it (docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(scene)
+add_subdirectory(mechanism)
+add_subdirectory(assets)
+add_subdirectory(animate)
+add_subdirectory(render)
+add_subdirectory(image)
+add_subdirectory(output)
+add_subdirectory(app)

@@ -1,0 +1,205 @@
+// Binding parts to the six-bar's bodies, and framing the antenna for a view.
+#include "animate/antenna_animation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "animate/materials.h"
+#include "assets/mesh_io.h"
+
+namespace unfurl {
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+// how many steps of the drive the constructor solves to prove the linkage closes throughout
+constexpr int kClosureSamples = 2000;
+
+// X_BM = translate * Rz(c) * Ry(b) * Rx(a) for rotate_deg = (a, b, c)
+Eigen::Isometry3d MountTransform(const PartDesc& part) {
+  const Eigen::Vector3d& r = part.rotate_deg.value;
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translate(part.translate_mm.value);
+  X.rotate(Eigen::AngleAxisd(r.z() * kDeg, Eigen::Vector3d::UnitZ()) *
+           Eigen::AngleAxisd(r.y() * kDeg, Eigen::Vector3d::UnitY()) *
+           Eigen::AngleAxisd(r.x() * kDeg, Eigen::Vector3d::UnitX()));
+  return X;
+}
+
+SixBarGeometry GeometryOf(const SixBarDesc& m) {
+  SixBarGeometry g;
+  g.L0_mm = m.L0_mm.value;
+  g.L1_mm = m.L1_mm.value;
+  g.L2_mm = m.L2_mm.value;
+  g.L4_mm = m.L4_mm.value;
+  g.L5_mm = m.L5_mm.value;
+  g.C1_mm = m.C1_mm.value;
+  g.C2_mm = m.C2_mm.value;
+  g.C4_mm = m.C4_mm.value;
+  g.gamma_rad = m.gamma_deg.value * kDeg;
+  g.branch = m.branch.value == "crossed" ? AssemblyBranch::kCrossed : AssemblyBranch::kOpen;
+  return g;
+}
+
+// the eight corners of a box, for bounds under a rigid transform
+void ExtendTransformed(Eigen::AlignedBox3d& box, const Eigen::AlignedBox3f& local,
+                       const Eigen::Isometry3d& X) {
+  if (local.isEmpty()) return;
+  for (int i = 0; i < 8; ++i) {
+    const Eigen::Vector3f corner = local.corner(static_cast<Eigen::AlignedBox3f::CornerType>(i));
+    box.extend(X * corner.cast<double>());
+  }
+}
+
+}  // namespace
+
+AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
+  geometry_ = GeometryOf(scene_.mechanism);
+  drive_.theta1_start_rad = scene_.drive.theta1_start_deg.value * kDeg;
+  drive_.rate_rad_s = scene_.drive.theta1_rate_deg_s.value * kDeg;
+  drive_.t_start_s = scene_.drive.t_start_s.value;
+  drive_.t_end_s = scene_.drive.t_end_s.value;
+  layout_.ribs = scene_.layout.ribs.value;
+  layout_.p1_radius_mm = scene_.layout.p1_radius_mm.value;
+  layout_.p1_height_mm = scene_.layout.p1_height_mm.value;
+  layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
+
+  // the linkage must close at every instant of the drive, not only at the frames rendered
+  for (int i = 0; i <= kClosureSamples; ++i) {
+    const double t = drive_.TimeAt(static_cast<double>(i) / kClosureSamples);
+    const SixBarSolution solution = SolveSixBar(geometry_, drive_.Theta1At(t));
+    if (!solution.ok()) {
+      char when[64];
+      std::snprintf(when, sizeof(when), "linkage cannot close at t = %.3f s: ", t);
+      throw InputError(scene_.mechanism.loc, when + solution.detail);
+    }
+  }
+
+  // bind each part; each file is read once however many parts name it
+  for (const PartDesc& desc : scene_.parts) {
+    BoundPart part;
+    part.name = desc.name.value;
+    const std::optional<BodyId> body = BodyFromName(desc.body.value);
+    if (!body) throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
+    part.body = *body;
+    std::unique_ptr<TriangleMesh>& mesh = meshes_[desc.resolved_path];
+    if (!mesh) mesh = std::make_unique<TriangleMesh>(ImportMesh(desc.resolved_path, desc.file.loc));
+    part.mesh = mesh.get();
+    part.X_BM = MountTransform(desc);
+    const std::optional<Material> material = BuiltinMaterial(desc.material.value);
+    if (!material) {
+      throw InputError(desc.material.loc, "unknown material '" + desc.material.value + "'");
+    }
+    part.material = *material;
+    if (desc.has_color) part.material.base_color_linear = SrgbToLinear(desc.color.value);
+    parts_.push_back(part);
+  }
+}
+
+SixBarPose AntennaAnimation::PoseAt(double t_s) const {
+  return SolveSixBar(geometry_, drive_.Theta1At(t_s)).pose;
+}
+
+std::vector<DirectionalLight> StudioLights(const Camera& camera) {
+  const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
+  const Eigen::Vector3d right = camera.up_W.cross(back).normalized();
+  const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
+  auto light = [](const Eigen::Vector3d& toward, float intensity) {
+    DirectionalLight l;
+    l.direction_W = toward.normalized().cast<float>();
+    l.intensity = intensity;
+    return l;
+  };
+  // key from the upper left, casting the shadows; soft fill from the right; rim from behind
+  return {light(-0.55 * right + 0.55 * back + 0.85 * z, 2.6f),
+          light(0.80 * right + 0.45 * back + 0.15 * z, 0.7f),
+          light(0.25 * right - 0.85 * back + 0.45 * z, 0.9f)};
+}
+
+DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
+  const std::vector<RibBodyPoses> ribs = PlaceSixBars(PoseAt(t_s), layout_);
+  DrawList list;
+  for (const BoundPart& part : parts_) {
+    const int body = static_cast<int>(part.body);
+    const int instances = IsPerRib(part.body) ? layout_.ribs : 1;
+    for (int k = 0; k < instances; ++k) {
+      DrawItem item;
+      item.mesh = part.mesh;
+      item.X_WM = ribs[static_cast<std::size_t>(k)][body] * part.X_BM;
+      item.material = part.material;
+      list.items.push_back(item);
+    }
+  }
+  list.camera = camera;
+  list.lights = StudioLights(camera);
+  list.background_top_linear = SrgbToLinear(scene_.render.background_top.value);
+  list.background_bottom_linear = SrgbToLinear(scene_.render.background_bottom.value);
+  return list;
+}
+
+Eigen::AlignedBox3d AntennaAnimation::BoundsAt(double t_s) const {
+  Eigen::AlignedBox3d box;
+  for (const DrawItem& item : FrameAt(t_s, Camera{}).items) ExtendTransformed(box, item.mesh->Bounds(), item.X_WM);
+  return box;
+}
+
+Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect) const {
+  // every vertex drawn at five instants of the deployment: the camera must hold all of them
+  std::vector<Eigen::Vector3d> points;
+  for (double fraction : {0.0, 0.25, 0.5, 0.75, 1.0}) {
+    for (const DrawItem& item : FrameAt(TimeAt(fraction), Camera{}).items) {
+      for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) {
+        points.push_back(item.X_WM * p_M.cast<double>());
+      }
+    }
+  }
+  Eigen::AlignedBox3d box;
+  for (const Eigen::Vector3d& p : points) box.extend(p);
+  if (points.empty()) {
+    box.extend(Eigen::Vector3d(-500, -500, 0)).extend(Eigen::Vector3d(500, 500, 500));
+    for (int i = 0; i < 8; ++i) points.push_back(box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(i)));
+  }
+
+  const double azimuth = view.azimuth_deg.value * kDeg;
+  const double elevation = view.elevation_deg.value * kDeg;
+  const Eigen::Vector3d back(std::cos(elevation) * std::cos(azimuth),
+                             std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  const double tan_y = std::tan(0.5 * view.fov_deg.value * kDeg);
+  const double tan_x = tan_y * aspect;
+  constexpr double kFill = 0.94;  // the widest point reaches 94 % of the half-width or half-height
+
+  // the nearest distance at which every point is inside the frustum, then re-aim at the middle of
+  // what the camera sees; three rounds centre the picture to well under a pixel's worth
+  Eigen::Vector3d target = box.center();
+  double distance = 0;
+  for (int round = 0; round < 3; ++round) {
+    distance = 0;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d c = p - target;
+      distance = std::max(distance, c.dot(back) + std::abs(c.dot(right)) / (tan_x * kFill));
+      distance = std::max(distance, c.dot(back) + std::abs(c.dot(up)) / (tan_y * kFill));
+    }
+    double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300;
+    for (const Eigen::Vector3d& p : points) {
+      const Eigen::Vector3d c = p - target;
+      const double depth = distance - c.dot(back);
+      x_min = std::min(x_min, c.dot(right) / depth), x_max = std::max(x_max, c.dot(right) / depth);
+      y_min = std::min(y_min, c.dot(up) / depth), y_max = std::max(y_max, c.dot(up) / depth);
+    }
+    target += distance * (0.5 * (x_min + x_max) * right + 0.5 * (y_min + y_max) * up);
+  }
+  Camera camera;
+  camera.p_WTarget = target;
+  camera.p_WEye = target + distance * back;
+  camera.up_W = Eigen::Vector3d::UnitZ();
+  camera.fov_y_deg = view.fov_deg.value;
+  const double radius = 0.5 * box.diagonal().norm() + (box.center() - target).norm();
+  camera.near_mm = std::max(1.0, distance - radius * 1.2);
+  camera.far_mm = distance + radius * 1.2;
+  return camera;
+}
+
+}  // namespace unfurl

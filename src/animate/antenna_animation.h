@@ -1,0 +1,65 @@
+// The one place where the mechanism's bodies meet the parts' meshes: binds every part of a scene
+// to its body, solves the six-bar at any time and composes the draw list for a frame.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "animate/draw_list.h"
+#include "mechanism/antenna_layout.h"
+#include "mechanism/drive.h"
+#include "mechanism/six_bar.h"
+#include "scene/scene_desc.h"
+
+namespace unfurl {
+
+// A part ready to draw: its mesh (loaded once per file), body and mount X_BM.
+struct BoundPart {
+  std::string name;
+  BodyId body = BodyId::kHub;
+  const TriangleMesh* mesh = nullptr;
+  Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();
+  Material material;
+};
+
+// A key, a fill and a rim light placed relative to the camera, so every view reads its shapes.
+std::vector<DirectionalLight> StudioLights(const Camera& camera);
+
+class AntennaAnimation {
+ public:
+  // Binds the scene's parts (reading each mesh file once) and checks that the linkage closes over
+  // the whole drive. Throws InputError naming the scene line at fault: an unknown body or material,
+  // a mesh that cannot be read, or "linkage cannot close at t = ... s: <which joints>".
+  explicit AntennaAnimation(const SceneDesc& scene);
+
+  const SceneDesc& scene() const { return scene_; }
+  const std::vector<BoundPart>& parts() const { return parts_; }
+  const SixBarGeometry& geometry() const { return geometry_; }
+  const ConstantRateDrive& drive() const { return drive_; }
+
+  // time of a deployment fraction: 0 stowed (drive start), 1 deployed (drive end), 0.5 halfway
+  double TimeAt(double fraction) const { return drive_.TimeAt(fraction); }
+  // the six-bar's joints at time t (the constructor has checked that it closes over the drive)
+  SixBarPose PoseAt(double t_s) const;
+
+  // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
+  DrawList FrameAt(double t_s, const Camera& camera) const;
+  // world bounds of everything drawn at time t, mm
+  Eigen::AlignedBox3d BoundsAt(double t_s) const;
+  // a camera for `view` that frames the antenna at stowed, half and deployed alike, so a sequence
+  // keeps one steady camera while the antenna fills most of the picture
+  Camera FrameView(const ViewDesc& view, double aspect) const;
+
+ private:
+  SceneDesc scene_;
+  SixBarGeometry geometry_;
+  ConstantRateDrive drive_;
+  BayLayout layout_;
+  std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
+  std::vector<BoundPart> parts_;
+};
+
+}  // namespace unfurl

@@ -1,0 +1,53 @@
+// The seam between motion and pixels (MuJoCo's mjvScene): meshes with world poses and materials,
+// one camera and lights. The renderer's only input; it knows no mechanism, rib or antenna.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "core/mesh.h"
+
+namespace unfurl {
+
+// Metallic/roughness material; colours in linear light.
+struct Material {
+  Eigen::Vector3f base_color_linear{0.8f, 0.8f, 0.8f};
+  float metallic = 0.0f;
+  float roughness = 0.5f;
+};
+
+struct DrawItem {
+  const TriangleMesh* mesh = nullptr;  // owned elsewhere, alive for the whole run
+  Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  // mesh frame M in world W, mm
+  Material material;
+};
+
+// A perspective camera in world coordinates, millimetres.
+struct Camera {
+  Eigen::Vector3d p_WEye{0, -3000, 1500};
+  Eigen::Vector3d p_WTarget{0, 0, 0};
+  Eigen::Vector3d up_W{0, 0, 1};
+  double fov_y_deg = 30.0;
+  double near_mm = 10.0;
+  double far_mm = 100000.0;
+};
+
+// A directional light; direction_W points from the scene toward the light.
+struct DirectionalLight {
+  Eigen::Vector3f direction_W{0, 0, 1};
+  Eigen::Vector3f color_linear{1, 1, 1};
+  float intensity = 1.0f;
+};
+
+struct DrawList {
+  std::vector<DrawItem> items;
+  Camera camera;
+  std::vector<DirectionalLight> lights;
+  Eigen::Vector3f ambient_sky_linear{0.20f, 0.22f, 0.26f};     // hemisphere light from +z
+  Eigen::Vector3f ambient_ground_linear{0.08f, 0.07f, 0.06f};  // and from -z
+  Eigen::Vector3f background_top_linear{0.55f, 0.62f, 0.72f};
+  Eigen::Vector3f background_bottom_linear{0.95f, 0.95f, 0.96f};
+};
+
+}  // namespace unfurl

@@ -1,0 +1,332 @@
+// The subcommands: each reads its arguments, runs the stages in data-flow order and writes its
+// outputs through output/, so that bad input is found before any file is written.
+#include "app/commands.h"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
+#include "animate/antenna_animation.h"
+#include "app/cli.h"
+#include "assets/mesh_io.h"
+#include "assets/thesis_parts.h"
+#include "core/error.h"
+#include "core/suggest.h"
+#include "image/diff.h"
+#include "image/png.h"
+#include "output/file_writer.h"
+#include "render/renderer.h"
+#include "scene/scene_parser.h"
+
+namespace unfurl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+const char kDefaultScene[] = "scenes/six_bar.toml";
+
+bool WantsHelp(const ParsedArgs& parsed, const char* help) {
+  if (!parsed.Has("--help")) return false;
+  std::fputs(help, stdout);
+  return true;
+}
+
+// The default scene is found from the working folder, or else in the source tree unfurl was built
+// from, so `build/unfurl render` works wherever it is started.
+std::string DefaultScenePath() {
+  if (fs::exists(kDefaultScene)) return kDefaultScene;
+  const fs::path built = fs::path(UNFURL_SOURCE_DIR) / kDefaultScene;
+  if (fs::exists(built)) return built.string();
+  return kDefaultScene;
+}
+
+std::string SceneArgument(const ParsedArgs& parsed, const std::string& command, bool optional) {
+  if (parsed.positional.size() > 1) {
+    throw InputError("'unfurl " + command + "' takes one scene file, got " +
+                     std::to_string(parsed.positional.size()) + " (" + parsed.positional[1] + "?)");
+  }
+  if (parsed.positional.empty()) {
+    if (optional) return DefaultScenePath();
+    throw InputError("'unfurl " + command + "' needs a scene file (unfurl " + command + " --help)");
+  }
+  return parsed.positional[0];
+}
+
+// The views a command draws: all of the scene's, or the one --view names.
+std::vector<ViewDesc> SelectViews(const SceneDesc& scene, const ParsedArgs& parsed) {
+  if (!parsed.Has("--view")) return scene.views;
+  const std::string name = parsed.Get("--view");
+  std::vector<std::string> names;
+  for (const ViewDesc& view : scene.views) {
+    if (view.name.value == name) return {view};
+    names.push_back(view.name.value);
+  }
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw InputError("--view: scene " + scene.path + " has no view '" + name + "'" +
+                   DidYouMean(name, std::vector<std::string_view>(names.begin(), names.end())) +
+                   " (it has: " + known + ")");
+}
+
+
+// picture size and samples: the scene's [render] table, overridden by --size and --msaa
+RenderOptions ReadRenderOptions(const SceneDesc& scene, const ParsedArgs& parsed) {
+  RenderOptions options;
+  options.width = scene.render.width.value;
+  options.height = scene.render.height.value;
+  options.msaa = scene.render.msaa.value;
+  if (parsed.Has("--size")) ParseSize("--size", parsed.Get("--size"), &options.width, &options.height);
+  if (parsed.Has("--msaa")) options.msaa = ParseInt("--msaa", parsed.Get("--msaa"), 1, 16);
+  return options;
+}
+
+std::string FrameName(const std::string& view, int index) {
+  char name[64];
+  std::snprintf(name, sizeof(name), "_%05d.png", index);
+  return view + name;
+}
+
+std::string Fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
+  return buffer;
+}
+
+const char kRenderHelp[] =
+    "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
+    "\n"
+    "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
+    "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
+    "  figures/{stowed,half,deployed}_<view>.png\n"
+    "  manifest.json                    every file written, with its size and SHA-256\n"
+    "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
+    "[render] table; --view renders one of its views only.\n";
+
+}  // namespace
+
+int RunRender(const std::vector<std::string>& args) {
+  const ParsedArgs parsed = ParseArgs(args,
+                                      {{"--out", true, ""},
+                                       {"--size", true, ""},
+                                       {"--frames", true, ""},
+                                       {"--view", true, ""},
+                                       {"--msaa", true, ""}},
+                                      "render");
+  if (WantsHelp(parsed, kRenderHelp)) return 0;
+
+  // every input is read and checked before the first file is written
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "render", true));
+  const RenderOptions options = ReadRenderOptions(scene, parsed);
+  const int frames = parsed.Has("--frames") ? ParseInt("--frames", parsed.Get("--frames"), 1, 100000)
+                                            : scene.render.frames.value;
+  const std::vector<ViewDesc> views = SelectViews(scene, parsed);
+  const AntennaAnimation animation(scene);
+  const std::string out_dir =
+      parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string();
+
+  OutputFolder out(out_dir);
+  Renderer renderer(options);
+  const double aspect = static_cast<double>(options.width) / options.height;
+  for (const ViewDesc& view : views) {
+    const Camera camera = animation.FrameView(view, aspect);
+    const std::string& name = view.name.value;
+    for (int i = 0; i < frames; ++i) {
+      const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
+      const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
+      out.Write("frames/" + FrameName(name, i), EncodePng(image));
+    }
+    out.RemoveStale("frames", name + "_");
+    const std::pair<const char*, double> figures[] = {{"stowed", 0.0}, {"half", 0.5}, {"deployed", 1.0}};
+    for (const auto& [state, fraction] : figures) {
+      const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
+      out.Write(std::string("figures/") + state + "_" + name + ".png", EncodePng(image));
+    }
+  }
+  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)},
+                     {"scene", JsonString(scene.path)},
+                     {"renderer", JsonString(renderer.Description())},
+                     {"size", JsonString(std::to_string(options.width) + "x" +
+                                         std::to_string(options.height))},
+                     {"msaa", std::to_string(options.msaa)},
+                     {"frames", std::to_string(frames)}});
+  std::printf("%s: %d frames and 3 figures per view (%zu view%s, %dx%d) and manifest.json\n",
+              out.root().c_str(), frames, views.size(), views.size() == 1 ? "" : "s",
+              options.width, options.height);
+  return 0;
+}
+
+int RunStill(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] -o FILE.png\n"
+      "\n"
+      "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
+      "1 deployed) from the scene's first view, or the one --view names.\n";
+  const ParsedArgs parsed = ParseArgs(args,
+                                      {{"--at", true, ""},
+                                       {"--view", true, ""},
+                                       {"--size", true, ""},
+                                       {"--msaa", true, ""},
+                                       {"--output", true, "-o"}},
+                                      "still");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  if (!parsed.Has("--at")) throw InputError("'unfurl still' needs --at FRACTION (0 stowed .. 1 deployed)");
+  if (!parsed.Has("--output")) throw InputError("'unfurl still' needs -o FILE.png");
+  const double fraction = ParseDouble("--at", parsed.Get("--at"), 0.0, 1.0);
+  const std::string path = parsed.Get("--output");
+
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "still", false));
+  const RenderOptions options = ReadRenderOptions(scene, parsed);
+  const ViewDesc view = SelectViews(scene, parsed).front();
+  const AntennaAnimation animation(scene);
+  Renderer renderer(options);
+  const Camera camera =
+      animation.FrameView(view, static_cast<double>(options.width) / options.height);
+  const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty()) CreateDirectories(parent.string());
+  WriteFileAtomically(path, EncodePng(image));
+  std::printf("%s: %s at %.3f (t = %.3f s)\n", path.c_str(), view.name.value.c_str(), fraction,
+              animation.TimeAt(fraction));
+  return 0;
+}
+
+int RunCheck(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl check SCENE\n"
+      "\n"
+      "Reads and validates a scene: every key and value, every mesh file, and that the linkage\n"
+      "closes over the whole drive. Writes nothing; exit 0 when the scene is good, 2 when not.\n";
+  const ParsedArgs parsed = ParseArgs(args, {}, "check");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "check", false));
+  const AntennaAnimation animation(scene);
+  std::size_t triangles = 0;
+  for (const DrawItem& item : animation.FrameAt(animation.TimeAt(1.0), Camera{}).items) {
+    triangles += item.mesh->triangle_count();
+  }
+  const SixBarPose stowed = animation.PoseAt(animation.TimeAt(0.0));
+  const SixBarPose deployed = animation.PoseAt(animation.TimeAt(1.0));
+  std::printf(
+      "%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s; t %s..%s s: theta0 %s -> %s "
+      "deg, x %s -> %s mm\n",
+      scene.path.c_str(), scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
+      scene.views.size() == 1 ? "" : "s", Fixed(animation.TimeAt(0.0), 2).c_str(),
+      Fixed(animation.TimeAt(1.0), 2).c_str(), Fixed(stowed.theta0_rad / kDeg, 2).c_str(),
+      Fixed(deployed.theta0_rad / kDeg, 2).c_str(), Fixed(stowed.x_mm, 2).c_str(),
+      Fixed(deployed.x_mm, 2).c_str());
+  return 0;
+}
+
+int RunSolve(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl solve SCENE [--csv FILE] [--samples N]\n"
+      "\n"
+      "Solves the six-bar at N instants evenly spaced over the drive (default 161: every 0.05 s of\n"
+      "the thesis's 8 s run) and writes the joints and angles as CSV, to FILE or standard output.\n"
+      "Columns: t_s, theta1_deg, theta2_deg, theta3_deg, theta0_deg, x_mm, p2..p5 x and y in mm\n"
+      "(thesis frame: p1 at the origin, slider on +x, +y up), transmission_deg.\n";
+  const ParsedArgs parsed = ParseArgs(args, {{"--csv", true, ""}, {"--samples", true, ""}}, "solve");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
+  const int samples =
+      parsed.Has("--samples") ? ParseInt("--samples", parsed.Get("--samples"), 2, 1000000) : 161;
+  const AntennaAnimation animation(scene);
+  std::string csv =
+      "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
+      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,transmission_deg\n";
+  for (int i = 0; i < samples; ++i) {
+    const double t = animation.TimeAt(static_cast<double>(i) / (samples - 1));
+    const SixBarPose p = animation.PoseAt(t);
+    const double row[] = {t,
+                          p.theta1_rad / kDeg,
+                          p.theta2_rad / kDeg,
+                          p.theta3_rad / kDeg,
+                          p.theta0_rad / kDeg,
+                          p.x_mm,
+                          p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
+                          p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
+                          p.transmission_rad / kDeg};
+    for (std::size_t c = 0; c < std::size(row); ++c) {
+      // "-0.000000" and "0.000000" are the same number; print one of them
+      const double value = std::abs(row[c]) < 5e-7 ? 0.0 : row[c];
+      csv += (c == 0 ? "" : ",") + Fixed(value, 6);
+    }
+    csv += "\n";
+  }
+  if (parsed.Has("--csv")) {
+    const std::string path = parsed.Get("--csv");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty()) CreateDirectories(parent.string());
+    WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+    std::printf("%s: %d samples\n", path.c_str(), samples);
+  } else {
+    std::fputs(csv.c_str(), stdout);
+  }
+  return 0;
+}
+
+int RunDiff(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl diff A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
+      "\n"
+      "Compares two PNGs channel by channel (RGBA). A pixel fails when a channel differs by more\n"
+      "than T (0..1, default 0.0039 = 1/255); the images differ when more than P% of pixels fail\n"
+      "(default 0). Exit 0 same within tolerance, 1 different, 2 unreadable or different sizes.\n"
+      "--diff-image writes the failing pixels in red over a faded copy of A.\n";
+  const ParsedArgs parsed = ParseArgs(
+      args, {{"--fail", true, ""}, {"--fail-percent", true, ""}, {"--diff-image", true, ""}}, "diff");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  if (parsed.positional.size() != 2) {
+    throw InputError("'unfurl diff' needs two PNG files, got " +
+                     std::to_string(parsed.positional.size()));
+  }
+  DiffOptions options;
+  if (parsed.Has("--fail")) options.fail = ParseDouble("--fail", parsed.Get("--fail"), 0.0, 1.0);
+  if (parsed.Has("--fail-percent")) {
+    options.fail_percent = ParseDouble("--fail-percent", parsed.Get("--fail-percent"), 0.0, 100.0);
+  }
+  const std::string& path_a = parsed.positional[0];
+  const std::string& path_b = parsed.positional[1];
+  const Image a = ReadPng(path_a);
+  const Image b = ReadPng(path_b);
+  if (a.width != b.width || a.height != b.height) {
+    throw InputError(SourceLoc{path_b, 0, 0},
+                     "image is " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " +
+                         path_a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height));
+  }
+  const DiffResult result = CompareImages(a, b, options);
+  if (parsed.Has("--diff-image")) {
+    WriteFileAtomically(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
+  }
+  std::printf("%s: %s\n", result.passed ? "PASS" : "FAIL", result.Summary(options.fail).c_str());
+  return result.passed ? 0 : 1;
+}
+
+int RunAssets(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl assets [--out DIR]\n"
+      "\n"
+      "Builds the thesis's parametric parts (hub, base plate, ribs, six-bar links, slider, guide)\n"
+      "from its dimensions and writes each as binary glTF (DIR/<part>.glb, default assets/),\n"
+      "through assimp's exporter: the same path a user's CAD export is read through.\n";
+  const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "assets");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  if (!parsed.positional.empty()) throw InputError("'unfurl assets' takes no file, only --out DIR");
+  const std::string dir = parsed.Get("--out", "assets");
+  CreateDirectories(dir);
+  for (const GeneratedPart& part : BuildThesisParts(ThesisPartDimensions{})) {
+    const std::string path = (fs::path(dir) / (part.file_stem + ".glb")).string();
+    const std::vector<std::uint8_t> bytes = ExportGlb(part.mesh);
+    WriteFileAtomically(path, bytes);
+    std::printf("%s: %zu triangles, %zu bytes (body %s)\n", path.c_str(), part.mesh.triangle_count(),
+                bytes.size(), part.body.c_str());
+  }
+  return 0;
+}
+
+}  // namespace unfurl

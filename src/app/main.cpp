@@ -1,0 +1,71 @@
+// unfurl's entry point: dispatches the subcommand and maps errors to exit codes
+// (0 success, 1 images differ, 2 bad input, 3 failure of the machine). The only catch in unfurl.
+#include <cstdio>
+#include <exception>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "core/error.h"
+#include "core/suggest.h"
+
+namespace {
+
+const char kUsage[] =
+    "unfurl " UNFURL_VERSION " - renders deployable prime-focus antennas in motion\n"
+    "\n"
+    "usage:\n"
+    "  unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
+    "  unfurl still  SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] -o FILE.png\n"
+    "  unfurl solve  SCENE [--csv FILE] [--samples N]\n"
+    "  unfurl check  SCENE\n"
+    "  unfurl diff   A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
+    "  unfurl assets [--out DIR]\n"
+    "  unfurl --help | --version\n"
+    "\n"
+    "Each command takes --help. Exit codes: 0 success, 1 diff found differences,\n"
+    "2 bad input (arguments, scene, mesh, a linkage that cannot close), 3 failure of the machine.\n";
+
+int Dispatch(const std::vector<std::string>& words) {
+  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (words[0] == "--version") {
+    std::printf("unfurl %s\n", UNFURL_VERSION);
+    return 0;
+  }
+  const std::string& command = words[0];
+  const std::vector<std::string> args(words.begin() + 1, words.end());
+  if (command == "render") return unfurl::RunRender(args);
+  if (command == "still") return unfurl::RunStill(args);
+  if (command == "check") return unfurl::RunCheck(args);
+  if (command == "solve") return unfurl::RunSolve(args);
+  if (command == "diff") return unfurl::RunDiff(args);
+  if (command == "assets") return unfurl::RunAssets(args);
+  throw unfurl::InputError(
+      "unknown command '" + command + "'" +
+      unfurl::DidYouMean(command, {"render", "still", "check", "solve", "diff", "assets"}) +
+      " (unfurl --help lists them)");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Dispatch(std::vector<std::string>(argv + 1, argv + argc));
+  } catch (const unfurl::InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const unfurl::SystemError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 3;
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "error: out of memory\n");
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: internal error: %s\n", e.what());
+    return 3;
+  }
+}

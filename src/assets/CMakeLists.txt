@@ -1,0 +1,7 @@
+# assets: mesh import/export through assimp and the thesis's parametric parts.
+add_library(unfurl_assets STATIC
+  mesh_builder.cpp
+  mesh_io.cpp
+  outline.cpp
+  thesis_parts.cpp)
+target_link_libraries(unfurl_assets PUBLIC unfurl_core PRIVATE assimp::assimp)

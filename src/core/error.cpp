@@ -1,0 +1,32 @@
+// Formatting of unfurl's error messages.
+#include "core/error.h"
+
+namespace unfurl {
+
+std::string SourceLoc::ToString() const {
+  std::string s = file;
+  if (line > 0) {
+    s += ":" + std::to_string(line);
+    if (column > 0) s += ":" + std::to_string(column);
+  }
+  return s;
+}
+
+namespace {
+std::string Format(const SourceLoc& loc, const std::string& message) {
+  if (loc.file.empty()) return "error: " + message;
+  return loc.ToString() + ": error: " + message;
+}
+}  // namespace
+
+InputError::InputError(const SourceLoc& loc, const std::string& message)
+    : std::runtime_error(Format(loc, message)), loc_(loc), message_(message) {}
+
+InputError::InputError(const std::string& message)
+    : std::runtime_error("error: " + message), message_(message) {}
+
+SystemError::SystemError(const std::string& subject, const std::string& message)
+    : std::runtime_error(subject.empty() ? "error: " + message
+                                         : subject + ": error: " + message) {}
+
+}  // namespace unfurl

@@ -1,0 +1,619 @@
+// The OSMesa renderer: a shadow pass for the key light, then the background gradient and the
+// meshes into a multisampled sRGB framebuffer, resolved and read back top to bottom.
+#include "render/renderer.h"
+
+#include <malloc.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "core/error.h"
+#include "render/gl_api.h"
+#include "render/shader_program.h"
+
+namespace unfurl {
+namespace {
+
+constexpr int kMinSize = 16;
+constexpr int kMaxSize = 8192;
+constexpr int kMaxMsaa = 16;
+constexpr int kMaxLights = 8;  // must match kMaxLights in shaders/mesh.frag
+constexpr int kShadowMapSize = 2048;
+constexpr GLuint kShadowTextureUnit = 0;
+
+// llvmpipe's indexed draws allocate and free large scratch buffers every frame; with glibc's
+// default thresholds those are trimmed or unmapped and faulted back in (about 10 us a page),
+// which measured 174 ms a frame instead of 68 ms at 1080p (the project's perf notes). Raising
+// both thresholds keeps that memory in the heap; it changes no pixel. Once per process; a
+// refusal (mallopt returning 0) only costs speed, so it is not an error.
+void TuneMallocOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mallopt(M_TRIM_THRESHOLD, 512 * 1024 * 1024);
+    mallopt(M_MMAP_THRESHOLD, 256 * 1024 * 1024);
+  });
+}
+
+std::string Hex(unsigned value) {
+  char text[16];
+  std::snprintf(text, sizeof text, "0x%04x", value);
+  return text;
+}
+
+// column-major float copy of a double matrix, for glUniformMatrix4fv
+std::array<GLfloat, 16> ToFloat(const Eigen::Matrix4d& m) {
+  std::array<GLfloat, 16> out{};
+  for (int c = 0; c < 4; ++c) {
+    for (int r = 0; r < 4; ++r)
+      out[static_cast<std::size_t>(c * 4 + r)] = static_cast<GLfloat>(m(r, c));
+  }
+  return out;
+}
+
+// Pose of the world in the camera frame C: x right, y up, z back toward the eye (right-handed,
+// looking along -z). Throws InputError when the eye sits on the target.
+Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
+  const Eigen::Vector3d back_W = camera.p_WEye - camera.p_WTarget;
+  if (back_W.norm() < 1e-9) throw InputError("camera: the eye and the target coincide");
+  const Eigen::Vector3d z_W = back_W.normalized();
+  Eigen::Vector3d up_W = camera.up_W;
+  // an up parallel to the view direction leaves roll undefined: borrow another axis
+  if (up_W.cross(z_W).norm() < 1e-9 * std::max(up_W.norm(), 1.0)) {
+    up_W = std::abs(z_W.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  }
+  const Eigen::Vector3d x_W = up_W.cross(z_W).normalized();
+  const Eigen::Vector3d y_W = z_W.cross(x_W);
+  Eigen::Matrix3d R_CW;
+  R_CW.row(0) = x_W.transpose();
+  R_CW.row(1) = y_W.transpose();
+  R_CW.row(2) = z_W.transpose();
+  Eigen::Matrix4d X_CW = Eigen::Matrix4d::Identity();
+  X_CW.topLeftCorner<3, 3>() = R_CW;
+  X_CW.topRightCorner<3, 1>() = -R_CW * camera.p_WEye;
+  return X_CW;
+}
+
+// OpenGL perspective projection, camera frame C to clip space D (depth -1 at near, +1 at far).
+// Throws InputError for a field of view outside (0, 180) degrees or near/far out of order.
+Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
+  if (!(camera.fov_y_deg > 0.0 && camera.fov_y_deg < 180.0)) {
+    throw InputError("camera: fov_y_deg must be within (0, 180), got " +
+                     std::to_string(camera.fov_y_deg));
+  }
+  if (!(camera.near_mm > 0.0 && camera.far_mm > camera.near_mm)) {
+    throw InputError("camera: need 0 < near_mm < far_mm, got " + std::to_string(camera.near_mm) +
+                     " and " + std::to_string(camera.far_mm));
+  }
+  const double f = 1.0 / std::tan(camera.fov_y_deg * M_PI / 360.0);
+  const double n = camera.near_mm;
+  const double fa = camera.far_mm;
+  Eigen::Matrix4d T_DC = Eigen::Matrix4d::Zero();
+  T_DC(0, 0) = f / aspect;
+  T_DC(1, 1) = f;
+  T_DC(2, 2) = (fa + n) / (n - fa);
+  T_DC(2, 3) = 2.0 * fa * n / (n - fa);
+  T_DC(3, 2) = -1.0;
+  return T_DC;
+}
+
+struct GpuMesh {
+  GLuint vao = 0;
+  GLuint vbo = 0;
+  GLuint ibo = 0;
+  GLsizei index_count = 0;
+  Eigen::AlignedBox3f bounds_M;  // empty for an empty mesh
+};
+
+struct MeshUniforms {
+  GLint X_WM = -1;
+  GLint T_DW = -1;
+  GLint p_WEye = -1;
+  GLint base_color_linear = -1;
+  GLint metallic = -1;
+  GLint roughness = -1;
+  GLint light_count = -1;
+  GLint l_W = -1;
+  GLint light_radiance = -1;
+  GLint ambient_sky_linear = -1;
+  GLint ambient_ground_linear = -1;
+  GLint env_floor_linear = -1;
+  GLint shadow_enabled = -1;
+  GLint shadow_map = -1;
+  GLint T_SW = -1;
+  GLint shadow_texel_mm = -1;
+};
+
+}  // namespace
+
+struct Renderer::Impl {
+  RenderOptions options_;
+  int samples_ = 1;  // what the colour buffer really has
+  OSMesaContext context_ = nullptr;
+  std::array<std::uint8_t, 4> dummy_pixel_{};  // OSMesa wants a buffer; we draw into FBOs
+
+  GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;  // only when samples_ > 1
+  GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
+  GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
+  GLuint empty_vao_ = 0;
+
+  ShaderProgram background_;
+  ShaderProgram mesh_;
+  ShaderProgram shadow_;
+  GLint bg_top_ = -1, bg_bottom_ = -1, bg_height_ = -1;
+  GLint shadow_X_WM_ = -1, shadow_T_SW_ = -1;
+  MeshUniforms mu_;
+
+  std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
+  std::vector<std::uint8_t> readback_;
+  std::string description_;
+
+  void MakeCurrent() {
+    if (!OSMesaMakeCurrent(context_, dummy_pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+      throw SystemError("OSMesa", "cannot make the OpenGL context current");
+    }
+  }
+  void CreateFramebuffers();
+  void CreatePrograms();
+  const GpuMesh& Upload(const TriangleMesh& m);
+  // Fits the key light's orthographic shadow map to the draw list's bounding sphere.
+  // Returns false when there is nothing to shadow.
+  bool ShadowTransform(const DrawList& list, const Eigen::Vector3d& l_W, Eigen::Matrix4d* T_SW,
+                       double* texel_mm);
+  void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
+  void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
+  void Release();
+};
+
+void Renderer::Impl::CreateFramebuffers() {
+  const int w = options_.width;
+  const int h = options_.height;
+  GLint max_samples = 1;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const int wanted = std::min(options_.msaa, std::max(max_samples, 1));
+
+  // libOSMesa exports no direct-state-access entry points: bind, then edit
+  auto check = [](GLuint fbo, const char* what) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+      throw SystemError("OpenGL",
+                        std::string(what) + " framebuffer incomplete (status " + Hex(status) + ")");
+    }
+  };
+  auto make_renderbuffer = [w, h](GLuint* rb, int sample_count, GLenum format) {
+    glGenRenderbuffers(1, rb);
+    glBindRenderbuffer(GL_RENDERBUFFER, *rb);
+    if (sample_count > 1) {
+      glRenderbufferStorageMultisample(GL_RENDERBUFFER, sample_count, format, w, h);
+    } else {
+      glRenderbufferStorage(GL_RENDERBUFFER, format, w, h);
+    }
+  };
+
+  // the single-sample target: drawn into directly without MSAA, else the resolve destination
+  make_renderbuffer(&final_color_, 1, GL_SRGB8_ALPHA8);
+  glGenFramebuffers(1, &final_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, final_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, final_color_);
+  if (wanted <= 1) {
+    make_renderbuffer(&final_depth_, 1, GL_DEPTH_COMPONENT24);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, final_depth_);
+  }
+  check(final_fbo_, "colour");
+  samples_ = 1;
+
+  if (wanted > 1) {
+    make_renderbuffer(&msaa_color_, wanted, GL_SRGB8_ALPHA8);
+    GLint got = 1;
+    glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
+    samples_ = std::max(got, 1);
+    make_renderbuffer(&msaa_depth_, wanted, GL_DEPTH_COMPONENT24);
+    glGenFramebuffers(1, &msaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    check(msaa_fbo_, "multisampled");
+  }
+
+  // the key light's depth map, sampled with hardware depth comparison (2x2 PCF per tap)
+  glGenTextures(1, &shadow_depth_);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+  glTexStorage2D(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT24, kShadowMapSize, kShadowMapSize);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &shadow_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, shadow_depth_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  check(shadow_fbo_, "shadow");
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+
+  // core profile draws need a bound vertex array, even the full-screen triangle's
+  glGenVertexArrays(1, &empty_vao_);
+  readback_.assign(static_cast<std::size_t>(w) * h * 4, 0);
+}
+
+void Renderer::Impl::CreatePrograms() {
+  background_ = ShaderProgram::FromEmbedded("background");
+  mesh_ = ShaderProgram::FromEmbedded("mesh");
+  shadow_ = ShaderProgram::FromEmbedded("shadow");
+  bg_top_ = background_.Uniform("u_top_linear");
+  bg_bottom_ = background_.Uniform("u_bottom_linear");
+  bg_height_ = background_.Uniform("u_height_px");
+  shadow_X_WM_ = shadow_.Uniform("u_X_WM");
+  shadow_T_SW_ = shadow_.Uniform("u_T_SW");
+  mu_.X_WM = mesh_.Uniform("u_X_WM");
+  mu_.T_DW = mesh_.Uniform("u_T_DW");
+  mu_.p_WEye = mesh_.Uniform("u_p_WEye");
+  mu_.base_color_linear = mesh_.Uniform("u_base_color_linear");
+  mu_.metallic = mesh_.Uniform("u_metallic");
+  mu_.roughness = mesh_.Uniform("u_roughness");
+  mu_.light_count = mesh_.Uniform("u_light_count");
+  mu_.l_W = mesh_.Uniform("u_l_W");
+  mu_.light_radiance = mesh_.Uniform("u_light_radiance");
+  mu_.ambient_sky_linear = mesh_.Uniform("u_ambient_sky_linear");
+  mu_.ambient_ground_linear = mesh_.Uniform("u_ambient_ground_linear");
+  mu_.env_floor_linear = mesh_.Uniform("u_env_floor_linear");
+  mu_.shadow_enabled = mesh_.Uniform("u_shadow_enabled");
+  mu_.shadow_map = mesh_.Uniform("u_shadow_map");
+  mu_.T_SW = mesh_.Uniform("u_T_SW");
+  mu_.shadow_texel_mm = mesh_.Uniform("u_shadow_texel_mm");
+}
+
+const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m) {
+  const auto found = meshes_.find(&m);
+  if (found != meshes_.end()) return found->second;
+
+  // a bad mesh would make llvmpipe read out of bounds: refuse it here, naming it
+  const std::size_t n = m.positions_mm.size();
+  if (m.normals.size() != n) {
+    throw InputError("mesh '" + m.name + "': " + std::to_string(m.normals.size()) +
+                     " normals for " + std::to_string(n) + " positions");
+  }
+  if (m.indices.size() % 3 != 0) {
+    throw InputError("mesh '" + m.name + "': " + std::to_string(m.indices.size()) +
+                     " indices is not a whole number of triangles");
+  }
+  for (const std::uint32_t i : m.indices) {
+    if (i >= n) {
+      throw InputError("mesh '" + m.name + "': index " + std::to_string(i) + " out of range (" +
+                       std::to_string(n) + " vertices)");
+    }
+  }
+
+  GpuMesh gpu;
+  gpu.bounds_M = m.Bounds();
+  gpu.index_count = static_cast<GLsizei>(m.indices.size());
+  if (gpu.index_count > 0) {
+    // interleaved p_MV, n_M: six floats a vertex, every byte written
+    std::vector<GLfloat> vertices(n * 6);
+    for (std::size_t v = 0; v < n; ++v) {
+      for (int k = 0; k < 3; ++k) {
+        vertices[v * 6 + static_cast<std::size_t>(k)] = m.positions_mm[v][k];
+        vertices[v * 6 + 3 + static_cast<std::size_t>(k)] = m.normals[v][k];
+      }
+    }
+    glGenVertexArrays(1, &gpu.vao);
+    glBindVertexArray(gpu.vao);
+    glGenBuffers(1, &gpu.vbo);
+    glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+    glBufferStorage(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GLfloat)),
+                    vertices.data(), 0);
+    glGenBuffers(1, &gpu.ibo);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);  // recorded in the vertex array
+    glBufferStorage(GL_ELEMENT_ARRAY_BUFFER,
+                    static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
+                    m.indices.data(), 0);
+    glBindVertexBuffer(0, gpu.vbo, 0, 6 * sizeof(GLfloat));
+    for (GLuint attribute = 0; attribute < 2; ++attribute) {
+      glEnableVertexAttribArray(attribute);
+      glVertexAttribFormat(attribute, 3, GL_FLOAT, GL_FALSE, attribute * 3 * sizeof(GLfloat));
+      glVertexAttribBinding(attribute, 0);
+    }
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+  }
+  return meshes_.emplace(&m, gpu).first->second;
+}
+
+bool Renderer::Impl::ShadowTransform(const DrawList& list, const Eigen::Vector3d& l_W,
+                                     Eigen::Matrix4d* T_SW, double* texel_mm) {
+  // bounding sphere of every drawn mesh's box corners in the world
+  std::vector<Eigen::Vector3d> corners_W;
+  corners_W.reserve(list.items.size() * 8);
+  Eigen::AlignedBox3d box_W;
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr) continue;
+    const GpuMesh& gpu = meshes_.at(item.mesh);
+    if (gpu.index_count == 0 || gpu.bounds_M.isEmpty()) continue;
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d p_MC =
+          gpu.bounds_M.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).cast<double>();
+      const Eigen::Vector3d p_WC = item.X_WM * p_MC;
+      corners_W.push_back(p_WC);
+      box_W.extend(p_WC);
+    }
+  }
+  if (corners_W.empty()) return false;
+  const Eigen::Vector3d c_W = box_W.center();
+  double radius = 0.0;
+  for (const Eigen::Vector3d& p : corners_W) radius = std::max(radius, (p - c_W).norm());
+  radius = std::max(radius, 1e-3);
+  // a radius on a 2^(1/8) ladder and a centre on the texel grid keep the map's texels fixed
+  // in the world while the scene moves a little, so shadow edges do not shimmer in animation
+  radius = std::exp2(std::ceil(std::log2(radius * 1.02) * 8.0) / 8.0);
+  const double texel = 2.0 * radius / kShadowMapSize;
+
+  // light frame L: z toward the light, looking along -z like a camera
+  const Eigen::Vector3d z_W = l_W.normalized();
+  const Eigen::Vector3d helper_W =
+      std::abs(z_W.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d x_W = helper_W.cross(z_W).normalized();
+  const Eigen::Vector3d y_W = z_W.cross(x_W);
+  Eigen::Matrix3d R_LW;
+  R_LW.row(0) = x_W.transpose();
+  R_LW.row(1) = y_W.transpose();
+  R_LW.row(2) = z_W.transpose();
+  Eigen::Vector3d c_L = R_LW * c_W;
+  c_L.x() = std::round(c_L.x() / texel) * texel;
+  c_L.y() = std::round(c_L.y() / texel) * texel;
+  Eigen::Matrix4d X_LW = Eigen::Matrix4d::Identity();
+  X_LW.topLeftCorner<3, 3>() = R_LW;
+  X_LW.topRightCorner<3, 1>() = -c_L;
+  // orthographic: x, y and depth within +-radius of the centre; nearest the light is depth -1
+  // (the margin of half a texel from snapping lies inside the 2 % added above)
+  Eigen::Matrix4d T_SL = Eigen::Matrix4d::Identity();
+  T_SL(0, 0) = 1.0 / radius;
+  T_SL(1, 1) = 1.0 / radius;
+  T_SL(2, 2) = -1.0 / radius;
+  *T_SW = T_SL * X_LW;
+  *texel_mm = texel;
+  return true;
+}
+
+void Renderer::Impl::DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW) {
+  glBindFramebuffer(GL_FRAMEBUFFER, shadow_fbo_);
+  glViewport(0, 0, kShadowMapSize, kShadowMapSize);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glClearDepth(1.0);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  // slope-scaled offset against acne on faces lit at a grazing angle
+  glEnable(GL_POLYGON_OFFSET_FILL);
+  glPolygonOffset(1.5f, 2.0f);
+  glUseProgram(shadow_.id());
+  const std::array<GLfloat, 16> T_SW_f = ToFloat(T_SW);
+  glUniformMatrix4fv(shadow_T_SW_, 1, GL_FALSE, T_SW_f.data());
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr) continue;
+    const GpuMesh& gpu = meshes_.at(item.mesh);
+    if (gpu.index_count == 0) continue;
+    const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
+    glUniformMatrix4fv(shadow_X_WM_, 1, GL_FALSE, X_WM_f.data());
+    glBindVertexArray(gpu.vao);
+    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+  glDisable(GL_POLYGON_OFFSET_FILL);
+}
+
+void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW,
+                               double texel_mm) {
+  const int w = options_.width;
+  const int h = options_.height;
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  glViewport(0, 0, w, h);
+  // shaders write linear light; the sRGB colour buffer encodes it per sample
+  glEnable(GL_FRAMEBUFFER_SRGB);
+  glDepthMask(GL_TRUE);
+  glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+  // background: a full-screen triangle, no depth
+  glDisable(GL_DEPTH_TEST);
+  glUseProgram(background_.id());
+  glUniform3fv(bg_top_, 1, list.background_top_linear.data());
+  glUniform3fv(bg_bottom_, 1, list.background_bottom_linear.data());
+  glUniform1f(bg_height_, static_cast<GLfloat>(h));
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  if (list.items.empty()) return;
+
+  // per-frame uniforms: camera composed in double, lights normalised
+  const Eigen::Matrix4d T_DW =
+      ClipFromCamera(list.camera, static_cast<double>(w) / h) * CameraFromWorld(list.camera);
+  std::array<GLfloat, 3 * kMaxLights> l_W{};
+  std::array<GLfloat, 3 * kMaxLights> radiance{};
+  int light_count = 0;
+  // reflections see a floor of this albedo lit by the sky and the lights from above
+  constexpr float kFloorAlbedo = 0.3f;
+  Eigen::Vector3f env_floor = list.ambient_ground_linear + kFloorAlbedo * list.ambient_sky_linear;
+  for (const DirectionalLight& light : list.lights) {
+    const Eigen::Vector3f l = light.direction_W.normalized();
+    const Eigen::Vector3f e = light.color_linear * light.intensity;
+    env_floor += kFloorAlbedo * std::max(l.z(), 0.0f) * e;
+    for (int k = 0; k < 3; ++k) {
+      l_W[static_cast<std::size_t>(light_count * 3 + k)] = l[k];
+      radiance[static_cast<std::size_t>(light_count * 3 + k)] = e[k];
+    }
+    ++light_count;
+  }
+  glUseProgram(mesh_.id());
+  const std::array<GLfloat, 16> T_DW_f = ToFloat(T_DW);
+  const std::array<GLfloat, 16> T_SW_f = ToFloat(T_SW);
+  const Eigen::Vector3f p_WEye = list.camera.p_WEye.cast<float>();
+  glUniformMatrix4fv(mu_.T_DW, 1, GL_FALSE, T_DW_f.data());
+  glUniform3fv(mu_.p_WEye, 1, p_WEye.data());
+  glUniform1i(mu_.light_count, light_count);
+  glUniform3fv(mu_.l_W, kMaxLights, l_W.data());
+  glUniform3fv(mu_.light_radiance, kMaxLights, radiance.data());
+  glUniform3fv(mu_.ambient_sky_linear, 1, list.ambient_sky_linear.data());
+  glUniform3fv(mu_.ambient_ground_linear, 1, list.ambient_ground_linear.data());
+  glUniform3fv(mu_.env_floor_linear, 1, env_floor.data());
+  glUniform1i(mu_.shadow_enabled, shadowed ? 1 : 0);
+  glUniform1i(mu_.shadow_map, static_cast<GLint>(kShadowTextureUnit));
+  glUniformMatrix4fv(mu_.T_SW, 1, GL_FALSE, T_SW_f.data());
+  glUniform1f(mu_.shadow_texel_mm, static_cast<GLfloat>(texel_mm));
+  glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+  glBindTexture(GL_TEXTURE_2D, shadow_depth_);
+
+  // meshes in list order; both faces drawn, since parts may be open shells
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDisable(GL_CULL_FACE);
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr) continue;
+    const GpuMesh& gpu = meshes_.at(item.mesh);
+    if (gpu.index_count == 0) continue;
+    const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
+    glUniformMatrix4fv(mu_.X_WM, 1, GL_FALSE, X_WM_f.data());
+    glUniform3fv(mu_.base_color_linear, 1, item.material.base_color_linear.data());
+    glUniform1f(mu_.metallic, item.material.metallic);
+    glUniform1f(mu_.roughness, item.material.roughness);
+    glBindVertexArray(gpu.vao);
+    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  }
+}
+
+void Renderer::Impl::Release() {
+  for (auto& entry : meshes_) {
+    glDeleteVertexArrays(1, &entry.second.vao);
+    glDeleteBuffers(1, &entry.second.vbo);
+    glDeleteBuffers(1, &entry.second.ibo);
+  }
+  meshes_.clear();
+  background_ = ShaderProgram();
+  mesh_ = ShaderProgram();
+  shadow_ = ShaderProgram();
+  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_};
+  glDeleteFramebuffers(3, framebuffers);
+  const GLuint renderbuffers[] = {msaa_color_, msaa_depth_, final_color_, final_depth_};
+  glDeleteRenderbuffers(4, renderbuffers);
+  glDeleteTextures(1, &shadow_depth_);
+  glDeleteVertexArrays(1, &empty_vao_);
+}
+
+Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+  if (options.width < kMinSize || options.width > kMaxSize || options.height < kMinSize ||
+      options.height > kMaxSize) {
+    throw InputError("--size " + std::to_string(options.width) + "x" +
+                     std::to_string(options.height) + ": width and height must be within " +
+                     std::to_string(kMinSize) + ".." + std::to_string(kMaxSize));
+  }
+  if (options.msaa < 1 || options.msaa > kMaxMsaa) {
+    throw InputError("--msaa " + std::to_string(options.msaa) + ": must be within 1.." +
+                     std::to_string(kMaxMsaa));
+  }
+  TuneMallocOnce();
+  impl_->options_ = options;
+
+  // clang-format off
+  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS, 0,  // depth lives in our framebuffers
+                            OSMESA_STENCIL_BITS, 0,
+                            OSMESA_ACCUM_BITS, 0,
+                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
+                            OSMESA_CONTEXT_MINOR_VERSION, 5,
+                            0};
+  // clang-format on
+  impl_->context_ = OSMesaCreateContextAttribs(attributes, nullptr);
+  if (impl_->context_ == nullptr) {
+    throw SystemError("OSMesa", "cannot create an OpenGL 4.5 core context");
+  }
+  try {
+    impl_->MakeCurrent();
+    impl_->description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) +
+                          "; " + reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    impl_->CreateFramebuffers();
+    impl_->CreatePrograms();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  } catch (...) {
+    impl_->Release();
+    OSMesaDestroyContext(impl_->context_);
+    throw;
+  }
+}
+
+Renderer::~Renderer() {
+  if (impl_->context_ == nullptr) return;
+  if (OSMesaMakeCurrent(impl_->context_, impl_->dummy_pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+    impl_->Release();
+  }
+  OSMesaDestroyContext(impl_->context_);
+}
+
+Image Renderer::Render(const DrawList& list) {
+  Impl& im = *impl_;
+  im.MakeCurrent();
+  if (static_cast<int>(list.lights.size()) > kMaxLights) {
+    throw InputError("draw list has " + std::to_string(list.lights.size()) +
+                     " lights; the renderer draws at most " + std::to_string(kMaxLights));
+  }
+  for (std::size_t i = 0; i < list.lights.size(); ++i) {
+    if (!(list.lights[i].direction_W.norm() > 1e-12f)) {
+      throw InputError("light " + std::to_string(i) + ": direction_W must not be zero");
+    }
+  }
+  for (const DrawItem& item : list.items) {
+    if (item.mesh != nullptr) im.Upload(*item.mesh);
+  }
+
+  // the key light's shadow map first: it is sampled by the scene pass
+  Eigen::Matrix4d T_SW = Eigen::Matrix4d::Identity();
+  double texel_mm = 0.0;
+  bool shadowed = false;
+  if (!list.lights.empty()) {
+    shadowed =
+        im.ShadowTransform(list, list.lights[0].direction_W.cast<double>(), &T_SW, &texel_mm);
+  }
+  if (shadowed) im.DrawShadowMap(list, T_SW);
+  im.DrawScene(list, shadowed, T_SW, texel_mm);
+
+  // resolve: with GL_FRAMEBUFFER_SRGB on, samples are averaged in linear light, then encoded
+  const int w = im.options_.width;
+  const int h = im.options_.height;
+  if (im.samples_ > 1) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, im.msaa_fbo_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, im.final_fbo_);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  }
+  // read the stored sRGB bytes as they are (no decode on the way out)
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, im.final_fbo_);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.readback_.data());
+  GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    std::string codes = Hex(error);
+    while ((error = glGetError()) != GL_NO_ERROR) codes += ", " + Hex(error);
+    throw SystemError("OpenGL", "error " + codes + " while rendering a frame");
+  }
+
+  // GL rows run bottom to top; Image rows top to bottom
+  Image image(w, h);
+  const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y) {
+    const std::uint8_t* from =
+        im.readback_.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
+    std::copy(from, from + row_bytes, image.rgba.data() + static_cast<std::size_t>(y) * row_bytes);
+  }
+  return image;
+}
+
+std::string Renderer::Description() const { return impl_->description_; }
+
+}  // namespace unfurl

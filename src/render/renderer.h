@@ -1,0 +1,40 @@
+// Headless OpenGL 4.5 core renderer on OSMesa (llvmpipe): a DrawList in, an sRGB Image out.
+// Multisampled FBO, depth test, embedded shaders; meshes uploaded once, on first sight.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "animate/draw_list.h"
+#include "core/image.h"
+
+namespace unfurl {
+
+struct RenderOptions {
+  int width = 960;
+  int height = 540;
+  int msaa = 4;  // 1 = no multisampling; clamped to GL_MAX_SAMPLES
+};
+
+class Renderer {
+ public:
+  // Creates the OSMesa context and framebuffers. Throws SystemError ("OSMesa: error: ...") when
+  // no OpenGL 4.5 core context can be made, and InputError for a size or sample count out of range.
+  explicit Renderer(const RenderOptions& options);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // Draws one frame and reads it back, rows top to bottom. Meshes are keyed by address: a mesh
+  // must not change while the renderer lives. Deterministic for the same inputs.
+  Image Render(const DrawList& list);
+
+  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6"
+  std::string Description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace unfurl

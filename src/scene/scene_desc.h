@@ -1,0 +1,97 @@
+// What a scene file says, as plain data: every value keeps the file, line and column it came from
+// so later stages can blame the right line. Produced by scene/scene_parser.h; no TOML types here.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+
+namespace unfurl {
+
+// A value and where it was written (or, for a default, the table that could have held it).
+template <typename T>
+struct Param {
+  T value{};
+  SourceLoc loc;
+};
+
+// [mechanism]: the thesis's six-bar (ch. 3, Fig. 3.2), lengths in mm, angles in degrees.
+struct SixBarDesc {
+  Param<std::string> type;  // "six_bar"
+  Param<double> L0_mm, L1_mm, L2_mm, L4_mm, L5_mm;
+  Param<double> C1_mm, C2_mm, C4_mm;
+  Param<double> gamma_deg;
+  Param<std::string> branch;  // "open" (the thesis's) or "crossed"
+  SourceLoc loc;              // the [mechanism] header
+};
+
+// [drive]: theta1(t) = theta1_start_deg + theta1_rate_deg_s * (t - t_start_s), t in [t_start_s, t_end_s].
+struct DriveDesc {
+  Param<double> theta1_start_deg;
+  Param<double> theta1_rate_deg_s;  // the thesis's 2*pi/40 rad/s = 9 deg/s
+  Param<double> t_start_s;
+  Param<double> t_end_s;
+  SourceLoc loc;
+};
+
+// [layout]: where the ribs' six-bars sit in the hub. Each rib's mechanism lies in its radial plane;
+// the thesis frame (p1 at the origin, +x toward the antenna's axis, +y up) is placed with p1 at
+// radius p1_radius_mm and height p1_height_mm above the base plate's top.
+struct LayoutDesc {
+  Param<int> ribs;
+  Param<double> p1_radius_mm;
+  Param<double> p1_height_mm;
+  Param<double> azimuth0_deg;  // azimuth of rib 0's radial plane, from world +x toward +y
+  SourceLoc loc;
+};
+
+// [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
+struct PartDesc {
+  Param<std::string> name;
+  Param<std::string> file;      // as written; resolved against the scene file's folder
+  std::string resolved_path;    // filled by the parser
+  Param<std::string> body;      // hub, bay, bell_crank, link_L2, slider, link_L4, rocker
+  Param<std::string> material;  // a built-in material name (animate/materials.h)
+  Param<Eigen::Vector3d> color; // optional override, sRGB 0..1; has_color says if given
+  bool has_color = false;
+  Param<Eigen::Vector3d> translate_mm;  // mount: X_BM = translate * rotate (xyz Euler, degrees)
+  Param<Eigen::Vector3d> rotate_deg;
+  SourceLoc loc;  // the [[part]] header
+};
+
+// [[view]]: a named camera looking at the antenna's centre, framed automatically.
+struct ViewDesc {
+  Param<std::string> name;
+  Param<double> azimuth_deg;    // from world +x toward +y
+  Param<double> elevation_deg;  // above the base plate's plane
+  Param<double> fov_deg;        // vertical field of view
+  SourceLoc loc;
+};
+
+// [render]: defaults for `unfurl render`; the command line overrides them.
+struct RenderDesc {
+  Param<int> width;
+  Param<int> height;
+  Param<int> frames;
+  Param<int> msaa;
+  Param<Eigen::Vector3d> background_top;     // sRGB 0..1
+  Param<Eigen::Vector3d> background_bottom;  // sRGB 0..1
+  SourceLoc loc;
+};
+
+struct SceneDesc {
+  std::string path;  // the scene file as given
+  std::string dir;   // its folder, for resolving part files
+  Param<std::string> name;   // [scene] name: names the output folder out/<name>/
+  Param<std::string> title;  // [scene] title
+  SixBarDesc mechanism;
+  DriveDesc drive;
+  LayoutDesc layout;
+  std::vector<PartDesc> parts;
+  std::vector<ViewDesc> views;
+  RenderDesc render;
+};
+
+}  // namespace unfurl

@@ -1,0 +1,547 @@
+// The scene parser: TOML (toml++) to SceneDesc, with every value's location kept and every
+// key, type and range checked. toml++ appears in this file only.
+#include "scene/scene_parser.h"
+
+#include "core/suggest.h"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace unfurl {
+namespace {
+
+using Names = std::vector<std::string_view>;
+
+template <typename List>
+Names ToNames(const List& list) {
+  return Names(list.begin(), list.end());
+}
+
+// the valid name nearest to `word` (core/suggest.h), or nothing when none is a likely typo
+std::optional<std::string_view> Nearest(std::string_view word, const Names& candidates) {
+  const std::string nearest = NearestName(word, candidates);
+  if (nearest.empty()) return std::nullopt;
+  for (std::string_view candidate : candidates) {
+    if (candidate == nearest) return candidate;
+  }
+  return std::nullopt;
+}
+
+std::string Join(const Names& names) {
+  std::string s;
+  for (std::string_view name : names) {
+    if (!s.empty()) s += ", ";
+    s += name;
+  }
+  return s;
+}
+
+// shortest text that reads back as the same double: -60, 0.1, 0.5715, 1e+20
+std::string FormatNumber(double value) {
+  char buffer[64];
+  if (std::isfinite(value) && std::abs(value) < 1e15 && value == std::round(value)) {
+    std::snprintf(buffer, sizeof buffer, "%.0f", value + 0.0);  // + 0.0 turns -0 into 0
+    return buffer;
+  }
+  for (int precision = 1; precision <= 17; ++precision) {
+    std::snprintf(buffer, sizeof buffer, "%.*g", precision, value);
+    if (std::strtod(buffer, nullptr) == value) break;
+  }
+  return buffer;
+}
+
+bool IsSafeName(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' ||
+           c == '.' || c == '-';
+  });
+}
+
+// the file's stem with any unsafe character replaced, so a default name is always a safe folder
+std::string DefaultSceneName(const std::string& path) {
+  std::string stem = std::filesystem::path(path).stem().string();
+  for (char& c : stem) {
+    if (!IsSafeName(std::string(1, c))) c = '_';
+  }
+  return IsSafeName(stem) ? stem : "scene";
+}
+
+[[noreturn]] void Fail(const SourceLoc& loc, const std::string& message) {
+  throw InputError(loc, message);
+}
+
+[[noreturn]] void CannotOpen(const std::string& path) {
+  Fail(SourceLoc{path, 0, 0}, std::string("cannot open scene file: ") + std::strerror(errno));
+}
+
+// whether a comes before b in the file
+bool EarlierInFile(const toml::source_region& a, const toml::source_region& b) {
+  return std::make_pair(a.begin.line, a.begin.column) <
+         std::make_pair(b.begin.line, b.begin.column);
+}
+
+SourceLoc LocOf(const std::string& path, const toml::source_region& region) {
+  return SourceLoc{path, static_cast<int>(region.begin.line),
+                   static_cast<int>(region.begin.column)};
+}
+
+// Reads the keys of one TOML table (possibly absent: then every key takes its default, located
+// at `loc`). Each accessor checks the value's type; range checks are the caller's.
+class TableReader {
+ public:
+  TableReader(const std::string& path, const toml::table* table, std::string label, SourceLoc loc,
+              Names keys)
+      : path_(path),
+        table_(table),
+        label_(std::move(label)),
+        loc_(std::move(loc)),
+        keys_(std::move(keys)) {}
+
+  const SourceLoc& loc() const { return loc_; }
+
+  // Throws for the first key, in file order, that this table does not have.
+  void RejectUnknownKeys() const {
+    if (table_ == nullptr) return;
+    const toml::key* first = nullptr;
+    for (auto&& [key, node] : *table_) {
+      if (std::find(keys_.begin(), keys_.end(), key.str()) != keys_.end()) continue;
+      if (first == nullptr || EarlierInFile(key.source(), first->source())) first = &key;
+    }
+    if (first == nullptr) return;
+    std::string message = "unknown key '" + std::string(first->str()) + "' in " + label_;
+    if (std::optional<std::string_view> near = Nearest(first->str(), keys_)) {
+      message += "; did you mean '" + std::string(*near) + "'?";
+    } else {
+      message += "; valid keys: " + Join(keys_);
+    }
+    Fail(LocOf(path_, first->source()), message);
+  }
+
+  bool Has(std::string_view key) const { return Find(key) != nullptr; }
+
+  // A finite number; integers are accepted.
+  Param<double> Number(std::string_view key, double fallback) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {fallback, loc_};
+    if (!node->is_number()) Fail(Loc(*node), Quoted(key) + " must be a number");
+    const double value = node->value<double>().value_or(0.0);
+    if (!std::isfinite(value)) {
+      Fail(Loc(*node), Quoted(key) + " must be a finite number, got " + FormatNumber(value));
+    }
+    return {value, Loc(*node)};
+  }
+
+  // An integer; floats are refused, even 8.0.
+  Param<int64_t> Integer64(std::string_view key, int64_t fallback) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {fallback, loc_};
+    if (!node->is_integer()) Fail(Loc(*node), Quoted(key) + " must be an integer");
+    return {node->value<int64_t>().value_or(0), Loc(*node)};
+  }
+
+  // An integer in [lo, hi].
+  Param<int> Integer(std::string_view key, int fallback, int lo, int hi) const {
+    const Param<int64_t> p = Integer64(key, fallback);
+    if (p.value < lo || p.value > hi) {
+      Fail(p.loc, Quoted(key) + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                      "], got " + std::to_string(p.value));
+    }
+    return {static_cast<int>(p.value), p.loc};
+  }
+
+  Param<std::string> String(std::string_view key, const std::string& fallback) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {fallback, loc_};
+    if (!node->is_string()) Fail(Loc(*node), Quoted(key) + " must be a string");
+    return {node->value<std::string>().value_or(""), Loc(*node)};
+  }
+
+  // A non-empty string that must be present.
+  Param<std::string> RequiredString(std::string_view key) const {
+    if (!Has(key)) Fail(loc_, "missing required key " + Quoted(key) + " in " + label_);
+    Param<std::string> p = String(key, "");
+    if (p.value.empty()) Fail(p.loc, Quoted(key) + " must not be empty");
+    return p;
+  }
+
+  // An array of exactly three finite numbers; with `unit_range`, each in [0, 1] (a colour).
+  Param<Eigen::Vector3d> Vector3(std::string_view key, const Eigen::Vector3d& fallback,
+                                 bool unit_range) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {fallback, loc_};
+    const toml::array* array = node->as_array();
+    if (array == nullptr || array->size() != 3) {
+      Fail(Loc(*node), Quoted(key) + " must be an array of 3 numbers");
+    }
+    Eigen::Vector3d v;
+    for (size_t i = 0; i < 3; ++i) {
+      const toml::node& element = (*array)[i];
+      if (!element.is_number()) Fail(Loc(element), Quoted(key) + " must be an array of 3 numbers");
+      v[static_cast<Eigen::Index>(i)] = element.value<double>().value_or(0.0);
+      const double x = v[static_cast<Eigen::Index>(i)];
+      if (!std::isfinite(x)) {
+        Fail(Loc(element), Quoted(key) + " components must be finite, got " + FormatNumber(x));
+      }
+      if (unit_range && (x < 0.0 || x > 1.0)) {
+        Fail(Loc(element), Quoted(key) + " components must be in [0, 1], got " + FormatNumber(x));
+      }
+    }
+    return {v, Loc(*node)};
+  }
+
+ private:
+  static std::string Quoted(std::string_view key) { return "'" + std::string(key) + "'"; }
+
+  const toml::node* Find(std::string_view key) const {
+    return table_ == nullptr ? nullptr : table_->get(key);
+  }
+  SourceLoc Loc(const toml::node& node) const { return LocOf(path_, node.source()); }
+
+  const std::string& path_;
+  const toml::table* table_;
+  std::string label_;
+  SourceLoc loc_;
+  Names keys_;
+};
+
+// range checks on values already read; a default always passes
+void RequirePositive(const Param<double>& p, std::string_view key) {
+  if (!(p.value > 0.0)) {
+    Fail(p.loc, "'" + std::string(key) + "' must be positive, got " + FormatNumber(p.value));
+  }
+}
+
+void RequireOpenRange(const Param<double>& p, std::string_view key, double lo, double hi) {
+  if (!(p.value > lo && p.value < hi)) {
+    Fail(p.loc, "'" + std::string(key) + "' must be in (" + FormatNumber(lo) + ", " +
+                    FormatNumber(hi) + "), got " + FormatNumber(p.value));
+  }
+}
+
+void RequireClosedRange(const Param<double>& p, std::string_view key, double lo, double hi) {
+  if (!(p.value >= lo && p.value <= hi)) {
+    Fail(p.loc, "'" + std::string(key) + "' must be in [" + FormatNumber(lo) + ", " +
+                    FormatNumber(hi) + "], got " + FormatNumber(p.value));
+  }
+}
+
+// "unknown body 'rockr'; did you mean 'rocker'?" or, with nothing near, the whole list
+void RequireOneOf(const Param<std::string>& p, std::string_view what, const Names& names) {
+  if (std::find(names.begin(), names.end(), p.value) != names.end()) return;
+  std::string message = "unknown " + std::string(what) + " '" + p.value + "'";
+  if (std::optional<std::string_view> near = Nearest(p.value, names)) {
+    message += "; did you mean '" + std::string(*near) + "'?";
+  } else {
+    message += "; valid names: " + Join(names);
+  }
+  Fail(p.loc, message);
+}
+
+void RequireSafeName(const Param<std::string>& p, std::string_view what) {
+  if (!IsSafeName(p.value)) {
+    Fail(p.loc, "'name' must be a safe " + std::string(what) +
+                    " name ([A-Za-z0-9_.-]+, not '.' or '..'), got '" + p.value + "'");
+  }
+}
+
+// Parses one scene document; holds the path that every location names.
+class SceneParser {
+ public:
+  explicit SceneParser(const std::string& path) : path_(path) {}
+
+  SceneDesc Parse(const toml::table& root) {
+    RejectUnknownSections(root);
+    SceneDesc scene;
+    scene.path = path_;
+    scene.dir = std::filesystem::path(path_).parent_path().string();
+    if (scene.dir.empty()) scene.dir = ".";
+    ParseSceneTable(root, scene);
+    scene.mechanism = ParseMechanism(root);
+    scene.drive = ParseDrive(root);
+    scene.layout = ParseLayout(root);
+    scene.render = ParseRender(root);
+    scene.views = ParseViews(root);
+    scene.parts = ParseParts(root, scene.dir);
+    return scene;
+  }
+
+ private:
+  static inline const Names kSections = {"scene",  "mechanism", "drive", "layout",
+                                         "render", "view",      "part"};
+
+  static bool IsArrayOfTables(std::string_view name) { return name == "view" || name == "part"; }
+
+  // Top-level names are tables, so the message shows them as headers: [x] or [[x]].
+  void RejectUnknownSections(const toml::table& root) const {
+    const toml::key* first = nullptr;
+    const toml::node* first_node = nullptr;
+    for (auto&& [key, node] : root) {
+      if (std::find(kSections.begin(), kSections.end(), key.str()) != kSections.end()) continue;
+      if (first == nullptr || EarlierInFile(key.source(), first->source())) {
+        first = &key;
+        first_node = &node;
+      }
+    }
+    if (first == nullptr) return;
+    const std::string name(first->str());
+    const std::optional<std::string_view> near = Nearest(name, kSections);
+    std::string message = first_node->is_table() || first_node->is_array_of_tables()
+                              ? "unknown table " + Header(name, first_node->is_array())
+                              : "unknown top-level key '" + name + "'";
+    if (near) {
+      message += "; did you mean " + Header(*near, IsArrayOfTables(*near)) + "?";
+    } else {
+      message += "; valid tables: " + Join(kSections);
+    }
+    Fail(LocOf(path_, first->source()), message);
+  }
+
+  static std::string Header(std::string_view name, bool array) {
+    return array ? "[[" + std::string(name) + "]]" : "[" + std::string(name) + "]";
+  }
+
+  // A section's reader: located at its header, or at the file (line 0) when it is absent.
+  TableReader Section(const toml::table& root, std::string_view name, Names keys) const {
+    const toml::node* node = root.get(name);
+    if (node != nullptr && !node->is_table()) {
+      Fail(LocOf(path_, node->source()), "'" + std::string(name) + "' must be a table");
+    }
+    const toml::table* table = node == nullptr ? nullptr : node->as_table();
+    SourceLoc loc = table == nullptr ? SourceLoc{path_, 0, 0} : LocOf(path_, table->source());
+    return TableReader(path_, table, Header(name, false), loc, std::move(keys));
+  }
+
+  // The tables of [[name]], in file order; none when absent.
+  std::vector<const toml::table*> ArrayOfTables(const toml::table& root,
+                                                std::string_view name) const {
+    std::vector<const toml::table*> tables;
+    const toml::node* node = root.get(name);
+    if (node == nullptr) return tables;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) {
+      Fail(LocOf(path_, node->source()),
+           "'" + std::string(name) + "' must be an array of tables (" + Header(name, true) + ")");
+    }
+    for (const toml::node& element : *array) {
+      if (!element.is_table()) {
+        Fail(LocOf(path_, element.source()),
+             "'" + std::string(name) + "' must be an array of tables (" + Header(name, true) + ")");
+      }
+      tables.push_back(element.as_table());
+    }
+    return tables;
+  }
+
+  void ParseSceneTable(const toml::table& root, SceneDesc& scene) const {
+    TableReader r = Section(root, "scene", {"name", "title"});
+    r.RejectUnknownKeys();
+    scene.name = r.String("name", DefaultSceneName(path_));
+    RequireSafeName(scene.name, "folder");
+    scene.title = r.Has("title") ? r.String("title", "") : scene.name;
+  }
+
+  SixBarDesc ParseMechanism(const toml::table& root) const {
+    TableReader r = Section(root, "mechanism",
+                            {"type", "L0_mm", "L1_mm", "L2_mm", "L4_mm", "L5_mm", "C1_mm", "C2_mm",
+                             "C4_mm", "gamma_deg", "branch"});
+    SixBarDesc m;
+    m.loc = r.loc();
+    // the type first: another mechanism's keys would otherwise be reported as unknown
+    m.type = r.String("type", "six_bar");
+    if (m.type.value != "six_bar") {
+      Fail(m.type.loc, "unknown mechanism type '" + m.type.value + "'; this version has: six_bar");
+    }
+    r.RejectUnknownKeys();
+    // thesis Fig. 3.2 and App. A.3
+    const std::pair<Param<double> SixBarDesc::*, std::pair<std::string_view, double>> lengths[] = {
+        {&SixBarDesc::L0_mm, {"L0_mm", 60.0}},  {&SixBarDesc::L1_mm, {"L1_mm", 175.0}},
+        {&SixBarDesc::L2_mm, {"L2_mm", 70.0}},  {&SixBarDesc::L4_mm, {"L4_mm", 210.0}},
+        {&SixBarDesc::L5_mm, {"L5_mm", 150.0}}, {&SixBarDesc::C1_mm, {"C1_mm", 70.0}},
+        {&SixBarDesc::C2_mm, {"C2_mm", 130.0}}, {&SixBarDesc::C4_mm, {"C4_mm", 200.0}}};
+    for (const auto& [member, key_default] : lengths) {
+      m.*member = r.Number(key_default.first, key_default.second);
+      RequirePositive(m.*member, key_default.first);
+    }
+    m.gamma_deg = r.Number("gamma_deg", 70.0);
+    RequireOpenRange(m.gamma_deg, "gamma_deg", 0.0, 180.0);
+    m.branch = r.String("branch", "open");
+    if (m.branch.value != "open" && m.branch.value != "crossed") {
+      Fail(m.branch.loc, "'branch' must be 'open' or 'crossed', got '" + m.branch.value + "'");
+    }
+    return m;
+  }
+
+  DriveDesc ParseDrive(const toml::table& root) const {
+    TableReader r =
+        Section(root, "drive", {"theta1_start_deg", "theta1_rate_deg_s", "t_start_s", "t_end_s"});
+    r.RejectUnknownKeys();
+    // the thesis's MATLAB run: theta1 = (2*pi/40 rad/s) * t for t in [0, 8] s
+    DriveDesc d;
+    d.loc = r.loc();
+    d.theta1_start_deg = r.Number("theta1_start_deg", 0.0);
+    d.theta1_rate_deg_s = r.Number("theta1_rate_deg_s", 9.0);
+    d.t_start_s = r.Number("t_start_s", 0.0);
+    d.t_end_s = r.Number("t_end_s", 8.0);
+    if (!(d.t_end_s.value > d.t_start_s.value)) {
+      Fail(d.t_end_s.loc, "'t_end_s' must be greater than t_start_s (" +
+                              FormatNumber(d.t_start_s.value) + "), got " +
+                              FormatNumber(d.t_end_s.value));
+    }
+    return d;
+  }
+
+  LayoutDesc ParseLayout(const toml::table& root) const {
+    TableReader r =
+        Section(root, "layout", {"ribs", "p1_radius_mm", "p1_height_mm", "azimuth0_deg"});
+    r.RejectUnknownKeys();
+    LayoutDesc l;
+    l.loc = r.loc();
+    l.ribs = r.Integer("ribs", 8, 1, 64);
+    l.p1_radius_mm = r.Number("p1_radius_mm", 270.0);
+    RequirePositive(l.p1_radius_mm, "p1_radius_mm");
+    l.p1_height_mm = r.Number("p1_height_mm", 50.0);
+    l.azimuth0_deg = r.Number("azimuth0_deg", 0.0);
+    return l;
+  }
+
+  RenderDesc ParseRender(const toml::table& root) const {
+    TableReader r =
+        Section(root, "render",
+                {"width", "height", "frames", "msaa", "background_top", "background_bottom"});
+    r.RejectUnknownKeys();
+    RenderDesc d;
+    d.loc = r.loc();
+    d.width = r.Integer("width", 960, 16, 8192);
+    d.height = r.Integer("height", 540, 16, 8192);
+    d.frames = r.Integer("frames", 24, 1, 100000);
+    const Param<int64_t> msaa = r.Integer64("msaa", 4);
+    if (msaa.value != 1 && msaa.value != 2 && msaa.value != 4 && msaa.value != 8) {
+      Fail(msaa.loc, "'msaa' must be 1, 2, 4 or 8, got " + std::to_string(msaa.value));
+    }
+    d.msaa = {static_cast<int>(msaa.value), msaa.loc};
+    d.background_top = r.Vector3("background_top", Eigen::Vector3d(0.32, 0.40, 0.52), true);
+    d.background_bottom = r.Vector3("background_bottom", Eigen::Vector3d(0.86, 0.88, 0.90), true);
+    return d;
+  }
+
+  ViewDesc ParseView(const TableReader& r) const {
+    r.RejectUnknownKeys();
+    ViewDesc v;
+    v.loc = r.loc();
+    v.name = r.RequiredString("name");
+    // view names become file names: frames/<view>_NNNNN.png
+    RequireSafeName(v.name, "file");
+    v.azimuth_deg = r.Number("azimuth_deg", -60.0);
+    v.elevation_deg = r.Number("elevation_deg", 24.0);
+    RequireClosedRange(v.elevation_deg, "elevation_deg", -89.0, 89.0);
+    v.fov_deg = r.Number("fov_deg", 30.0);
+    RequireOpenRange(v.fov_deg, "fov_deg", 1.0, 170.0);
+    return v;
+  }
+
+  std::vector<ViewDesc> ParseViews(const toml::table& root) const {
+    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg"};
+    std::vector<ViewDesc> views;
+    for (const toml::table* table : ArrayOfTables(root, "view")) {
+      views.push_back(
+          ParseView(TableReader(path_, table, "[[view]]", LocOf(path_, table->source()), keys)));
+      RejectDuplicateName(views, "view");
+    }
+    if (views.empty()) {
+      // no [[view]]: one "iso" view with the defaults, located at the file
+      ViewDesc v;
+      v.loc = SourceLoc{path_, 0, 0};
+      v.name = {"iso", v.loc};
+      v.azimuth_deg = {-60.0, v.loc};
+      v.elevation_deg = {24.0, v.loc};
+      v.fov_deg = {30.0, v.loc};
+      views.push_back(v);
+    }
+    return views;
+  }
+
+  std::vector<PartDesc> ParseParts(const toml::table& root, const std::string& dir) const {
+    const Names keys = {"name", "file", "body", "material", "color", "translate_mm", "rotate_deg"};
+    std::vector<PartDesc> parts;
+    for (const toml::table* table : ArrayOfTables(root, "part")) {
+      TableReader r(path_, table, "[[part]]", LocOf(path_, table->source()), keys);
+      r.RejectUnknownKeys();
+      PartDesc p;
+      p.loc = r.loc();
+      p.name = r.RequiredString("name");
+      p.file = r.RequiredString("file");
+      // lexically only: whether the file exists is the assets stage's business
+      const std::filesystem::path file(p.file.value);
+      p.resolved_path = file.is_absolute()
+                            ? p.file.value
+                            : (std::filesystem::path(dir) / file).lexically_normal().string();
+      p.body = r.RequiredString("body");
+      RequireOneOf(p.body, "body", ToNames(kBodyNames));
+      p.material = r.String("material", "aluminium");
+      RequireOneOf(p.material, "material", ToNames(kMaterialNames));
+      p.has_color = r.Has("color");
+      p.color = r.Vector3("color", Eigen::Vector3d(1.0, 1.0, 1.0), true);
+      p.translate_mm = r.Vector3("translate_mm", Eigen::Vector3d::Zero(), false);
+      p.rotate_deg = r.Vector3("rotate_deg", Eigen::Vector3d::Zero(), false);
+      parts.push_back(std::move(p));
+      RejectDuplicateName(parts, "part");
+    }
+    return parts;
+  }
+
+  // The last element's name must not repeat an earlier one's; the second is blamed.
+  template <typename Desc>
+  static void RejectDuplicateName(const std::vector<Desc>& list, std::string_view what) {
+    const Desc& last = list.back();
+    for (size_t i = 0; i + 1 < list.size(); ++i) {
+      if (list[i].name.value == last.name.value) {
+        Fail(last.name.loc, "duplicate " + std::string(what) + " name '" + last.name.value +
+                                "' (first at line " + std::to_string(list[i].name.loc.line) + ")");
+      }
+    }
+  }
+
+  const std::string& path_;
+};
+
+}  // namespace
+
+SceneDesc ParseScene(std::string_view text, const std::string& path) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    Fail(LocOf(path, e.source()), std::string(e.description()));
+  }
+  return SceneParser(path).Parse(root);
+}
+
+SceneDesc LoadScene(const std::string& path) {
+  // fopen/fread rather than iostreams, so that errno names the cause
+  struct FileCloser {
+    void operator()(std::FILE* f) const { std::fclose(f); }
+  };
+  std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
+  if (!file) CannotOpen(path);
+  std::string text;
+  char buffer[1 << 16];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  if (std::ferror(file.get())) CannotOpen(path);  // e.g. a folder: EISDIR
+  return ParseScene(text, path);
+}
+
+}  // namespace unfurl

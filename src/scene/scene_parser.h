@@ -1,0 +1,32 @@
+// Reads a scene file (TOML) into a SceneDesc: checks every key, type and range, fills defaults,
+// and keeps each value's file:line:column. No TOML types leak out of this header.
+#pragma once
+
+#include <array>
+#include <string>
+#include <string_view>
+
+#include "scene/scene_desc.h"
+
+namespace unfurl {
+
+// The built-in material names a [[part]] may use, in the order they are documented.
+inline constexpr std::array<std::string_view, 8> kMaterialNames = {
+    "aluminium", "anodised_grey", "anodised_blue", "anodised_red",
+    "honeycomb", "steel",         "brass",         "rubber"};
+
+// The six-bar's bodies a [[part]] may ride on (thesis Fig. 3.2); "bay" is the per-rib fixed frame.
+inline constexpr std::array<std::string_view, 7> kBodyNames = {
+    "hub", "bay", "bell_crank", "link_L2", "slider", "link_L4", "rocker"};
+
+// Reads and parses the scene file at `path` (relative to the working directory or absolute).
+// Part files are resolved against the scene file's folder. Does not check that mesh files exist.
+// Throws InputError if the file cannot be read or its contents are invalid (see ParseScene).
+SceneDesc LoadScene(const std::string& path);
+
+// Parses scene text; `path` names the file in messages and gives the folder that part files are
+// resolved against (it is not opened). Throws InputError "path:line:col: error: ..." for malformed
+// TOML, unknown keys (nearest valid key suggested), wrong types and out-of-range values.
+SceneDesc ParseScene(std::string_view text, const std::string& path);
+
+}  // namespace unfurl

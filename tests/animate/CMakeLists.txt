@@ -1,0 +1,1 @@
+unfurl_test(antenna_animation_test antenna_animation_test.cpp unfurl_animate unfurl_scene)

@@ -1,0 +1,93 @@
+// Binding the default scene's parts to the six-bar, and framing: the rib on the paraboloid when
+// deployed, every scene name known downstream, the camera holding every state.
+#include "animate/antenna_animation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "animate/materials.h"
+#include "scene/scene_parser.h"
+
+namespace unfurl {
+namespace {
+
+SceneDesc DefaultScene() { return LoadScene(std::string(UNFURL_SOURCE_DIR) + "/scenes/six_bar.toml"); }
+
+TEST(AntennaAnimationTest, EverySceneNameHasADownstreamMeaning) {
+  for (std::string_view name : kMaterialNames) EXPECT_TRUE(BuiltinMaterial(std::string(name))) << name;
+  for (std::string_view name : kBodyNames) EXPECT_TRUE(BodyFromName(std::string(name))) << name;
+}
+
+TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {
+  const AntennaAnimation animation(DefaultScene());
+  const DrawList list = animation.FrameAt(0.0, Camera{});
+  // 2 hub parts once, 8 per-rib parts (the rib among them) eight times
+  EXPECT_EQ(list.items.size(), 2u + 8u * 8u);
+  EXPECT_EQ(list.lights.size(), 3u);
+}
+
+// The deployed rib's upper edge must lie on the paraboloid z = r^2 / (4 f) + z0 (f = 1600 mm):
+// the scene mounts it 0.5715 deg off the rocker for that. Sample the rib mesh's top vertices.
+TEST(AntennaAnimationTest, DeployedRibFollowsTheParaboloid) {
+  const AntennaAnimation animation(DefaultScene());
+  const DrawList list = animation.FrameAt(animation.TimeAt(1.0), Camera{});
+  const DrawItem* rib = nullptr;
+  for (const DrawItem& item : list.items) {
+    if (item.mesh->name.find("rib") != std::string::npos) rib = &item;
+  }
+  ASSERT_NE(rib, nullptr);
+  // the highest world z at each radius band is the rib's upper edge
+  auto top_at = [&](double radius) {
+    double top = -1e9;
+    for (const Eigen::Vector3f& p_M : rib->mesh->positions_mm) {
+      const Eigen::Vector3d p_W = rib->X_WM * p_M.cast<double>();
+      if (std::abs(std::hypot(p_W.x(), p_W.y()) - radius) < 15.0) top = std::max(top, p_W.z());
+    }
+    return top;
+  };
+  const double f = 1600.0;
+  const double z0 = top_at(300.0) - 300.0 * 300.0 / (4 * f);
+  for (double r : {600.0, 900.0, 1150.0}) {
+    EXPECT_NEAR(top_at(r) - z0, r * r / (4 * f), 3.0) << "radius " << r;
+  }
+}
+
+TEST(AntennaAnimationTest, StowedRibsStandNearlyAxial) {
+  const AntennaAnimation animation(DefaultScene());
+  const Eigen::AlignedBox3d stowed = animation.BoundsAt(animation.TimeAt(0.0));
+  const Eigen::AlignedBox3d deployed = animation.BoundsAt(animation.TimeAt(1.0));
+  EXPECT_GT(stowed.sizes().z(), 1000.0);   // ribs up
+  EXPECT_LT(stowed.sizes().x(), 1000.0);   // inside a metre
+  EXPECT_GT(deployed.sizes().x(), 2200.0); // the 2.4 m aperture
+  EXPECT_LT(deployed.sizes().z(), 700.0);
+}
+
+TEST(AntennaAnimationTest, CameraLooksFromTheViewsDirectionAtTheAntenna) {
+  const SceneDesc scene = DefaultScene();
+  const AntennaAnimation animation(scene);
+  const Camera camera = animation.FrameView(scene.views[0], 16.0 / 9.0);
+  const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
+  const double kDeg = M_PI / 180.0;
+  EXPECT_NEAR(std::asin(back.z()) / kDeg, scene.views[0].elevation_deg.value, 1e-9);
+  EXPECT_NEAR(std::atan2(back.y(), back.x()) / kDeg, scene.views[0].azimuth_deg.value, 1e-9);
+  // the target is over the hub, within the stowed antenna's height
+  EXPECT_LT(std::hypot(camera.p_WTarget.x(), camera.p_WTarget.y()), 400.0);
+  EXPECT_GT(camera.near_mm, 0.0);
+  EXPECT_GT(camera.far_mm, (camera.p_WEye - camera.p_WTarget).norm());
+}
+
+TEST(AntennaAnimationTest, UnknownMeshIsBlamedOnTheSceneLine) {
+  SceneDesc scene = DefaultScene();
+  scene.parts[3].resolved_path = "/nonexistent/guide.glb";
+  scene.parts[3].file.loc = SourceLoc{"s.toml", 42, 8};
+  try {
+    AntennaAnimation animation(scene);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "s.toml:42:8: error: /nonexistent/guide.glb: cannot open mesh file");
+  }
+}
+
+}  // namespace
+}  // namespace unfurl

@@ -1,0 +1,222 @@
+// Every bad-input path of the command line, run through build/unfurl: exit code 2 and a one-line
+// message naming the file and line. None of these needs a GL context.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "app/run_unfurl.h"
+#include "image/png.h"
+
+namespace unfurl {
+namespace {
+
+using testing::ReadText;
+using testing::RunResult;
+using testing::RunUnfurl;
+using testing::ScratchDir;
+using testing::WriteText;
+
+// The default scene with its asset paths made absolute, with `from` replaced by `to`.
+std::string SceneVariant(const std::string& from, const std::string& to) {
+  std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/six_bar.toml");
+  const std::string assets = std::string(UNFURL_SOURCE_DIR) + "/assets/";
+  for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/")) {
+    text.replace(at, 10, assets);
+  }
+  if (!from.empty()) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+  }
+  return text;
+}
+
+// 1-based line of the first occurrence of `needle` in `text`
+int LineOf(const std::string& text, const std::string& needle) {
+  const std::size_t at = text.find(needle);
+  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+void ExpectOneLine(const RunResult& r) {
+  ASSERT_FALSE(r.err.empty());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+TEST(CliTest, HelpAndVersion) {
+  RunResult r = RunUnfurl("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("unfurl render [SCENE]"), std::string::npos);
+  r = RunUnfurl("--version");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_TRUE(std::regex_match(r.out, std::regex("unfurl [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
+  for (const char* command : {"render", "still", "solve", "check", "diff", "assets"}) {
+    r = RunUnfurl(std::string(command) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_EQ(r.out.rfind(std::string("usage: unfurl ") + command, 0), 0u) << r.out;
+  }
+}
+
+TEST(CliTest, UnknownCommandAndOption) {
+  RunResult r = RunUnfurl("rendr");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: unknown command 'rendr'; did you mean 'render'? (unfurl --help lists them)\n");
+  r = RunUnfurl("render --sizee 640x360");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: unknown option '--sizee' for 'unfurl render'; did you mean '--size'?\n");
+  r = RunUnfurl("render --frames");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: option '--frames' needs a value\n");
+}
+
+TEST(CliTest, BadSizeAndFrames) {
+  RunResult r = RunUnfurl("render --size 0x0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --size: width and height must be in 16..8192, got 0x0\n");
+  r = RunUnfurl("render --size big");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --size: expected WIDTHxHEIGHT such as 640x360, got 'big'\n");
+  r = RunUnfurl("render --frames 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --frames: must be in 1..100000, got 0\n");
+  r = RunUnfurl("still scenes/six_bar.toml --at 1.5 -o /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --at: must be in 0..1, got 1.5\n");
+  r = RunUnfurl("render --view top");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso)\n");
+}
+
+TEST(CliTest, MissingSceneFile) {
+  const RunResult r = RunUnfurl("check /nonexistent/scene.toml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/nonexistent/scene.toml: error: cannot open scene file: No such file or directory\n");
+}
+
+TEST(CliTest, MalformedToml) {
+  const std::string path = WriteText(ScratchDir("cli_malformed") / "s.toml", "[scene]\nname = \"a\n");
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  ExpectOneLine(r);
+  EXPECT_EQ(r.err.rfind(path + ":2:", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
+}
+
+TEST(CliTest, UnknownKeySuggestsTheNearest) {
+  const std::string text = SceneVariant("L2_mm = 70.0", "L3_mm = 70.0");
+  const std::string path = WriteText(ScratchDir("cli_unknown_key") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "L3_mm")) +
+                       ":1: error: unknown key 'L3_mm' in [mechanism]; did you mean 'L2_mm'?\n");
+}
+
+TEST(CliTest, NegativeLength) {
+  const std::string text = SceneVariant("L0_mm = 60.0", "L0_mm = -60.0");
+  const std::string path = WriteText(ScratchDir("cli_negative") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  ExpectOneLine(r);
+  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "L0_mm")) + ":", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("'L0_mm' must be positive, got -60"), std::string::npos) << r.err;
+}
+
+TEST(CliTest, ZeroSizeInTheScene) {
+  const std::string text = SceneVariant("width = 960", "width = 0");
+  const std::string path = WriteText(ScratchDir("cli_zero_width") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  ExpectOneLine(r);
+  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "width = 0")) + ":", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("width"), std::string::npos) << r.err;
+}
+
+TEST(CliTest, MissingMeshFile) {
+  const std::string text = SceneVariant("rib.glb", "no_such_rib.glb");
+  const std::string path = WriteText(ScratchDir("cli_missing_mesh") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  const int line = LineOf(text, "no_such_rib.glb");
+  EXPECT_EQ(r.err, path + ":" + std::to_string(line) + ":8: error: " + UNFURL_SOURCE_DIR +
+                       "/assets/no_such_rib.glb: cannot open mesh file\n");
+}
+
+TEST(CliTest, CorruptMeshFile) {
+  const std::filesystem::path dir = ScratchDir("cli_corrupt_mesh");
+  const std::string mesh = WriteText(dir / "rib.glb", "glTF this is not a real binary glTF file");
+  const std::string text = SceneVariant(std::string(UNFURL_SOURCE_DIR) + "/assets/rib.glb", mesh);
+  const std::string path = WriteText(dir / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  ExpectOneLine(r);
+  const std::string prefix = path + ":" + std::to_string(LineOf(text, mesh)) + ":8: error: " + mesh +
+                             ": mesh import failed: ";
+  EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+}
+
+TEST(CliTest, LinkageThatCannotClose) {
+  std::string text = SceneVariant("L4_mm = 210.0", "L4_mm = 30.0");
+  const std::size_t at = text.find("L5_mm = 150.0");
+  text.replace(at, 13, "L5_mm = 100.0");
+  const std::string path = WriteText(ScratchDir("cli_open_linkage") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "[mechanism]")) +
+                       ":1: error: linkage cannot close at t = 0.000 s: four-bar cannot close: "
+                       "|p6 - p4| = 144.586 mm is outside [|L4 - L5|, L4 + L5] = [70.000, 130.000] mm "
+                       "(joints p4, p5, p6)\n");
+}
+
+TEST(CliTest, OutputFolderThatCannotBeCreated) {
+  const RunResult r = RunUnfurl("render --out /dev/null/out --frames 1 --size 32x32");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/dev/null/out: error: cannot create output folder: Not a directory\n");
+}
+
+TEST(CliTest, CheckSummarisesTheDefaultScene) {
+  const RunResult r = RunUnfurl("check scenes/six_bar.toml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("theta0 103.32 -> 179.43 deg, x 70.00 -> 140.92 mm"), std::string::npos) << r.out;
+}
+
+TEST(CliTest, SolveWritesTheThesisRun) {
+  const std::filesystem::path dir = ScratchDir("cli_solve");
+  const RunResult r = RunUnfurl("solve scenes/six_bar.toml --csv " + (dir / "six_bar.csv").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const std::string csv = ReadText(dir / "six_bar.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 162);  // header and 161 samples, every 0.05 s
+  EXPECT_EQ(csv.rfind("t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,", 0), 0u);
+  EXPECT_NE(csv.find("\n8.000000,72.000000,"), std::string::npos);
+}
+
+TEST(CliTest, DiffExitCodes) {
+  const std::filesystem::path dir = ScratchDir("cli_diff");
+  Image a(20, 10), b(20, 10), c(20, 11);
+  for (std::uint8_t& v : a.rgba) v = 200;
+  b = a;
+  b.Pixel(5, 5)[2] = 0;
+  auto save = [&](const Image& image, const char* name) {
+    const std::vector<std::uint8_t> bytes = EncodePng(image);
+    WriteText(dir / name, std::string(bytes.begin(), bytes.end()));
+    return (dir / name).string();
+  };
+  const std::string pa = save(a, "a.png"), pb = save(b, "b.png"), pc = save(c, "c.png");
+  RunResult r = RunUnfurl("diff " + pa + " " + pa);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("PASS: 0 of 200 pixels", 0), 0u) << r.out;
+  r = RunUnfurl("diff " + pa + " " + pb + " --diff-image " + (dir / "d.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.out.rfind("FAIL: 1 of 200 pixels (0.5000%)", 0), 0u) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "d.png"));
+  r = RunUnfurl("diff " + pa + " " + pb + " --fail-percent 1");
+  EXPECT_EQ(r.exit_code, 0);
+  r = RunUnfurl("diff " + pa + " " + pc);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, pc + ": error: image is 20x11, " + pa + " is 20x10\n");
+  const std::string text = WriteText(dir / "t.png", "not an image");
+  r = RunUnfurl("diff " + pa + " " + text);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, text + ": error: not a PNG file\n");
+}
+
+}  // namespace
+}  // namespace unfurl

@@ -1,0 +1,175 @@
+// `unfurl render` and `unfurl still` end to end: what lands in the output folder, that the manifest
+// tells the truth, that reruns are byte-identical, and the deployed figure against its golden image.
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "app/run_unfurl.h"
+#include "image/diff.h"
+#include "image/png.h"
+#include "output/sha256.h"
+
+namespace unfurl {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadText;
+using testing::RunResult;
+using testing::RunUnfurl;
+using testing::ScratchDir;
+
+std::vector<std::uint8_t> Bytes(const fs::path& path) {
+  const std::string text = ReadText(path);
+  return std::vector<std::uint8_t>(text.begin(), text.end());
+}
+
+// fraction of pixels that differ from the top-left (background) pixel's row colour
+double CoveredFraction(const Image& image) {
+  long long covered = 0;
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* bg = image.Pixel(0, y);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.Pixel(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 12) ++covered;
+    }
+  }
+  return static_cast<double>(covered) / (static_cast<double>(image.width) * image.height);
+}
+
+// the bounding box of non-background pixels, as a fraction of the picture's width and height
+std::pair<double, double> CoveredExtent(const Image& image) {
+  int x0 = image.width, x1 = -1, y0 = image.height, y1 = -1;
+  for (int y = 0; y < image.height; ++y) {
+    const std::uint8_t* bg = image.Pixel(0, y);
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.Pixel(x, y);
+      if (std::abs(p[0] - bg[0]) + std::abs(p[1] - bg[1]) + std::abs(p[2] - bg[2]) > 12) {
+        x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+      }
+    }
+  }
+  if (x1 < 0) return {0.0, 0.0};
+  return {(x1 - x0 + 1.0) / image.width, (y1 - y0 + 1.0) / image.height};
+}
+
+class RenderTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    // ctest runs each test in its own process, two at a time: each process renders its own copy
+    dir_ = new fs::path(ScratchDir("render_small_" + std::to_string(::getpid())));
+    result_ = new RunResult(RunUnfurl("render scenes/six_bar.toml --out " + dir_->string() +
+                                      " --size 320x180 --frames 4"));
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    delete result_;
+  }
+  static fs::path* dir_;
+  static RunResult* result_;
+};
+fs::path* RenderTest::dir_ = nullptr;
+RunResult* RenderTest::result_ = nullptr;
+
+TEST_F(RenderTest, WritesFramesFiguresAndManifest) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  for (int i = 0; i < 4; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof(name), "frames/iso_%05d.png", i);
+    EXPECT_TRUE(fs::exists(*dir_ / name)) << name;
+  }
+  EXPECT_FALSE(fs::exists(*dir_ / "frames/iso_00004.png"));
+  for (const char* state : {"stowed", "half", "deployed"}) {
+    const Image image = ReadPng((*dir_ / "figures" / (std::string(state) + "_iso.png")).string());
+    EXPECT_EQ(image.width, 320);
+    EXPECT_EQ(image.height, 180);
+  }
+  // no temporary is left behind
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(*dir_)) {
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  }
+}
+
+TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const std::string manifest = ReadText(*dir_ / "manifest.json");
+  const std::regex entry("\\{\"path\": \"([^\"]+)\", \"bytes\": ([0-9]+), \"sha256\": \"([0-9a-f]{64})\"\\}");
+  int count = 0;
+  for (std::sregex_iterator it(manifest.begin(), manifest.end(), entry), end; it != end; ++it) {
+    const fs::path file = *dir_ / (*it)[1].str();
+    const std::vector<std::uint8_t> bytes = Bytes(file);
+    EXPECT_EQ(std::to_string(bytes.size()), (*it)[2].str()) << file;
+    EXPECT_EQ(Sha256Hex(bytes), (*it)[3].str()) << file;
+    ++count;
+  }
+  EXPECT_EQ(count, 7);  // 4 frames and 3 figures
+  EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
+}
+
+TEST_F(RenderTest, StatesDifferAndTheAntennaFillsTheFrame) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const Image stowed = ReadPng((*dir_ / "figures/stowed_iso.png").string());
+  const Image half = ReadPng((*dir_ / "figures/half_iso.png").string());
+  const Image deployed = ReadPng((*dir_ / "figures/deployed_iso.png").string());
+  DiffOptions options;
+  options.fail = 0.1;
+  // a visible difference: at least 3% of the pixels change by more than 10% between states
+  EXPECT_GT(CompareImages(stowed, half, options).failing_percent, 3.0);
+  EXPECT_GT(CompareImages(half, deployed, options).failing_percent, 3.0);
+  // one steady camera holds every state: the deployed antenna spans most of the width, the stowed
+  // one most of the height
+  const std::pair<double, double> wide = CoveredExtent(deployed);
+  const std::pair<double, double> tall = CoveredExtent(stowed);
+  EXPECT_GT(wide.first, 0.70);
+  EXPECT_GT(tall.second, 0.80);
+  EXPECT_GT(CoveredFraction(deployed), 0.06);
+  EXPECT_GT(CoveredFraction(stowed), 0.06);
+  // the first frame is the stowed figure, the last the deployed one
+  EXPECT_EQ(Bytes(*dir_ / "frames/iso_00000.png"), Bytes(*dir_ / "figures/stowed_iso.png"));
+  EXPECT_EQ(Bytes(*dir_ / "frames/iso_00003.png"), Bytes(*dir_ / "figures/deployed_iso.png"));
+}
+
+TEST_F(RenderTest, RerunIsByteIdenticalWhateverTheThreadCount) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const fs::path again = ScratchDir("render_small_again_" + std::to_string(::getpid()));
+  // the first run used llvmpipe's default threads; this one a single rasteriser thread
+  const RunResult r = RunUnfurl("render scenes/six_bar.toml --out " + again.string() +
+                                " --size 320x180 --frames 4", "LP_NUM_THREADS=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // same files, same sizes, same hashes: the manifests are equal byte for byte
+  EXPECT_EQ(ReadText(*dir_ / "manifest.json"), ReadText(again / "manifest.json"));
+  // and `still` draws the same half figure as `render`
+  const RunResult one = RunUnfurl("still scenes/six_bar.toml --at 0.5 --size 320x180 -o " +
+                                  (again / "half_still.png").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(Bytes(*dir_ / "figures/half_iso.png"), Bytes(again / "half_still.png"));
+}
+
+TEST(StillTest, OneThreadAndTwoThreadsGiveTheSameBytes) {
+  const fs::path dir = ScratchDir("still_threads");
+  const std::string common = "still scenes/six_bar.toml --at 0.25 --size 200x120 -o ";
+  const RunResult a = RunUnfurl(common + (dir / "a.png").string(), "LP_NUM_THREADS=1");
+  const RunResult b = RunUnfurl(common + (dir / "b.png").string(), "LP_NUM_THREADS=2");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  EXPECT_EQ(Bytes(dir / "a.png"), Bytes(dir / "b.png"));
+}
+
+// The deployed figure at 160x90 against tests/golden/six_bar_deployed_iso.png, compared with
+// unfurl's own diff. Tolerance: a channel may differ by 0.1 on up to 1.5% of pixels, so a Mesa or
+// LLVM update that moves anti-aliased edges by a pixel passes, while a rib moved by a few
+// millimetres (hundreds of pixels at this size) fails. Accept a new reference only after looking:
+// tests/golden/README.md.
+TEST(GoldenTest, DeployedFigureMatchesTheReference) {
+  const fs::path dir = ScratchDir("golden");
+  const fs::path rendered = fs::path(UNFURL_BINARY_DIR) / "six_bar_deployed_iso.out.png";
+  const fs::path diff_image = fs::path(UNFURL_BINARY_DIR) / "six_bar_deployed_iso.diff.png";
+  const RunResult r = RunUnfurl("still scenes/six_bar.toml --at 1 --size 160x90 -o " + rendered.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const fs::path golden = fs::path(UNFURL_SOURCE_DIR) / "tests/golden/six_bar_deployed_iso.png";
+  const RunResult d = RunUnfurl("diff " + golden.string() + " " + rendered.string() +
+                                " --fail 0.1 --fail-percent 1.5 --diff-image " + diff_image.string());
+  EXPECT_EQ(d.exit_code, 0) << d.out << d.err << "rendered: " << rendered << ", diff: " << diff_image;
+}
+
+}  // namespace
+}  // namespace unfurl

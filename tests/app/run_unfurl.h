@@ -1,0 +1,60 @@
+// Runs build/unfurl as a child process and captures its exit code, stdout and stderr (tests only).
+#pragma once
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
+namespace unfurl::testing {
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+inline std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+inline std::filesystem::path ScratchDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_scratch" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+// `args` is passed to the shell as written: quote what needs quoting. `env` ("LP_NUM_THREADS=1")
+// is set for the child only.
+inline RunResult RunUnfurl(const std::string& args, const std::string& env = "") {
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_scratch";
+  std::filesystem::create_directories(dir);
+  static int counter = 0;
+  const std::string stem = (dir / ("run" + std::to_string(::getpid()) + "_" + std::to_string(counter++))).string();
+  const std::string command = std::string("cd '" UNFURL_SOURCE_DIR "' && ") +
+                              (env.empty() ? "" : "env " + env + " ") +
+                              "'" UNFURL_BINARY_DIR "/unfurl' " + args + " >'" + stem + ".out' 2>'" +
+                              stem + ".err'";
+  const int status = std::system(command.c_str());
+  RunResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = ReadText(stem + ".out");
+  result.err = ReadText(stem + ".err");
+  std::filesystem::remove(stem + ".out");
+  std::filesystem::remove(stem + ".err");
+  return result;
+}
+
+// writes a file under the scratch folder and returns its path
+inline std::string WriteText(const std::filesystem::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+  return path.string();
+}
+
+}  // namespace unfurl::testing

@@ -1,0 +1,2 @@
+unfurl_test(mesh_io_test mesh_io_test.cpp unfurl_assets)
+unfurl_test(thesis_parts_test thesis_parts_test.cpp unfurl_assets)

@@ -1,0 +1,2 @@
+unfurl_test(error_test error_test.cpp unfurl_core)
+unfurl_test(suggest_test suggest_test.cpp unfurl_core)

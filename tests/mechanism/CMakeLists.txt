@@ -1,0 +1,2 @@
+unfurl_test(six_bar_test six_bar_test.cpp unfurl_mechanism)
+unfurl_test(antenna_layout_test antenna_layout_test.cpp unfurl_mechanism)

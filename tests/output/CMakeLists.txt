@@ -1,0 +1,2 @@
+unfurl_test(sha256_test sha256_test.cpp unfurl_output)
+unfurl_test(file_writer_test file_writer_test.cpp unfurl_output)

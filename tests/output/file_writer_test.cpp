@@ -1,0 +1,114 @@
+// Files appear whole or not at all; folders that cannot be made are bad input; the manifest.
+#include "output/file_writer.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include <unistd.h>
+
+#include "core/error.h"
+#include "output/sha256.h"
+
+namespace unfurl {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Scratch(const std::string& name) {
+  const fs::path dir = fs::path(UNFURL_BINARY_DIR) / "test_scratch" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string Slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+TEST(FileWriterTest, WritesWholeFileAndNoTemporary) {
+  const fs::path dir = Scratch("whole");
+  WriteFileAtomically((dir / "a.bin").string(), {1, 2, 3});
+  EXPECT_EQ(Slurp(dir / "a.bin"), std::string("\x01\x02\x03"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+}
+
+TEST(FileWriterTest, MissingFolderIsBadInputAndLeavesNothing) {
+  const fs::path dir = Scratch("missing");
+  const std::string path = (dir / "no" / "a.bin").string();
+  try {
+    WriteFileAtomically(path, {1});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), path + ": error: cannot write file: No such file or directory");
+  }
+  EXPECT_FALSE(fs::exists(dir / "no"));
+}
+
+TEST(FileWriterTest, FolderBlockedByAFileCannotBeCreated) {
+  const fs::path dir = Scratch("blocked");
+  std::ofstream(dir / "file") << "x";
+  const std::string wanted = (dir / "file" / "sub").string();
+  try {
+    CreateDirectories(wanted);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(wanted + ": error: cannot create output folder: ", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(FileWriterTest, FullDiskIsAMachineFailure) {
+  // /dev/full answers every write with ENOSPC; rename then never happens
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  // write to /dev/full through a symlink target is not possible with rename, so write directly
+  // into a folder on a full device is simulated by the device itself: the temporary is the device
+  const fs::path dir = Scratch("full");
+  fs::create_symlink("/dev/full", dir / ("a.bin.tmp-" + std::to_string(::getpid())));
+  try {
+    WriteFileAtomically((dir / "a.bin").string(), std::vector<std::uint8_t>(4096, 7));
+    FAIL();
+  } catch (const SystemError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "a.bin").string() + ": error: No space left on device");
+  }
+  EXPECT_FALSE(fs::exists(dir / "a.bin"));
+}
+
+TEST(FileWriterTest, ManifestListsSortedFilesWithHashes) {
+  const fs::path dir = Scratch("manifest");
+  OutputFolder out(dir.string());
+  out.Write("frames/b.png", {9, 9});
+  out.Write("a.txt", {1});
+  out.WriteManifest({{"unfurl", JsonString("0.1.0")}});
+  const std::string manifest = Slurp(dir / "manifest.json");
+  const std::string hash_a = Sha256Hex(std::vector<std::uint8_t>{1});
+  EXPECT_NE(manifest.find("\"unfurl\": \"0.1.0\""), std::string::npos);
+  const std::size_t pos_a = manifest.find("{\"path\": \"a.txt\", \"bytes\": 1, \"sha256\": \"" + hash_a + "\"}");
+  const std::size_t pos_b = manifest.find("\"path\": \"frames/b.png\", \"bytes\": 2");
+  ASSERT_NE(pos_a, std::string::npos) << manifest;
+  ASSERT_NE(pos_b, std::string::npos) << manifest;
+  EXPECT_LT(pos_a, pos_b);
+}
+
+TEST(FileWriterTest, RemoveStaleKeepsOnlyThisRunsFrames) {
+  const fs::path dir = Scratch("stale");
+  fs::create_directories(dir / "frames");
+  std::ofstream(dir / "frames" / "iso_00009.png") << "old";
+  std::ofstream(dir / "frames" / "top_00009.png") << "other view";
+  OutputFolder out(dir.string());
+  out.Write("frames/iso_00000.png", {1});
+  out.RemoveStale("frames", "iso_");
+  EXPECT_TRUE(fs::exists(dir / "frames" / "iso_00000.png"));
+  EXPECT_FALSE(fs::exists(dir / "frames" / "iso_00009.png"));
+  EXPECT_TRUE(fs::exists(dir / "frames" / "top_00009.png"));
+}
+
+TEST(FileWriterTest, JsonStringEscapes) {
+  EXPECT_EQ(JsonString("a\"b\\c\n"), "\"a\\\"b\\\\c\\n\"");
+}
+
+}  // namespace
+}  // namespace unfurl

@@ -1,0 +1,1 @@
+unfurl_test(renderer_gl_test renderer_gl_test.cpp unfurl_render)

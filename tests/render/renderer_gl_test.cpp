@@ -1,0 +1,317 @@
+// Probe tests of the OSMesa renderer: background colours, a cube's shading and placement,
+// determinism, what MSAA changes, and the messages of its errors.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <string>
+
+#include "core/error.h"
+#include "render/embedded_shaders.h"
+#include "render/renderer.h"
+#include "render/shader_program.h"
+
+namespace unfurl {
+namespace {
+
+// An axis-aligned cube of the given half size centred on M's origin: 24 vertices so that each
+// face has its own flat normal, triangles counter-clockwise seen from outside.
+TriangleMesh Cube(float half_mm) {
+  TriangleMesh mesh;
+  mesh.name = "cube";
+  for (int axis = 0; axis < 3; ++axis) {
+    for (int sign = -1; sign <= 1; sign += 2) {
+      Eigen::Vector3f n = Eigen::Vector3f::Zero();
+      n[axis] = static_cast<float>(sign);
+      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3) * static_cast<float>(sign);
+      const Eigen::Vector3f v = n.cross(u);  // u x v = n, so (u, v) runs counter-clockwise
+      const std::uint32_t base = static_cast<std::uint32_t>(mesh.positions_mm.size());
+      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+      for (const auto& c : corners) {
+        mesh.positions_mm.push_back(half_mm * (n + c[0] * u + c[1] * v));
+        mesh.normals.push_back(n);
+      }
+      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
+    }
+  }
+  return mesh;
+}
+
+int SrgbByte(float linear) {
+  const float c = std::clamp(linear, 0.0f, 1.0f);
+  const float s = c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+  return static_cast<int>(std::lround(s * 255.0f));
+}
+
+int MaxChannelDifference(const std::uint8_t* a, const std::uint8_t* b) {
+  int d = 0;
+  for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(int{a[k]} - int{b[k]}));
+  return d;
+}
+
+float Luma(const std::uint8_t* p) { return 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2]; }
+
+// A test-side projection, written independently of the renderer: world point to pixel,
+// x to the right, y down from the top row.
+Eigen::Vector2d ProjectToPixel(const Camera& camera, int w, int h, const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d forward = (camera.p_WTarget - camera.p_WEye).normalized();
+  const Eigen::Vector3d right = forward.cross(camera.up_W).normalized();
+  const Eigen::Vector3d up = right.cross(forward);
+  const Eigen::Vector3d d = p_W - camera.p_WEye;
+  const double t = std::tan(camera.fov_y_deg * M_PI / 360.0);
+  const double x_ndc = d.dot(right) / d.dot(forward) / (t * w / h);
+  const double y_ndc = d.dot(up) / d.dot(forward) / t;
+  return {(x_ndc + 1.0) * 0.5 * w, (1.0 - y_ndc) * 0.5 * h};
+}
+
+constexpr int kW = 64;
+constexpr int kH = 48;
+
+class RendererTest : public ::testing::Test {
+ protected:
+  RendererTest() : cube_(Cube(100.0f)) {
+    list_.camera.p_WEye = {600, -1200, 500};
+    list_.camera.p_WTarget = {0, 0, 0};
+    list_.camera.near_mm = 10;
+    list_.camera.far_mm = 10000;
+    DirectionalLight key;
+    key.direction_W = Eigen::Vector3f(1.0f, 0.3f, 0.6f).normalized();  // lights +x, not -y
+    list_.lights.push_back(key);
+    DrawItem item;
+    item.mesh = &cube_;
+    list_.items.push_back(item);
+  }
+
+  static Image Render(const DrawList& list, int msaa = 4) {
+    Renderer renderer(RenderOptions{kW, kH, msaa});
+    return renderer.Render(list);
+  }
+
+  TriangleMesh cube_;
+  DrawList list_;
+};
+
+TEST(RendererGl, EmptyListIsTheGradientAndOpaque) {
+  DrawList list;
+  list.background_top_linear = {0.10f, 0.30f, 0.70f};
+  list.background_bottom_linear = {0.90f, 0.60f, 0.20f};
+  Renderer renderer(RenderOptions{kW, kH, 4});
+  const Image image = renderer.Render(list);
+  ASSERT_EQ(image.width, kW);
+  ASSERT_EQ(image.height, kH);
+  ASSERT_EQ(image.rgba.size(), std::size_t{kW} * kH * 4);
+  for (int y = 0; y < kH; ++y) {
+    // row centres interpolate from the top colour (row 0) to the bottom colour (last row)
+    const float t = static_cast<float>(y) / (kH - 1);
+    const Eigen::Vector3f expected =
+        (1.0f - t) * list.background_top_linear + t * list.background_bottom_linear;
+    for (int x = 0; x < kW; ++x) {
+      const std::uint8_t* p = image.Pixel(x, y);
+      for (int k = 0; k < 3; ++k) {
+        ASSERT_NEAR(p[k], SrgbByte(expected[k]), 2)
+            << "pixel " << x << "," << y << " channel " << k;
+      }
+      ASSERT_EQ(p[3], 255);
+    }
+  }
+}
+
+TEST(RendererGl, TopAndBottomRowsAreTheBackgroundColours) {
+  DrawList list;
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  const Image image = renderer.Render(list);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(image.Pixel(5, 0)[k], SrgbByte(list.background_top_linear[k]), 2);
+    EXPECT_NEAR(image.Pixel(5, kH - 1)[k], SrgbByte(list.background_bottom_linear[k]), 2);
+  }
+}
+
+TEST_F(RendererTest, CubeCoversTheCentreAndItsLitSideIsBrighter) {
+  const Image empty = Render(DrawList{});
+  const Image image = Render(list_);
+  EXPECT_GT(MaxChannelDifference(image.Pixel(kW / 2, kH / 2), empty.Pixel(kW / 2, kH / 2)), 20);
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) ASSERT_EQ(image.rgba[i], 255);
+
+  // centres of the +x face (lit, n.l = 0.83) and the -y face (n.l < 0: ambient only)
+  const Eigen::Vector2d lit = ProjectToPixel(list_.camera, kW, kH, {100, 0, 0});
+  const Eigen::Vector2d unlit = ProjectToPixel(list_.camera, kW, kH, {0, -100, 0});
+  const std::uint8_t* p_lit = image.Pixel(static_cast<int>(lit.x()), static_cast<int>(lit.y()));
+  const std::uint8_t* p_unlit =
+      image.Pixel(static_cast<int>(unlit.x()), static_cast<int>(unlit.y()));
+  EXPECT_GT(Luma(p_lit), Luma(p_unlit) + 40.0f);
+  EXPECT_GT(Luma(p_unlit), 10.0f);  // the ambient keeps the unlit side from black
+}
+
+// centroid x of the pixels that differ from the background
+double SilhouetteCentroidX(const Image& image, const Image& empty) {
+  double sum = 0.0;
+  int count = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      if (MaxChannelDifference(image.Pixel(x, y), empty.Pixel(x, y)) > 3) {
+        sum += x;
+        ++count;
+      }
+    }
+  }
+  EXPECT_GT(count, 0);
+  return count > 0 ? sum / count : 0.0;
+}
+
+TEST_F(RendererTest, MovingTheCubeRightMovesItsSilhouetteRight) {
+  list_.camera.p_WEye = {0, -1500, 300};
+  const Image empty = Render(DrawList{});
+  const double x0 = SilhouetteCentroidX(Render(list_), empty);
+  list_.items[0].X_WM.translation() = Eigen::Vector3d(150, 0, 0);
+  const double x1 = SilhouetteCentroidX(Render(list_), empty);
+  // 150 mm at 1500 mm with fov 30 deg and 48 rows: about 150 / (2 * 1500 * tan 15) * 48 = 9 px
+  EXPECT_GT(x1, x0 + 5.0);
+  EXPECT_NEAR(x0, kW / 2.0, 1.5);
+}
+
+TEST_F(RendererTest, RendersAreByteIdentical) {
+  Renderer renderer(RenderOptions{kW, kH, 4});
+  const Image a = renderer.Render(list_);
+  const Image b = renderer.Render(list_);
+  EXPECT_EQ(a.rgba, b.rgba);
+  // a fresh renderer, which uploads everything anew, too
+  EXPECT_EQ(a.rgba, Render(list_).rgba);
+}
+
+TEST_F(RendererTest, MultisamplingChangesOnlyEdges) {
+  const Image single = Render(list_, 1);
+  const Image multi = Render(list_, 4);
+  int changed = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) {
+      // the single-sample 3x3 neighbourhood's range, per channel
+      int low[3] = {255, 255, 255};
+      int high[3] = {0, 0, 0};
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const std::uint8_t* n =
+              single.Pixel(std::clamp(x + dx, 0, kW - 1), std::clamp(y + dy, 0, kH - 1));
+          for (int k = 0; k < 3; ++k) {
+            low[k] = std::min(low[k], int{n[k]});
+            high[k] = std::max(high[k], int{n[k]});
+          }
+        }
+      }
+      const int step = std::max({high[0] - low[0], high[1] - low[1], high[2] - low[2]});
+      const int change = MaxChannelDifference(single.Pixel(x, y), multi.Pixel(x, y));
+      if (change > 1) ++changed;
+      // away from edges (a flat neighbourhood) nothing changes; at an edge the pixel becomes a
+      // blend of what surrounds it (2 of slack: averaging sRGB bytes is not exactly linear)
+      if (step <= 2) {
+        EXPECT_LE(change, 1) << "pixel " << x << "," << y << " changed away from any edge";
+      }
+      for (int k = 0; k < 3; ++k) {
+        EXPECT_GE(multi.Pixel(x, y)[k], low[k] - 2) << "pixel " << x << "," << y;
+        EXPECT_LE(multi.Pixel(x, y)[k], high[k] + 2) << "pixel " << x << "," << y;
+      }
+    }
+  }
+  EXPECT_GT(changed, 10);           // the silhouette was anti-aliased
+  EXPECT_LT(changed, kW * kH / 4);  // but the faces and background were not touched
+}
+
+TEST(RendererGl, DescriptionNamesTheDriver) {
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  const std::string text = renderer.Description();
+  EXPECT_TRUE(text.find("llvmpipe") != std::string::npos || text.find("Mesa") != std::string::npos)
+      << text;
+  EXPECT_NE(text.find("; "), std::string::npos) << text;
+}
+
+TEST(RendererGl, SizeOutOfRangeIsAnInputError) {
+  for (const RenderOptions& bad : {RenderOptions{15, 48, 1}, RenderOptions{64, 8193, 1}}) {
+    try {
+      Renderer renderer(bad);
+      FAIL() << "no error for " << bad.width << "x" << bad.height;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()), "error: --size " + std::to_string(bad.width) + "x" +
+                                           std::to_string(bad.height) +
+                                           ": width and height must be within 16..8192");
+    }
+  }
+}
+
+TEST(RendererGl, SampleCountOutOfRangeIsAnInputError) {
+  for (int msaa : {0, 17}) {
+    try {
+      Renderer renderer(RenderOptions{kW, kH, msaa});
+      FAIL() << "no error for msaa " << msaa;
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()),
+                "error: --msaa " + std::to_string(msaa) + ": must be within 1..16");
+    }
+  }
+}
+
+TEST(RendererGl, LargeSampleCountsAreClampedNotRefused) {
+  Renderer renderer(RenderOptions{kW, kH, 16});
+  EXPECT_EQ(renderer.Render(DrawList{}).rgba,
+            Renderer(RenderOptions{kW, kH, 4}).Render(DrawList{}).rgba);
+}
+
+TEST_F(RendererTest, BadMeshIsAnInputErrorNamingIt) {
+  cube_.indices[5] = 999;
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  try {
+    renderer.Render(list_);
+    FAIL() << "no error for a bad index";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "error: mesh 'cube': index 999 out of range (24 vertices)");
+  }
+}
+
+TEST(RendererGl, AllShadersAreEmbedded) {
+  for (const char* path :
+       {"shaders/common.glsl", "shaders/mesh.vert", "shaders/mesh.frag", "shaders/background.vert",
+        "shaders/background.frag", "shaders/shadow.vert", "shaders/shadow.frag"}) {
+    const char* text = FindEmbeddedShader(path);
+    ASSERT_NE(text, nullptr) << path;
+    const std::string source = text;
+    EXPECT_NE(source.rfind("#version", 0), 0u) << path;
+    EXPECT_EQ(source.find("\n#version"), std::string::npos) << path;
+  }
+  EXPECT_EQ(FindEmbeddedShader("shaders/missing.frag"), nullptr);
+}
+
+TEST(RendererGl, ShaderCompileErrorNamesFileAndLine) {
+  Renderer renderer(RenderOptions{kW, kH, 1});  // makes a context current
+  const ShaderFile common{"shaders/common.glsl", FindEmbeddedShader("shaders/common.glsl")};
+  const ShaderFile vertex{"shaders/background.vert", FindEmbeddedShader("shaders/background.vert")};
+  const ShaderFile broken{
+      "shaders/broken.frag",
+      "// line 1\nout vec4 o_color;\nvoid main() {\n  o_color = undeclared;\n}\n"};
+  try {
+    ShaderProgram program(common, vertex, broken);
+    FAIL() << "no error for a broken shader";
+  } catch (const SystemError& e) {
+    const std::string text = e.what();
+    EXPECT_EQ(text.rfind("shaders/broken.frag:4: error: ", 0), 0u) << text;
+    EXPECT_NE(text.find("undeclared"), std::string::npos) << text;
+  }
+  // an error in the common file is blamed on the common file
+  // (no final newline: the loader adds it, so the stage's lines still count from 1)
+  const ShaderFile broken_common{"shaders/common.glsl", "float Ok() { return 1.0; }\nbad line;"};
+  try {
+    ShaderProgram program(broken_common, vertex, broken);
+    FAIL() << "no error for a broken common file";
+  } catch (const SystemError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("shaders/common.glsl:2: error: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(RendererGl, ShaderLogRewrite) {
+  // line 1 is "#version", lines 2..11 the 10-line common file, then the stage's file
+  EXPECT_EQ(
+      RewriteShaderLog("0:23(5): error: `x' undeclared\n0:4(1): warning: w\nplain",
+                       "shaders/common.glsl", 10, "shaders/mesh.frag"),
+      "shaders/mesh.frag:12: error: `x' undeclared\nshaders/common.glsl:3: warning: w\nplain");
+}
+
+}  // namespace
+}  // namespace unfurl

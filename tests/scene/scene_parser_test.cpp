@@ -1,0 +1,363 @@
+// Tests of scene/scene_parser.cpp: the default scene's values and locations, defaults, part paths,
+// and the exact text of every error message.
+#include "scene/scene_parser.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <string_view>
+
+namespace unfurl {
+namespace {
+
+// The message ParseScene throws for `text`, or "no error".
+std::string ErrorOf(std::string_view text, const std::string& path = "s.toml") {
+  try {
+    ParseScene(text, path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+bool EndsWith(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
+  const std::string path = std::string(UNFURL_SOURCE_DIR) + "/scenes/six_bar.toml";
+  const SceneDesc scene = LoadScene(path);
+  EXPECT_EQ(scene.path, path);
+  EXPECT_EQ(scene.name.value, "six_bar");
+  EXPECT_EQ(scene.mechanism.type.value, "six_bar");
+  EXPECT_EQ(scene.mechanism.L0_mm.value, 60.0);
+  EXPECT_EQ(scene.mechanism.L4_mm.value, 210.0);
+  EXPECT_EQ(scene.mechanism.L4_mm.loc.file, path);
+  EXPECT_EQ(scene.mechanism.L4_mm.loc.line, 15);
+  EXPECT_EQ(scene.mechanism.L4_mm.loc.column, 9);
+  EXPECT_EQ(scene.mechanism.loc.line, 10);
+  EXPECT_EQ(scene.mechanism.gamma_deg.value, 70.0);
+  EXPECT_EQ(scene.mechanism.branch.value, "open");
+  EXPECT_EQ(scene.drive.theta1_rate_deg_s.value, 9.0);
+  EXPECT_EQ(scene.drive.t_end_s.value, 8.0);
+  EXPECT_EQ(scene.layout.ribs.value, 8);
+  EXPECT_EQ(scene.layout.azimuth0_deg.value, 22.5);
+  EXPECT_EQ(scene.render.width.value, 960);
+  EXPECT_EQ(scene.render.height.value, 540);
+  EXPECT_EQ(scene.render.msaa.value, 4);
+  EXPECT_EQ(scene.render.background_top.value, Eigen::Vector3d(0.32, 0.40, 0.52));
+  ASSERT_EQ(scene.views.size(), 1u);
+  EXPECT_EQ(scene.views[0].name.value, "iso");
+  EXPECT_EQ(scene.views[0].fov_deg.value, 30.0);
+  ASSERT_EQ(scene.parts.size(), 10u);
+  EXPECT_EQ(scene.parts[0].name.value, "base plate");
+  EXPECT_EQ(scene.parts[0].loc.line, 50);
+  const PartDesc& rib = scene.parts.back();
+  EXPECT_EQ(rib.body.value, "rocker");
+  EXPECT_EQ(rib.material.value, "honeycomb");
+  EXPECT_EQ(rib.file.value, "../assets/rib.glb");
+  EXPECT_TRUE(EndsWith(rib.resolved_path, "/assets/rib.glb")) << rib.resolved_path;
+  EXPECT_EQ(rib.resolved_path.find(".."), std::string::npos) << rib.resolved_path;
+  EXPECT_EQ(rib.rotate_deg.value, Eigen::Vector3d(0.0, 0.0, -0.5715));
+  EXPECT_EQ(rib.translate_mm.value, Eigen::Vector3d::Zero());
+  EXPECT_FALSE(rib.has_color);
+}
+
+TEST(SceneParserTest, EmptySceneTakesEveryDefault) {
+  const SceneDesc scene = ParseScene("", "scenes/empty.toml");
+  EXPECT_EQ(scene.dir, "scenes");
+  EXPECT_EQ(scene.name.value, "empty");
+  EXPECT_EQ(scene.title.value, "empty");
+  EXPECT_EQ(scene.mechanism.type.value, "six_bar");
+  EXPECT_EQ(scene.mechanism.L1_mm.value, 175.0);
+  EXPECT_EQ(scene.mechanism.C4_mm.value, 200.0);
+  EXPECT_EQ(scene.mechanism.L1_mm.loc.file, "scenes/empty.toml");
+  EXPECT_EQ(scene.mechanism.L1_mm.loc.line, 0);
+  EXPECT_EQ(scene.drive.t_start_s.value, 0.0);
+  EXPECT_EQ(scene.drive.t_end_s.value, 8.0);
+  EXPECT_EQ(scene.layout.ribs.value, 8);
+  EXPECT_EQ(scene.layout.p1_radius_mm.value, 270.0);
+  EXPECT_EQ(scene.layout.azimuth0_deg.value, 0.0);
+  EXPECT_EQ(scene.render.frames.value, 24);
+  EXPECT_EQ(scene.render.background_bottom.value, Eigen::Vector3d(0.86, 0.88, 0.90));
+  ASSERT_EQ(scene.views.size(), 1u);
+  EXPECT_EQ(scene.views[0].name.value, "iso");
+  EXPECT_EQ(scene.views[0].azimuth_deg.value, -60.0);
+  EXPECT_EQ(scene.views[0].elevation_deg.value, 24.0);
+  EXPECT_EQ(scene.views[0].loc.line, 0);
+  EXPECT_TRUE(scene.parts.empty());
+}
+
+TEST(SceneParserTest, OmittedKeyIsLocatedAtItsTableHeader) {
+  const SceneDesc scene = ParseScene(R"(
+  [mechanism]
+L0_mm = 61
+)",
+                                     "s.toml");
+  EXPECT_EQ(scene.mechanism.L0_mm.value, 61.0);  // an integer where a float is expected
+  EXPECT_EQ(scene.mechanism.L0_mm.loc.line, 3);
+  EXPECT_EQ(scene.mechanism.L0_mm.loc.column, 9);
+  EXPECT_EQ(scene.mechanism.L1_mm.loc.line, 2);
+  EXPECT_EQ(scene.mechanism.L1_mm.loc.column, 3);
+}
+
+TEST(SceneParserTest, TitleDefaultsToName) {
+  const SceneDesc scene = ParseScene("[scene]\nname = \"demo-1.b\"\n", "x/y.toml");
+  EXPECT_EQ(scene.name.value, "demo-1.b");
+  EXPECT_EQ(scene.title.value, "demo-1.b");
+  EXPECT_EQ(scene.title.loc.line, 2);
+}
+
+TEST(SceneParserTest, DefaultNameFromAnUnsafeStemIsMadeSafe) {
+  EXPECT_EQ(ParseScene("", "my scene.toml").name.value, "my_scene");
+}
+
+TEST(SceneParserTest, PartFilesResolveAgainstTheSceneFolder) {
+  const std::string text = R"(
+[[part]]
+name = "a"
+file = "../assets/a.glb"
+body = "hub"
+[[part]]
+name = "b"
+file = "/opt/parts/./b.glb"
+body = "rocker"
+material = "brass"
+color = [1, 0.5, 0]
+translate_mm = [1, 2, 3]
+)";
+  const SceneDesc scene = ParseScene(text, "scenes/deep/s.toml");
+  ASSERT_EQ(scene.parts.size(), 2u);
+  EXPECT_EQ(scene.parts[0].resolved_path, "scenes/assets/a.glb");
+  EXPECT_EQ(scene.parts[0].material.value, "aluminium");
+  EXPECT_EQ(scene.parts[0].material.loc.line, 2);
+  EXPECT_FALSE(scene.parts[0].has_color);
+  EXPECT_EQ(scene.parts[1].resolved_path, "/opt/parts/./b.glb");
+  EXPECT_TRUE(scene.parts[1].has_color);
+  EXPECT_EQ(scene.parts[1].color.value, Eigen::Vector3d(1.0, 0.5, 0.0));
+  EXPECT_EQ(scene.parts[1].translate_mm.value, Eigen::Vector3d(1.0, 2.0, 3.0));
+
+  // a scene in the working directory: its folder is "."
+  const SceneDesc here = ParseScene(text, "s.toml");
+  EXPECT_EQ(here.dir, ".");
+  EXPECT_EQ(here.parts[0].resolved_path, "../assets/a.glb");
+}
+
+TEST(SceneParserTest, SeveralViews) {
+  const SceneDesc scene = ParseScene(R"(
+[[view]]
+name = "front"
+azimuth_deg = 0
+[[view]]
+name = "top"
+elevation_deg = 89
+fov_deg = 45.5
+)",
+                                     "s.toml");
+  ASSERT_EQ(scene.views.size(), 2u);
+  EXPECT_EQ(scene.views[0].name.value, "front");
+  EXPECT_EQ(scene.views[0].azimuth_deg.value, 0.0);
+  EXPECT_EQ(scene.views[0].elevation_deg.value, 24.0);
+  EXPECT_EQ(scene.views[1].elevation_deg.value, 89.0);
+  EXPECT_EQ(scene.views[1].fov_deg.value, 45.5);
+  EXPECT_EQ(scene.views[1].loc.line, 5);
+}
+
+// error paths: each checks the whole message
+
+TEST(SceneParserErrorTest, MissingFile) {
+  try {
+    LoadScene("no/such/scene.toml");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(),
+                 "no/such/scene.toml: error: cannot open scene file: No such file or directory");
+    EXPECT_EQ(e.loc().line, 0);
+  }
+}
+
+TEST(SceneParserErrorTest, FolderIsNotAScene) {
+  try {
+    LoadScene(UNFURL_SOURCE_DIR);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              std::string(UNFURL_SOURCE_DIR) + ": error: cannot open scene file: Is a directory");
+  }
+}
+
+TEST(SceneParserErrorTest, MalformedToml) {
+  EXPECT_EQ(ErrorOf("[mechanism]\nL0_mm = \n"),
+            "s.toml:2:9: error: Error while parsing key-value pair: expected value, saw '\\n'");
+  EXPECT_EQ(ErrorOf("[drive]\nt_end_s = 1\nt_end_s = 2\n"),
+            "s.toml:3:11: error: Error while parsing key-value pair: cannot redefine existing "
+            "integer 't_end_s'");
+}
+
+TEST(SceneParserErrorTest, UnknownKeyWithSuggestion) {
+  EXPECT_EQ(ErrorOf("[mechanism]\nL0_mm = 60\n  L3_mm = 10\n"),
+            "s.toml:3:3: error: unknown key 'L3_mm' in [mechanism]; did you mean 'L2_mm'?");
+}
+
+TEST(SceneParserErrorTest, UnknownKeyFarFromAnyListsTheValidKeys) {
+  EXPECT_EQ(ErrorOf("[drive]\nspeed = 9\n"),
+            "s.toml:2:1: error: unknown key 'speed' in [drive]; valid keys: theta1_start_deg, "
+            "theta1_rate_deg_s, t_start_s, t_end_s");
+}
+
+TEST(SceneParserErrorTest, FirstUnknownKeyInFileOrderIsBlamed) {
+  EXPECT_EQ(ErrorOf("[render]\nwidht = 1\nbackground = 2\n"),
+            "s.toml:2:1: error: unknown key 'widht' in [render]; did you mean 'width'?");
+  // a forgotten unit suffix is suggested however far the edit distance
+  EXPECT_EQ(ErrorOf("[mechanism]\nL0 = 60\n"),
+            "s.toml:2:1: error: unknown key 'L0' in [mechanism]; did you mean 'L0_mm'?");
+}
+
+TEST(SceneParserErrorTest, UnknownKeyInPartAndView) {
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"a\"\ncolour = [1, 1, 1]\n"),
+            "s.toml:3:1: error: unknown key 'colour' in [[part]]; did you mean 'color'?");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\n[[view]]\nname = \"b\"\nfov = 20\n"),
+            "s.toml:5:1: error: unknown key 'fov' in [[view]]; did you mean 'fov_deg'?");
+}
+
+TEST(SceneParserErrorTest, UnknownTable) {
+  EXPECT_EQ(ErrorOf("[scene]\nname = \"a\"\n\n[mechansim]\nL0_mm = 60\n"),
+            "s.toml:4:2: error: unknown table [mechansim]; did you mean [mechanism]?");
+  EXPECT_EQ(ErrorOf("[[parts]]\nname = \"a\"\n"),
+            "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
+  EXPECT_EQ(ErrorOf("[camera]\n"),
+            "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
+            "layout, render, view, part");
+  EXPECT_EQ(ErrorOf("name = \"x\"\n"),
+            "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
+            "drive, layout, render, view, part");
+}
+
+TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
+  EXPECT_EQ(ErrorOf("mechanism = 3\n"), "s.toml:1:13: error: 'mechanism' must be a table");
+  EXPECT_EQ(ErrorOf("[view]\nname = \"a\"\n"),
+            "s.toml:1:1: error: 'view' must be an array of tables ([[view]])");
+}
+
+TEST(SceneParserErrorTest, WrongType) {
+  EXPECT_EQ(ErrorOf("[mechanism]\nL0_mm = \"60\"\n"),
+            "s.toml:2:9: error: 'L0_mm' must be a number");
+  EXPECT_EQ(ErrorOf("[mechanism]\nbranch = 1\n"), "s.toml:2:10: error: 'branch' must be a string");
+  EXPECT_EQ(ErrorOf("[layout]\nribs = 8.0\n"), "s.toml:2:8: error: 'ribs' must be an integer");
+  EXPECT_EQ(ErrorOf("[render]\nframes = 2.5\n"), "s.toml:2:10: error: 'frames' must be an integer");
+  EXPECT_EQ(ErrorOf("[render]\nbackground_top = [0.1, 0.2]\n"),
+            "s.toml:2:18: error: 'background_top' must be an array of 3 numbers");
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"a\"\nfile = \"a.glb\"\nbody = \"hub\"\n"
+                    "translate_mm = [0, \"1\", 2]\n"),
+            "s.toml:5:20: error: 'translate_mm' must be an array of 3 numbers");
+  EXPECT_EQ(ErrorOf("[drive]\nt_end_s = nan\n"),
+            "s.toml:2:11: error: 't_end_s' must be a finite number, got nan");
+}
+
+TEST(SceneParserErrorTest, NegativeLength) {
+  EXPECT_EQ(ErrorOf("[mechanism]\nL0_mm = -60\n"),
+            "s.toml:2:9: error: 'L0_mm' must be positive, got -60");
+  EXPECT_EQ(ErrorOf("[mechanism]\nC2_mm = 0.0\n"),
+            "s.toml:2:9: error: 'C2_mm' must be positive, got 0");
+  EXPECT_EQ(ErrorOf("[layout]\np1_radius_mm = -0.5\n"),
+            "s.toml:2:16: error: 'p1_radius_mm' must be positive, got -0.5");
+}
+
+TEST(SceneParserErrorTest, OutOfRange) {
+  EXPECT_EQ(ErrorOf("[mechanism]\ngamma_deg = 180\n"),
+            "s.toml:2:13: error: 'gamma_deg' must be in (0, 180), got 180");
+  EXPECT_EQ(ErrorOf("[layout]\nribs = 65\n"),
+            "s.toml:2:8: error: 'ribs' must be in [1, 64], got 65");
+  EXPECT_EQ(ErrorOf("[render]\nframes = 0\n"),
+            "s.toml:2:10: error: 'frames' must be in [1, 100000], got 0");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\nfov_deg = 170\n"),
+            "s.toml:3:11: error: 'fov_deg' must be in (1, 170), got 170");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\nelevation_deg = -90\n"),
+            "s.toml:3:17: error: 'elevation_deg' must be in [-89, 89], got -90");
+  EXPECT_EQ(ErrorOf("[render]\nbackground_bottom = [0.5, 1.5, 0]\n"),
+            "s.toml:2:27: error: 'background_bottom' components must be in [0, 1], got 1.5");
+}
+
+TEST(SceneParserErrorTest, WidthZero) {
+  EXPECT_EQ(ErrorOf("[render]\nwidth = 0\n"),
+            "s.toml:2:9: error: 'width' must be in [16, 8192], got 0");
+  EXPECT_EQ(ErrorOf("[render]\nheight = 8193\n"),
+            "s.toml:2:10: error: 'height' must be in [16, 8192], got 8193");
+}
+
+TEST(SceneParserErrorTest, BadMsaa) {
+  EXPECT_EQ(ErrorOf("[render]\nmsaa = 3\n"),
+            "s.toml:2:8: error: 'msaa' must be 1, 2, 4 or 8, got 3");
+  EXPECT_EQ(ErrorOf("[render]\nmsaa = 16\n"),
+            "s.toml:2:8: error: 'msaa' must be 1, 2, 4 or 8, got 16");
+}
+
+TEST(SceneParserErrorTest, EndNotAfterStart) {
+  EXPECT_EQ(ErrorOf("[drive]\nt_start_s = 2\nt_end_s = 2.0\n"),
+            "s.toml:3:11: error: 't_end_s' must be greater than t_start_s (2), got 2");
+  // an omitted t_end_s (8 s) is blamed at the [drive] header
+  EXPECT_EQ(ErrorOf("[drive]\nt_start_s = 9.5\n"),
+            "s.toml:1:1: error: 't_end_s' must be greater than t_start_s (9.5), got 8");
+}
+
+TEST(SceneParserErrorTest, UnknownMechanismType) {
+  EXPECT_EQ(ErrorOf("[mechanism]\ntype = \"seven_bar\"\nslopes = 2\n"),
+            "s.toml:2:8: error: unknown mechanism type 'seven_bar'; this version has: six_bar");
+}
+
+TEST(SceneParserErrorTest, BadBranch) {
+  EXPECT_EQ(ErrorOf("[mechanism]\nbranch = \"cross\"\n"),
+            "s.toml:2:10: error: 'branch' must be 'open' or 'crossed', got 'cross'");
+}
+
+TEST(SceneParserErrorTest, BadBody) {
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"rockr\"\n"),
+            "s.toml:4:8: error: unknown body 'rockr'; did you mean 'rocker'?");
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"antenna\"\n"),
+            "s.toml:4:8: error: unknown body 'antenna'; valid names: hub, bay, bell_crank, "
+            "link_L2, slider, link_L4, rocker");
+}
+
+TEST(SceneParserErrorTest, BadMaterial) {
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"hub\"\n"
+                    "material = \"anodized_blue\"\n"),
+            "s.toml:5:12: error: unknown material 'anodized_blue'; did you mean 'anodised_blue'?");
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"hub\"\n"
+                    "material = \"plastic\"\n"),
+            "s.toml:5:12: error: unknown material 'plastic'; valid names: aluminium, "
+            "anodised_grey, anodised_blue, anodised_red, honeycomb, steel, brass, rubber");
+}
+
+TEST(SceneParserErrorTest, MissingRequiredPartKey) {
+  EXPECT_EQ(ErrorOf("\n[[part]]\nname = \"r\"\nfile = \"r.glb\"\n"),
+            "s.toml:2:1: error: missing required key 'body' in [[part]]");
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"\"\n"), "s.toml:2:8: error: 'name' must not be empty");
+}
+
+TEST(SceneParserErrorTest, DuplicateViewName) {
+  EXPECT_EQ(
+      ErrorOf("[[view]]\nname = \"iso\"\n[[view]]\nname = \"top\"\n[[view]]\nname = \"iso\"\n"),
+      "s.toml:6:8: error: duplicate view name 'iso' (first at line 2)");
+}
+
+TEST(SceneParserErrorTest, DuplicatePartName) {
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"a\"\nfile = \"a.glb\"\nbody = \"hub\"\n"
+                    "[[part]]\nname = \"a\"\nfile = \"b.glb\"\nbody = \"bay\"\n"),
+            "s.toml:6:8: error: duplicate part name 'a' (first at line 2)");
+}
+
+TEST(SceneParserErrorTest, UnsafeNames) {
+  EXPECT_EQ(ErrorOf("[scene]\nname = \"my scene\"\n"),
+            "s.toml:2:8: error: 'name' must be a safe folder name ([A-Za-z0-9_.-]+, not '.' or "
+            "'..'), got 'my scene'");
+  EXPECT_EQ(ErrorOf("[scene]\nname = \"..\"\n"),
+            "s.toml:2:8: error: 'name' must be a safe folder name ([A-Za-z0-9_.-]+, not '.' or "
+            "'..'), got '..'");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a/b\"\n"),
+            "s.toml:2:8: error: 'name' must be a safe file name ([A-Za-z0-9_.-]+, not '.' or "
+            "'..'), got 'a/b'");
+}
+
+}  // namespace
+}  // namespace unfurl

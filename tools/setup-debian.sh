@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages unfurl needs to build, test and run, skipping apt-get entirely
+# when every one is already present. Run as root (CI and fresh machines are).
+set -euo pipefail
+
+packages=(
+  g++ cmake make pkg-config  # the toolchain
+  libeigen3-dev              # Eigen: linear algebra in the mechanism solver
+  libassimp-dev assimp-utils # assimp: CAD mesh import and export; `assimp info` to inspect parts
+  libosmesa6-dev libgl-dev   # OSMesa with llvmpipe: headless OpenGL 4.5 core, and the GL headers
+  libpng-dev                 # libpng: PNG frames and figures
+  libtomlplusplus-dev        # toml++: scene files
+  libgtest-dev               # GoogleTest: the test suite
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "setup: all ${#packages[@]} packages present"
+  exit 0
+fi
+echo "setup: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "setup: done"
