@@ -37,6 +37,13 @@ int Dispatch(const std::vector<std::string>& words) {
     return 0;
   }
   const std::string& command = words[0];
+  // --version works after any command, as --help does
+  for (std::size_t i = 1; i < words.size(); ++i) {
+    if (words[i] == "--version") {
+      std::printf("unfurl %s\n", UNFURL_VERSION);
+      return 0;
+    }
+  }
   const std::vector<std::string> args(words.begin() + 1, words.end());
   if (command == "render") return unfurl::RunRender(args);
   if (command == "still") return unfurl::RunStill(args);

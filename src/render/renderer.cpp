@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <mutex>
 #include <unordered_map>
 #include <vector>
@@ -530,6 +532,15 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
                             OSMESA_CONTEXT_MINOR_VERSION, 5,
                             0};
   // clang-format on
+  // Mesa 22.3's OSMesa dereferences a null screen when GALLIUM_DRIVER names a driver it cannot
+  // load (seen: GALLIUM_DRIVER=nonexistent crashes inside OSMesaCreateContextAttribs), so refuse
+  // such a setting here rather than crash
+  const char* driver = std::getenv("GALLIUM_DRIVER");
+  if (driver != nullptr && *driver != '\0' && std::string(driver) != "llvmpipe" &&
+      std::string(driver) != "softpipe") {
+    throw SystemError("OSMesa", std::string("GALLIUM_DRIVER=") + driver +
+                                    " is not a driver OSMesa can run (llvmpipe or softpipe)");
+  }
   impl_->context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (impl_->context_ == nullptr) {
     throw SystemError("OSMesa", "cannot create an OpenGL 4.5 core context");

@@ -53,6 +53,9 @@ TEST(CliTest, HelpAndVersion) {
     r = RunUnfurl(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_EQ(r.out.rfind(std::string("usage: unfurl ") + command, 0), 0u) << r.out;
+    r = RunUnfurl(std::string(command) + " --version");
+    EXPECT_EQ(r.exit_code, 0) << command;
+    EXPECT_EQ(r.out.rfind("unfurl ", 0), 0u) << r.out;
   }
 }
 
@@ -101,43 +104,44 @@ TEST(CliTest, MalformedToml) {
   EXPECT_NE(r.err.find(": error: "), std::string::npos) << r.err;
 }
 
+// `unfurl check` on the default scene with `from` replaced by `to`: the result and where `to` is
+struct Variant {
+  std::string path;
+  std::string where;  // "<path>:<line of to>:"
+  RunResult result;
+};
+Variant CheckVariant(const std::string& scratch, const std::string& from, const std::string& to) {
+  const std::string text = SceneVariant(from, to);
+  Variant v;
+  v.path = WriteText(ScratchDir(scratch) / "s.toml", text);
+  v.where = v.path + ":" + std::to_string(LineOf(text, to)) + ":";
+  v.result = RunUnfurl("check " + v.path);
+  return v;
+}
+
 TEST(CliTest, UnknownKeySuggestsTheNearest) {
-  const std::string text = SceneVariant("L2_mm = 70.0", "L3_mm = 70.0");
-  const std::string path = WriteText(ScratchDir("cli_unknown_key") / "s.toml", text);
-  const RunResult r = RunUnfurl("check " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "L3_mm")) +
-                       ":1: error: unknown key 'L3_mm' in [mechanism]; did you mean 'L2_mm'?\n");
+  const Variant v = CheckVariant("cli_unknown_key", "L2_mm = 70.0", "L3_mm = 70.0");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.err, v.where + "1: error: unknown key 'L3_mm' in [mechanism]; did you mean 'L2_mm'?\n");
 }
 
 TEST(CliTest, NegativeLength) {
-  const std::string text = SceneVariant("L0_mm = 60.0", "L0_mm = -60.0");
-  const std::string path = WriteText(ScratchDir("cli_negative") / "s.toml", text);
-  const RunResult r = RunUnfurl("check " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  ExpectOneLine(r);
-  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "L0_mm")) + ":", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("'L0_mm' must be positive, got -60"), std::string::npos) << r.err;
+  const Variant v = CheckVariant("cli_negative", "L0_mm = 60.0", "L0_mm = -60.0");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.err, v.where + "9: error: 'L0_mm' must be positive, got -60\n");
 }
 
 TEST(CliTest, ZeroSizeInTheScene) {
-  const std::string text = SceneVariant("width = 960", "width = 0");
-  const std::string path = WriteText(ScratchDir("cli_zero_width") / "s.toml", text);
-  const RunResult r = RunUnfurl("check " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  ExpectOneLine(r);
-  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "width = 0")) + ":", 0), 0u) << r.err;
-  EXPECT_NE(r.err.find("width"), std::string::npos) << r.err;
+  const Variant v = CheckVariant("cli_zero_width", "width = 960", "width = 0");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.err, v.where + "9: error: 'width' must be in [16, 8192], got 0\n");
 }
 
 TEST(CliTest, MissingMeshFile) {
-  const std::string text = SceneVariant("rib.glb", "no_such_rib.glb");
-  const std::string path = WriteText(ScratchDir("cli_missing_mesh") / "s.toml", text);
-  const RunResult r = RunUnfurl("check " + path);
-  EXPECT_EQ(r.exit_code, 2);
-  const int line = LineOf(text, "no_such_rib.glb");
-  EXPECT_EQ(r.err, path + ":" + std::to_string(line) + ":8: error: " + UNFURL_SOURCE_DIR +
-                       "/assets/no_such_rib.glb: cannot open mesh file\n");
+  const Variant v = CheckVariant("cli_missing_mesh", "rib.glb", "no_such_rib.glb");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.err, v.where + "8: error: " + UNFURL_SOURCE_DIR +
+                              "/assets/no_such_rib.glb: cannot open mesh file\n");
 }
 
 TEST(CliTest, CorruptMeshFile) {

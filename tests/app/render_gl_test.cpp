@@ -154,6 +154,22 @@ TEST(StillTest, OneThreadAndTwoThreadsGiveTheSameBytes) {
   EXPECT_EQ(Bytes(dir / "a.png"), Bytes(dir / "b.png"));
 }
 
+// A machine that cannot give an OpenGL 4.5 core context is a failure of the machine: exit 3, the
+// reason on one line, and no output file. Mesa's version override makes llvmpipe refuse 4.5.
+TEST(MachineFailureTest, NoGlContextExitsThree) {
+  const fs::path dir = ScratchDir("no_context");
+  const RunResult r = RunUnfurl("still scenes/six_bar.toml --at 0 --size 64x64 -o " + (dir / "a.png").string(),
+                                "MESA_GL_VERSION_OVERRIDE=3.3");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, "OSMesa: error: cannot create an OpenGL 4.5 core context\n");
+  EXPECT_FALSE(fs::exists(dir / "a.png"));
+  const RunResult bad = RunUnfurl("still scenes/six_bar.toml --at 0 --size 64x64 -o " + (dir / "b.png").string(),
+                                  "GALLIUM_DRIVER=nonexistent");
+  EXPECT_EQ(bad.exit_code, 3);
+  EXPECT_EQ(bad.err, "OSMesa: error: GALLIUM_DRIVER=nonexistent is not a driver OSMesa can run "
+                     "(llvmpipe or softpipe)\n");
+}
+
 // The deployed figure at 160x90 against tests/golden/six_bar_deployed_iso.png, compared with
 // unfurl's own diff. Tolerance: a channel may differ by 0.1 on up to 1.5% of pixels, so a Mesa or
 // LLVM update that moves anti-aliased edges by a pixel passes, while a rib moved by a few
