@@ -1,2 +1,3 @@
 unfurl_test(mesh_io_test mesh_io_test.cpp unfurl_assets)
 unfurl_test(thesis_parts_test thesis_parts_test.cpp unfurl_assets)
+unfurl_test(committed_assets_test committed_assets_test.cpp unfurl_assets)
