@@ -56,25 +56,23 @@ void ExtendTransformed(Eigen::AlignedBox3d& box, const Eigen::AlignedBox3f& loca
 
 AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   geometry_ = GeometryOf(scene_.mechanism);
-  drive_.theta1_start_rad = scene_.drive.theta1_start_deg.value * kDeg;
-  drive_.rate_rad_s = scene_.drive.theta1_rate_deg_s.value * kDeg;
-  drive_.t_start_s = scene_.drive.t_start_s.value;
-  drive_.t_end_s = scene_.drive.t_end_s.value;
+  const DriveDesc& d = scene_.drive;
+  if (d.driver.value == "x") {
+    drive_.coordinate = DriveCoordinate::kSliderX;
+    drive_.start = d.x_start_mm.value;
+    drive_.rate = d.x_rate_mm_s.value;
+  } else {
+    drive_.coordinate = DriveCoordinate::kTheta1;
+    drive_.start = d.theta1_start_deg.value * kDeg;
+    drive_.rate = d.theta1_rate_deg_s.value * kDeg;
+  }
+  drive_.t_start_s = d.t_start_s.value;
+  drive_.t_end_s = d.t_end_s.value;
   layout_.ribs = scene_.layout.ribs.value;
   layout_.p1_radius_mm = scene_.layout.p1_radius_mm.value;
   layout_.p1_height_mm = scene_.layout.p1_height_mm.value;
   layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
-
-  // the linkage must close at every instant of the drive, not only at the frames rendered
-  for (int i = 0; i <= kClosureSamples; ++i) {
-    const double t = drive_.TimeAt(static_cast<double>(i) / kClosureSamples);
-    const SixBarSolution solution = SolveSixBar(geometry_, drive_.Theta1At(t));
-    if (!solution.ok()) {
-      char when[64];
-      std::snprintf(when, sizeof(when), "linkage cannot close at t = %.3f s: ", t);
-      throw InputError(scene_.mechanism.loc, when + solution.detail);
-    }
-  }
+  CheckDriveStaysFeasible();
 
   // bind each part; each file is read once however many parts name it
   for (const PartDesc& desc : scene_.parts) {
@@ -97,9 +95,52 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   }
 }
 
-SixBarPose AntennaAnimation::PoseAt(double t_s) const {
-  return SolveSixBar(geometry_, drive_.Theta1At(t_s)).pose;
+void AntennaAnimation::CheckDriveStaysFeasible() {
+  const DriveDesc& d = scene_.drive;
+  // a crank drive: the feasible interval in closed form, and the instant the drive leaves it
+  if (drive_.coordinate == DriveCoordinate::kTheta1) {
+    const double theta1_start = drive_.ValueAt(drive_.t_start_s);
+    interval_ = FeasibleTheta1(geometry_, theta1_start);
+    if (interval_.never) throw InputError(scene_.mechanism.loc, "linkage never closes: " + interval_.detail);
+    if (!interval_.exists) {
+      char when[64];
+      std::snprintf(when, sizeof(when), "linkage cannot close at t = %.3f s: ", drive_.t_start_s);
+      throw InputError(scene_.mechanism.loc, when + interval_.detail);
+    }
+    const double theta1_end = drive_.ValueAt(drive_.t_end_s);
+    const double bound = theta1_end > theta1_start ? interval_.hi_rad : interval_.lo_rad;
+    const bool leaves = theta1_end > theta1_start ? theta1_end >= bound : theta1_end <= bound;
+    if (!interval_.full_turn && leaves) {
+      const double t_exit = drive_.t_start_s + (bound - theta1_start) / drive_.rate;
+      char text[256];
+      std::snprintf(text, sizeof(text),
+                    "the drive leaves the feasible interval theta1 in [%.3f, %.3f] deg at t = %.3f s "
+                    "(theta1 = %.3f deg; it ends at %.3f deg): ",
+                    interval_.lo_rad / kDeg, interval_.hi_rad / kDeg, t_exit, bound / kDeg,
+                    theta1_end / kDeg);
+      throw InputError(d.t_end_s.loc,
+                       text + (theta1_end > theta1_start ? interval_.hi_limit : interval_.lo_limit));
+    }
+  }
+  // every instant of the drive, not only the frames rendered, must close and have finite rates
+  for (int i = 0; i <= kClosureSamples; ++i) {
+    const double t = drive_.TimeAt(static_cast<double>(i) / kClosureSamples);
+    const SixBarSolution solution = SolveDriven(geometry_, drive_, t);
+    if (!solution.ok()) {
+      char when[64];
+      std::snprintf(when, sizeof(when), "linkage cannot follow the drive at t = %.3f s: ", t);
+      throw InputError(drive_.coordinate == DriveCoordinate::kTheta1 ? scene_.mechanism.loc : d.x_start_mm.loc,
+                       when + solution.detail);
+    }
+  }
+  if (drive_.coordinate == DriveCoordinate::kSliderX) {
+    interval_ = FeasibleTheta1(geometry_, SolveDriven(geometry_, drive_, drive_.t_start_s).pose.theta1_rad);
+  }
 }
+
+SixBarSolution AntennaAnimation::MotionAt(double t_s) const { return SolveDriven(geometry_, drive_, t_s); }
+
+SixBarPose AntennaAnimation::PoseAt(double t_s) const { return MotionAt(t_s).pose; }
 
 std::vector<DirectionalLight> StudioLights(const Camera& camera) {
   const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();

@@ -42,8 +42,12 @@ class AntennaAnimation {
 
   // time of a deployment fraction: 0 stowed (drive start), 1 deployed (drive end), 0.5 halfway
   double TimeAt(double fraction) const { return drive_.TimeAt(fraction); }
-  // the six-bar's joints at time t (the constructor has checked that it closes over the drive)
+  // the six-bar's joints and rates at time t (the constructor has checked that it closes, with
+  // finite rates, over the whole drive)
+  SixBarSolution MotionAt(double t_s) const;
   SixBarPose PoseAt(double t_s) const;
+  // the interval of theta1 over which the linkage closes, holding the drive's start
+  const Theta1Interval& feasible_theta1() const { return interval_; }
 
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;
@@ -54,10 +58,15 @@ class AntennaAnimation {
   Camera FrameView(const ViewDesc& view, double aspect) const;
 
  private:
+  // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
+  // toggle or dead centre at any of kClosureSamples instants
+  void CheckDriveStaysFeasible();
+
   SceneDesc scene_;
   SixBarGeometry geometry_;
   ConstantRateDrive drive_;
   BayLayout layout_;
+  Theta1Interval interval_;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
 };

@@ -92,6 +92,8 @@ std::string FrameName(const std::string& view, int index) {
 }
 
 std::string Fixed(double value, int digits) {
+  // a value that rounds to zero prints as 0, never -0
+  if (std::abs(value) < 0.5 * std::pow(10.0, -digits)) value = 0.0;
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
   return buffer;
@@ -211,14 +213,33 @@ int RunCheck(const std::vector<std::string>& args) {
   }
   const SixBarPose stowed = animation.PoseAt(animation.TimeAt(0.0));
   const SixBarPose deployed = animation.PoseAt(animation.TimeAt(1.0));
-  std::printf(
-      "%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s; t %s..%s s: theta0 %s -> %s "
-      "deg, x %s -> %s mm\n",
-      scene.path.c_str(), scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
-      scene.views.size() == 1 ? "" : "s", Fixed(animation.TimeAt(0.0), 2).c_str(),
-      Fixed(animation.TimeAt(1.0), 2).c_str(), Fixed(stowed.theta0_rad / kDeg, 2).c_str(),
-      Fixed(deployed.theta0_rad / kDeg, 2).c_str(), Fixed(stowed.x_mm, 2).c_str(),
-      Fixed(deployed.x_mm, 2).c_str());
+  const Theta1Interval& interval = animation.feasible_theta1();
+  const GrashofClass grashof = ClassifyFourBar(animation.geometry());
+  const GrublerCount grubler;
+  std::printf("%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s\n", scene.path.c_str(),
+              scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
+              scene.views.size() == 1 ? "" : "s");
+  std::printf("  drive: %s over t %s..%s s: theta1 %s -> %s deg\n", scene.drive.driver.value.c_str(),
+              Fixed(animation.TimeAt(0.0), 2).c_str(), Fixed(animation.TimeAt(1.0), 2).c_str(),
+              Fixed(stowed.theta1_rad / kDeg, 3).c_str(), Fixed(deployed.theta1_rad / kDeg, 3).c_str());
+  if (interval.full_turn) {
+    std::printf("  feasible theta1: every angle (the linkage closes all the way round)\n");
+  } else {
+    std::printf("  feasible theta1: [%s, %s] deg\n    below: %s\n    above: %s\n",
+                Fixed(interval.lo_rad / kDeg, 3).c_str(), Fixed(interval.hi_rad / kDeg, 3).c_str(),
+                interval.lo_limit.c_str(), interval.hi_limit.c_str());
+  }
+  std::printf("  mobility %d (Grubler 3 (%d - 1) - 2 * %d - %d); four-bar %s (s + l = %s, p + q = %s mm)\n",
+              grubler.Mobility(), grubler.links, grubler.lower_pairs, grubler.higher_pairs,
+              grashof.name.c_str(), Fixed(grashof.s_plus_l_mm, 2).c_str(),
+              Fixed(grashof.p_plus_q_mm, 2).c_str());
+  for (const SixBarSingularity& singular : FindSingularities(interval)) {
+    std::printf("  %s at theta1 = %s deg\n", singular.kind.c_str(), Fixed(singular.theta1_rad / kDeg, 3).c_str());
+  }
+  std::printf("  rocker (rib) %s -> %s deg, theta0 %s -> %s deg, x %s -> %s mm\n",
+              Fixed(stowed.rocker_rad / kDeg, 2).c_str(), Fixed(deployed.rocker_rad / kDeg, 2).c_str(),
+              Fixed(stowed.theta0_rad / kDeg, 2).c_str(), Fixed(deployed.theta0_rad / kDeg, 2).c_str(),
+              Fixed(stowed.x_mm, 2).c_str(), Fixed(deployed.x_mm, 2).c_str());
   return 0;
 }
 
@@ -226,35 +247,45 @@ int RunSolve(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl solve SCENE [--csv FILE] [--samples N]\n"
       "\n"
-      "Solves the six-bar at N instants evenly spaced over the drive (default 161: every 0.05 s of\n"
-      "the thesis's 8 s run) and writes the joints and angles as CSV, to FILE or standard output.\n"
-      "Columns: t_s, theta1_deg, theta2_deg, theta3_deg, theta0_deg, x_mm, p2..p5 x and y in mm\n"
-      "(thesis frame: p1 at the origin, slider on +x, +y up), transmission_deg.\n";
+      "Solves the six-bar over the drive and writes positions, velocities and accelerations as CSV,\n"
+      "to FILE or standard output: every [drive] sample_interval_s (the thesis's run: t = 0, 0.05,\n"
+      "..., 8 s), or N samples evenly spaced with --samples. Columns: t_s, theta1_deg, theta2_deg,\n"
+      "theta3_deg, theta0_deg (App. A.3's output angle), x_mm, x_dot_mm_s, x_ddot_mm_s2,\n"
+      "theta0_dot_deg_s, theta0_ddot_deg_s2, transmission_deg, p2..p6 x and y in mm (thesis frame:\n"
+      "p1 at the origin, slider on +x, +y up), rocker_deg (the rocker's and rib's direction).\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--csv", true, ""}, {"--samples", true, ""}}, "solve");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
-  const int samples =
-      parsed.Has("--samples") ? ParseInt("--samples", parsed.Get("--samples"), 2, 1000000) : 161;
   const AntennaAnimation animation(scene);
+  // the scene's own samples (every sample_interval_s from t_start_s), or N evenly over the drive
+  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
+  const double step = scene.drive.sample_interval_s.value;
+  const int samples = parsed.Has("--samples")
+                          ? ParseInt("--samples", parsed.Get("--samples"), 2, 1000000)
+                          : static_cast<int>(std::floor((t1 - t0) / step + 1e-9)) + 1;
   std::string csv =
-      "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
-      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,transmission_deg\n";
+      "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
+      "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
+      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm,rocker_deg\n";
   for (int i = 0; i < samples; ++i) {
-    const double t = animation.TimeAt(static_cast<double>(i) / (samples - 1));
-    const SixBarPose p = animation.PoseAt(t);
+    const double t = parsed.Has("--samples") ? animation.TimeAt(static_cast<double>(i) / (samples - 1))
+                                             : std::min(t1, t0 + i * step);
+    const SixBarSolution solution = animation.MotionAt(t);
+    const SixBarPose& p = solution.pose;
+    const SixBarRates& v = solution.rates;
     const double row[] = {t,
-                          p.theta1_rad / kDeg,
-                          p.theta2_rad / kDeg,
-                          p.theta3_rad / kDeg,
-                          p.theta0_rad / kDeg,
-                          p.x_mm,
+                          p.theta1_rad / kDeg, p.theta2_rad / kDeg, p.theta3_rad / kDeg,
+                          p.theta0_rad / kDeg, p.x_mm, v.x_dot_mm_s, v.x_ddot_mm_s2,
+                          v.theta0_dot / kDeg, v.theta0_ddot / kDeg, p.transmission_rad / kDeg,
                           p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
                           p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
-                          p.transmission_rad / kDeg};
+                          p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg};
     for (std::size_t c = 0; c < std::size(row); ++c) {
-      // "-0.000000" and "0.000000" are the same number; print one of them
-      const double value = std::abs(row[c]) < 5e-7 ? 0.0 : row[c];
-      csv += (c == 0 ? "" : ",") + Fixed(value, 6);
+      // the constructor proved the drive closes with finite rates; a NaN here would be a bug
+      if (!solution.ok() || !std::isfinite(row[c])) {
+        throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);
+      }
+      csv += (c == 0 ? "" : ",") + Fixed(row[c], 6);
     }
     csv += "\n";
   }

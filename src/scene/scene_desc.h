@@ -27,12 +27,18 @@ struct SixBarDesc {
   SourceLoc loc;              // the [mechanism] header
 };
 
-// [drive]: theta1(t) = theta1_start_deg + theta1_rate_deg_s * (t - t_start_s), t in [t_start_s, t_end_s].
+// [drive]: one coordinate at constant rate for t in [t_start_s, t_end_s]. With driver "theta1" (the
+// thesis's MATLAB run): theta1(t) = theta1_start_deg + theta1_rate_deg_s * (t - t_start_s); with
+// "x" (the slider, as the rope drives it): x(t) = x_start_mm + x_rate_mm_s * (t - t_start_s).
 struct DriveDesc {
+  Param<std::string> driver;        // "theta1" or "x"
   Param<double> theta1_start_deg;
   Param<double> theta1_rate_deg_s;  // the thesis's 2*pi/40 rad/s = 9 deg/s
+  Param<double> x_start_mm;
+  Param<double> x_rate_mm_s;
   Param<double> t_start_s;
   Param<double> t_end_s;
+  Param<double> sample_interval_s;  // `unfurl solve`'s samples: the MATLAB's 0.05 s
   SourceLoc loc;
 };
 

@@ -385,20 +385,33 @@ class SceneParser {
   }
 
   DriveDesc ParseDrive(const toml::table& root) const {
-    TableReader r =
-        Section(root, "drive", {"theta1_start_deg", "theta1_rate_deg_s", "t_start_s", "t_end_s"});
+    TableReader r = Section(root, "drive",
+                            {"driver", "theta1_start_deg", "theta1_rate_deg_s", "x_start_mm",
+                             "x_rate_mm_s", "t_start_s", "t_end_s", "sample_interval_s"});
     r.RejectUnknownKeys();
-    // the thesis's MATLAB run: theta1 = (2*pi/40 rad/s) * t for t in [0, 8] s
+    // the thesis's MATLAB run: theta1 = (2*pi/40 rad/s) * t for t in [0, 8] s, sampled every 0.05 s
     DriveDesc d;
     d.loc = r.loc();
+    d.driver = r.String("driver", "theta1");
+    if (d.driver.value != "theta1" && d.driver.value != "x") {
+      Fail(d.driver.loc, "'driver' must be 'theta1' (the crank) or 'x' (the slider), got '" +
+                             d.driver.value + "'");
+    }
     d.theta1_start_deg = r.Number("theta1_start_deg", 0.0);
     d.theta1_rate_deg_s = r.Number("theta1_rate_deg_s", 9.0);
+    d.x_start_mm = r.Number("x_start_mm", 75.0);
+    d.x_rate_mm_s = r.Number("x_rate_mm_s", 8.0);
     d.t_start_s = r.Number("t_start_s", 0.0);
     d.t_end_s = r.Number("t_end_s", 8.0);
     if (!(d.t_end_s.value > d.t_start_s.value)) {
       Fail(d.t_end_s.loc, "'t_end_s' must be greater than t_start_s (" +
                               FormatNumber(d.t_start_s.value) + "), got " +
                               FormatNumber(d.t_end_s.value));
+    }
+    d.sample_interval_s = r.Number("sample_interval_s", 0.05);
+    RequirePositive(d.sample_interval_s, "sample_interval_s");
+    if ((d.t_end_s.value - d.t_start_s.value) / d.sample_interval_s.value > 1e6) {
+      Fail(d.sample_interval_s.loc, "'sample_interval_s' gives more than a million samples");
     }
     return d;
   }

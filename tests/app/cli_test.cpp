@@ -170,6 +170,41 @@ TEST(CliTest, LinkageThatCannotClose) {
                        "(joints p4, p5, p6)\n");
 }
 
+TEST(CliTest, DriveThatLeavesTheFeasibleInterval) {
+  // 9 deg/s for 9 s reaches 81 deg; the four-bar toggles at 76.051 deg, t = 76.051 / 9 = 8.450 s
+  const Variant v = CheckVariant("cli_drive_leaves", "t_end_s = 8.0", "t_end_s = 9.0");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.err, v.where + "11: error: the drive leaves the feasible interval theta1 in "
+                              "[-126.051, 76.051] deg at t = 8.450 s (theta1 = 76.051 deg; it ends at "
+                              "81.000 deg): four-bar toggle: coupler and rocker stretched in line, "
+                              "|p6 - p4| = L4 + L5 (joints p4, p5, p6)\n");
+}
+
+TEST(CliTest, LinkageThatNeverCloses) {
+  // L4 + L5 = 40 mm cannot span the four-bar's diagonal, at least L6 - L1 = 107.8 mm
+  std::string text = SceneVariant("L4_mm = 210.0", "L4_mm = 20.0");
+  text.replace(text.find("L5_mm = 150.0"), 13, "L5_mm = 20.0");
+  const std::string path = WriteText(ScratchDir("cli_never_closes") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "[mechanism]")) +
+                       ":1: error: linkage never closes: the four-bar never closes: |p6 - p4| ranges "
+                       "over [107.843, 457.843] mm and coupler and rocker reach only [0.000, 40.000] mm "
+                       "(joints p4, p5, p6)\n");
+}
+
+TEST(CliTest, SliderDriveFromTheDeadCentreIsRefused) {
+  // x = 70 mm is theta1 = 0, where crank and rod are in line: a rope on the slider cannot start there
+  std::string text = SceneVariant("theta1_start_deg = 0.0", "driver = \"x\"\nx_start_mm = 70.0");
+  const std::string path = WriteText(ScratchDir("cli_dead_centre") / "s.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "x_start_mm")) +
+                       ":14: error: linkage cannot follow the drive at t = 0.000 s: slider-crank dead "
+                       "centre at x = 70.000 mm (theta1 = 0.000 deg): crank and rod in line, the slider "
+                       "cannot turn the crank (joints p1, p2, p3)\n");
+}
+
 TEST(CliTest, OutputFolderThatCannotBeCreated) {
   const RunResult r = RunUnfurl("render --out /dev/null/out --frames 1 --size 32x32");
   EXPECT_EQ(r.exit_code, 2);
@@ -179,7 +214,16 @@ TEST(CliTest, OutputFolderThatCannotBeCreated) {
 TEST(CliTest, CheckSummarisesTheDefaultScene) {
   const RunResult r = RunUnfurl("check scenes/six_bar.toml");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("theta0 103.32 -> 179.43 deg, x 70.00 -> 140.92 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rocker (rib) 103.32 -> 179.43 deg, theta0 213.32 -> 289.43 deg, "
+                       "x 70.00 -> 140.92 mm"),
+            std::string::npos)
+      << r.out;
+  // the interval in closed form: theta3 = +-acos((L1^2 + L6^2 - (L4 + L5)^2) / (2 L1 L6)) = +-101.051
+  // deg, theta1 = theta3 - 25 deg
+  EXPECT_NE(r.out.find("feasible theta1: [-126.051, 76.051] deg"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("mobility 1 (Grubler 3 (6 - 1) - 2 * 7 - 0)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("four-bar triple-rocker (non-Grashof)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("slider-crank dead centre at theta1 = 0.000 deg"), std::string::npos) << r.out;
 }
 
 TEST(CliTest, SolveWritesTheThesisRun) {
@@ -188,8 +232,22 @@ TEST(CliTest, SolveWritesTheThesisRun) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const std::string csv = ReadText(dir / "six_bar.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 162);  // header and 161 samples, every 0.05 s
-  EXPECT_EQ(csv.rfind("t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,", 0), 0u);
-  EXPECT_NE(csv.find("\n8.000000,72.000000,"), std::string::npos);
+  EXPECT_EQ(csv.rfind("t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
+                      "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,"
+                      "p3_y_mm,p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm",
+                      0),
+            0u);
+  // the MATLAB run's first and last rows: x from 70 mm, and theta0 = 2 pi - ((gamma - phi) + (alpha + beta))
+  EXPECT_NE(csv.find("\n0.000000,0.000000,0.000000,25.000000,213.317132,70.000000,"), std::string::npos);
+  EXPECT_NE(csv.find("\n0.050000,0.450000,"), std::string::npos);
+  EXPECT_NE(csv.find("\n8.000000,72.000000,54.606282,97.000000,289.428493,140.915554,"), std::string::npos);
+  EXPECT_EQ(csv.find("nan"), std::string::npos);
+  EXPECT_EQ(csv.find("inf"), std::string::npos);
+  // --samples spreads N samples evenly
+  const RunResult n = RunUnfurl("solve scenes/six_bar.toml --samples 5");
+  EXPECT_EQ(n.exit_code, 0) << n.err;
+  EXPECT_EQ(std::count(n.out.begin(), n.out.end(), '\n'), 6);
+  EXPECT_NE(n.out.find("\n2.000000,18.000000,"), std::string::npos) << n.out;
 }
 
 TEST(CliTest, DiffExitCodes) {

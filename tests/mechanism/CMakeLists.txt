@@ -1,2 +1,3 @@
 unfurl_test(six_bar_test six_bar_test.cpp unfurl_mechanism)
 unfurl_test(antenna_layout_test antenna_layout_test.cpp unfurl_mechanism)
+unfurl_test(rope_pulley_test rope_pulley_test.cpp unfurl_mechanism)

@@ -23,7 +23,9 @@ TEST(SixBarTest, StowedMatchesHandCalculation) {
   EXPECT_NEAR(s.pose.p4_mm.y(), 164.4463, 1e-4);
   EXPECT_NEAR(s.pose.p5_mm.x(), 165.449, 2e-3);
   EXPECT_NEAR(s.pose.p5_mm.y(), 345.966, 2e-3);
-  EXPECT_NEAR(s.pose.theta0_rad / kDeg, 103.317, 2e-3);
+  EXPECT_NEAR(s.pose.rocker_rad / kDeg, 103.317, 2e-3);
+  // App. A.3's theta0 = 2 pi - ((gamma - phi) + (alpha + beta)) = 360 - (25 + 30.765 + 90.918)
+  EXPECT_NEAR(s.pose.theta0_rad / kDeg, 213.317, 2e-3);
 }
 
 TEST(SixBarTest, DeployedMatchesHandCalculation) {
@@ -36,7 +38,8 @@ TEST(SixBarTest, DeployedMatchesHandCalculation) {
   EXPECT_NEAR(std::sin(s.pose.theta2_rad), 0.815191, 1e-6);
   EXPECT_NEAR(s.pose.p3_mm.x(), 59.0844, 1e-4);
   EXPECT_NEAR(s.pose.x_mm, 140.9156, 1e-4);
-  EXPECT_NEAR(s.pose.theta0_rad / kDeg, 179.428, 1e-3);
+  EXPECT_NEAR(s.pose.rocker_rad / kDeg, 179.428, 1e-3);
+  EXPECT_NEAR(s.pose.theta0_rad / kDeg, 289.428, 1e-3);
 }
 
 TEST(SixBarTest, LinkLengthsHoldOverTheWholeDrive) {
@@ -65,10 +68,10 @@ TEST(SixBarTest, RockerTurnsCounterClockwiseAndSliderMovesOut) {
     const SixBarSolution s = SolveSixBar(SixBarGeometry{}, 72.0 * kDeg * i / 40.0);
     ASSERT_TRUE(s.ok());
     if (i > 0) {
-      EXPECT_GT(s.pose.theta0_rad, last_theta0);
+      EXPECT_GT(s.pose.rocker_rad, last_theta0);
       EXPECT_GT(s.pose.x_mm, last_x);
     }
-    last_theta0 = s.pose.theta0_rad;
+    last_theta0 = s.pose.rocker_rad;
     last_x = s.pose.x_mm;
   }
 }
@@ -103,6 +106,134 @@ TEST(SixBarTest, FourBarThatCannotCloseIsAValueNamingTheJoints) {
   EXPECT_EQ(s.detail,
             "four-bar cannot close: |p6 - p4| = 144.586 mm is outside [|L4 - L5|, L4 + L5] = "
             "[70.000, 130.000] mm (joints p4, p5, p6)");
+}
+
+}  // namespace
+}  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+// Analytic velocities and accelerations against central differences of the closed-form positions,
+// at many angles, with a non-zero crank acceleration so every term of eq. (A.4) is exercised.
+TEST(SixBarRatesTest, AgreeWithCentralDifferences) {
+  const SixBarGeometry g;
+  const double w = 0.157, alpha = 0.2;  // rad/s and rad/s^2
+  const double h = 1e-4;               // s
+  for (int i = 1; i < 40; ++i) {
+    const double t = 0.2 * i;  // theta1(t) = 0.01 + w t + alpha t^2 / 2 stays inside [0, 76 deg)
+    auto theta1_at = [&](double s) { return 0.01 + w * s + 0.5 * alpha * s * s * 0.1; };
+    const double theta1_dot = w + alpha * 0.1 * t, theta1_ddot = alpha * 0.1;
+    if (theta1_at(t + h) > 75.0 * kDeg) break;
+    const SixBarSolution s = SolveSixBarMotion(g, theta1_at(t), theta1_dot, theta1_ddot);
+    ASSERT_TRUE(s.ok()) << s.detail;
+    const SixBarPose a = SolveSixBar(g, theta1_at(t - h)).pose;
+    const SixBarPose b = SolveSixBar(g, theta1_at(t + h)).pose;
+    const SixBarPose& m = s.pose;
+    // first differences err by h^2/6 times the third derivative, which grows near the toggle at
+    // 76 deg (about 1e-8 here); second differences also lose digits to round-off (1e-16 / h^2)
+    EXPECT_NEAR(s.rates.x_dot_mm_s, (b.x_mm - a.x_mm) / (2 * h), 1e-6);
+    EXPECT_NEAR(s.rates.x_ddot_mm_s2, (b.x_mm - 2 * m.x_mm + a.x_mm) / (h * h), 2e-3);
+    EXPECT_NEAR(s.rates.theta0_dot, (b.theta0_rad - a.theta0_rad) / (2 * h), 1e-7);
+    EXPECT_NEAR(s.rates.theta0_ddot, (b.theta0_rad - 2 * m.theta0_rad + a.theta0_rad) / (h * h), 2e-5);
+    EXPECT_NEAR(s.rates.theta2_dot, (b.theta2_rad - a.theta2_rad) / (2 * h), 1e-7);
+    EXPECT_NEAR(s.rates.coupler_dot, (b.coupler_rad - a.coupler_rad) / (2 * h), 1e-7);
+    EXPECT_LT((s.rates.v_p5 - (b.p5_mm - a.p5_mm) / (2 * h)).norm(), 1e-5);
+    EXPECT_LT((s.rates.a_p5 - (b.p5_mm - 2 * m.p5_mm + a.p5_mm) / (h * h)).norm(), 5e-3);
+    EXPECT_LT((s.rates.v_p4 - (b.p4_mm - a.p4_mm) / (2 * h)).norm(), 1e-5);
+    EXPECT_LT((s.rates.v_p3 - (b.p3_mm - a.p3_mm) / (2 * h)).norm(), 1e-5);
+  }
+}
+
+TEST(SixBarRatesTest, ThesisEquationA3ForTheSliderVelocity) {
+  // x_dot = L0 theta1_dot sin(theta1) {1 + L0 cos(theta1) / sqrt(L2^2 - L0^2 sin^2(theta1))}
+  const SixBarGeometry g;
+  const double w = 2 * M_PI / 40;
+  for (double theta1 : {0.1, 0.5, 1.0, 1.25}) {
+    const SixBarSolution s = SolveSixBarMotion(g, theta1, w, 0.0);
+    ASSERT_TRUE(s.ok());
+    const double k = 1 + 60 * std::cos(theta1) / std::sqrt(70 * 70 - 3600 * std::sin(theta1) * std::sin(theta1));
+    EXPECT_NEAR(s.rates.x_dot_mm_s, 60 * w * std::sin(theta1) * k, 1e-10);
+  }
+}
+
+TEST(SixBarRatesTest, SliderDriveInvertsTheCrankDrive) {
+  const SixBarGeometry g;
+  for (double theta1 : {0.2, 0.6, 1.1, 1.25}) {
+    const SixBarSolution crank = SolveSixBarMotion(g, theta1, 0.3, -0.05);
+    ASSERT_TRUE(crank.ok());
+    const SixBarSolution slider =
+        SolveSixBarFromSlider(g, crank.pose.x_mm, crank.rates.x_dot_mm_s, crank.rates.x_ddot_mm_s2);
+    ASSERT_TRUE(slider.ok()) << slider.detail;
+    EXPECT_NEAR(slider.pose.theta1_rad, theta1, 1e-9);
+    EXPECT_NEAR(slider.rates.theta1_dot, 0.3, 1e-9);
+    EXPECT_NEAR(slider.rates.theta1_ddot, -0.05, 1e-7);
+    EXPECT_NEAR((slider.pose.p5_mm - crank.pose.p5_mm).norm(), 0.0, 1e-9);
+  }
+}
+
+TEST(SixBarRatesTest, SliderDriveAtTheDeadCentreIsAValue) {
+  const SixBarSolution s = SolveSixBarFromSlider(SixBarGeometry{}, 70.0, 5.0, 0.0);
+  EXPECT_EQ(s.status, SixBarStatus::kDeadCentre);
+  const SixBarSolution far = SolveSixBarFromSlider(SixBarGeometry{}, 200.0, 5.0, 0.0);
+  EXPECT_EQ(far.status, SixBarStatus::kSliderCrankOpen);
+  EXPECT_EQ(far.detail,
+            "slider-crank cannot reach x = 200.000 mm: the slider pin must lie between 10.000 and "
+            "130.000 mm from p1 (joints p1, p2, p3)");
+}
+
+TEST(SixBarRatesTest, ToggleIsAValueNotAnInfinity) {
+  const SixBarGeometry g;
+  const Theta1Interval interval = FeasibleTheta1(g, 0.0);
+  const SixBarSolution s = SolveSixBarMotion(g, interval.hi_rad, 0.1, 0.0);
+  EXPECT_TRUE(s.status == SixBarStatus::kToggle || s.status == SixBarStatus::kFourBarOpen) << s.detail;
+  EXPECT_TRUE(SolveSixBarMotion(g, interval.hi_rad - 1e-3, 0.1, 0.0).ok());
+}
+
+TEST(SixBarIntervalTest, ClosedFormBoundsMatchTheCosineLaw) {
+  // cos(theta3) = (L1^2 + L6^2 - (L4 + L5)^2) / (2 L1 L6) = -0.19168: theta3 = +-101.051 deg,
+  // theta1 = theta3 + phi - gamma = theta3 - 25 deg; E >= |L4 - L5| = 60 always (L6 - L1 = 107.8)
+  const Theta1Interval interval = FeasibleTheta1(SixBarGeometry{}, 0.0);
+  ASSERT_TRUE(interval.exists);
+  EXPECT_FALSE(interval.full_turn);
+  EXPECT_NEAR(interval.hi_rad / kDeg, 76.051, 1e-3);
+  EXPECT_NEAR(interval.lo_rad / kDeg, -126.051, 1e-3);
+  EXPECT_EQ(interval.hi_limit.rfind("four-bar toggle: coupler and rocker stretched in line", 0), 0u);
+  // just inside it closes, just outside it does not
+  EXPECT_TRUE(SolveSixBar(SixBarGeometry{}, interval.hi_rad - 1e-7).ok());
+  EXPECT_FALSE(SolveSixBar(SixBarGeometry{}, interval.hi_rad + 1e-7).ok());
+  EXPECT_FALSE(SolveSixBar(SixBarGeometry{}, interval.lo_rad - 1e-7).ok());
+}
+
+TEST(SixBarIntervalTest, ShortRodLimitsTheSliderCrank) {
+  SixBarGeometry g;
+  g.L2_mm = 50;  // < L0 = 60: |sin(theta1)| <= 5/6, theta1 <= 56.443 deg
+  const Theta1Interval interval = FeasibleTheta1(g, 0.0);
+  ASSERT_TRUE(interval.exists);
+  EXPECT_NEAR(interval.hi_rad / kDeg, std::asin(50.0 / 60.0) / kDeg, 1e-6);
+  EXPECT_EQ(interval.hi_limit.rfind("slider-crank", 0), 0u);
+}
+
+TEST(SixBarIntervalTest, GrashofAndGrubler) {
+  // thesis links: s + l = 150 + 282.84 > p + q = 175 + 210: no link turns fully
+  const GrashofClass thesis = ClassifyFourBar(SixBarGeometry{});
+  EXPECT_FALSE(thesis.grashof);
+  EXPECT_EQ(thesis.name, "triple-rocker (non-Grashof)");
+  EXPECT_NEAR(thesis.s_plus_l_mm, 432.843, 1e-3);
+  SixBarGeometry crank_rocker;
+  crank_rocker.L1_mm = 60;  // shortest, next to the ground: 60 + 282.8 < 210 + 150
+  EXPECT_EQ(ClassifyFourBar(crank_rocker).name, "crank-rocker");
+  EXPECT_TRUE(FeasibleTheta1(crank_rocker, 0.0).full_turn || crank_rocker.L2_mm < crank_rocker.L0_mm);
+  EXPECT_EQ(GrublerCount{}.Mobility(), 1);
+}
+
+TEST(SixBarIntervalTest, SingularitiesOfTheThesisLinkage) {
+  const std::vector<SixBarSingularity> found = FindSingularities(FeasibleTheta1(SixBarGeometry{}, 0.0));
+  ASSERT_EQ(found.size(), 3u);
+  EXPECT_EQ(found[0].kind, "four-bar toggle");
+  EXPECT_EQ(found[1].kind, "slider-crank dead centre");
+  EXPECT_NEAR(found[1].theta1_rad, 0.0, 1e-12);
+  EXPECT_EQ(found[2].kind, "four-bar toggle");
 }
 
 }  // namespace

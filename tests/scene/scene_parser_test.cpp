@@ -202,8 +202,15 @@ TEST(SceneParserErrorTest, UnknownKeyWithSuggestion) {
 
 TEST(SceneParserErrorTest, UnknownKeyFarFromAnyListsTheValidKeys) {
   EXPECT_EQ(ErrorOf("[drive]\nspeed = 9\n"),
-            "s.toml:2:1: error: unknown key 'speed' in [drive]; valid keys: theta1_start_deg, "
-            "theta1_rate_deg_s, t_start_s, t_end_s");
+            "s.toml:2:1: error: unknown key 'speed' in [drive]; valid keys: driver, theta1_start_deg, "
+            "theta1_rate_deg_s, x_start_mm, x_rate_mm_s, t_start_s, t_end_s, sample_interval_s");
+}
+
+TEST(SceneParserErrorTest, DriverMustBeACoordinateOfTheSixBar) {
+  EXPECT_EQ(ErrorOf("[drive]\ndriver = \"rope\"\n"),
+            "s.toml:2:10: error: 'driver' must be 'theta1' (the crank) or 'x' (the slider), got 'rope'");
+  EXPECT_EQ(ErrorOf("[drive]\nsample_interval_s = 0\n"),
+            "s.toml:2:21: error: 'sample_interval_s' must be positive, got 0");
 }
 
 TEST(SceneParserErrorTest, FirstUnknownKeyInFileOrderIsBlamed) {
