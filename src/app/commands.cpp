@@ -17,6 +17,7 @@
 #include "core/suggest.h"
 #include "image/diff.h"
 #include "image/png.h"
+#include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
 #include "render/renderer.h"
 #include "scene/scene_parser.h"
@@ -252,7 +253,9 @@ int RunSolve(const std::vector<std::string>& args) {
       "..., 8 s), or N samples evenly spaced with --samples. Columns: t_s, theta1_deg, theta2_deg,\n"
       "theta3_deg, theta0_deg (App. A.3's output angle), x_mm, x_dot_mm_s, x_ddot_mm_s2,\n"
       "theta0_dot_deg_s, theta0_ddot_deg_s2, transmission_deg, p2..p6 x and y in mm (thesis frame:\n"
-      "p1 at the origin, slider on +x, +y up), rocker_deg (the rocker's and rib's direction).\n";
+      "p1 at the origin, slider on +x, +y up), rocker_deg (the rocker's and rib's direction),\n"
+      "rib_moment_Nmm and crank_torque_Nmm (the [load] rib's weight and the torque at p1 that\n"
+      "holds it, by virtual work), and for a slider drive slider_force_N (the pull that holds it).\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--csv", true, ""}, {"--samples", true, ""}}, "solve");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
@@ -266,21 +269,35 @@ int RunSolve(const std::vector<std::string>& args) {
   std::string csv =
       "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
       "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
-      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm,rocker_deg\n";
+      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm,rocker_deg,rib_moment_Nmm,"
+      "crank_torque_Nmm";
+  // the slider's holding force is unbounded at the dead centre, where a crank drive may start
+  const bool slider_drive = scene.drive.driver.value == "x";
+  csv += slider_drive ? ",slider_force_N\n" : "\n";
+  RibLoad load;
+  load.gravity = scene.load.gravity.value;
+  load.mass_kg = scene.load.rib_mass_kg.value;
+  load.cg_distance_mm = scene.load.rib_cg_mm.value;
+  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
+  load.g_m_s2 = scene.load.g_m_s2.value;
   for (int i = 0; i < samples; ++i) {
     const double t = parsed.Has("--samples") ? animation.TimeAt(static_cast<double>(i) / (samples - 1))
                                              : std::min(t1, t0 + i * step);
     const SixBarSolution solution = animation.MotionAt(t);
     const SixBarPose& p = solution.pose;
     const SixBarRates& v = solution.rates;
+    const SixBarStatics statics = SolveStatics(animation.geometry(), p.theta1_rad, load);
     const double row[] = {t,
                           p.theta1_rad / kDeg, p.theta2_rad / kDeg, p.theta3_rad / kDeg,
                           p.theta0_rad / kDeg, p.x_mm, v.x_dot_mm_s, v.x_ddot_mm_s2,
                           v.theta0_dot / kDeg, v.theta0_ddot / kDeg, p.transmission_rad / kDeg,
                           p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
                           p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
-                          p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg};
-    for (std::size_t c = 0; c < std::size(row); ++c) {
+                          p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg,
+                          statics.rib_moment_Nmm, statics.crank_torque_Nmm,
+                          statics.slider_force_N};
+    const std::size_t columns = std::size(row) - (slider_drive ? 0 : 1);
+    for (std::size_t c = 0; c < columns; ++c) {
       // the constructor proved the drive closes with finite rates; a NaN here would be a bug
       if (!solution.ok() || !std::isfinite(row[c])) {
         throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);

@@ -136,8 +136,9 @@ RopeState RopeAt(const RopeLayout& layout, const std::vector<double>& slider_rad
   const int m = 2 * n;
   const double pitch_rad = 2.0 * kPi / n;
 
-  // the star: slider pulley Sk on rib k's radial line, wrapped clockwise on its outer side; fixed
-  // pulley Fk between ribs k and k + 1, wrapped counter-clockwise on its inner side
+  // the star: slider pulley Sk on rib k's radial line, wrapped clockwise, the rope under its inner
+  // side like a sling; fixed pulley Fk between ribs k and k + 1, wrapped counter-clockwise, the rope
+  // over its outer side
   state.pulleys.resize(m);
   for (int rib = 0; rib < n; ++rib) {
     const double r_s = slider_radii_mm[rib];

@@ -53,6 +53,17 @@ struct LayoutDesc {
   SourceLoc loc;
 };
 
+// [load]: the rib's weight for the statics of `unfurl solve` (thesis §3.6): a point mass on the
+// rocker, gravity along -y of the thesis frame (the antenna's axis vertical) or off (zero g).
+struct LoadDesc {
+  Param<bool> gravity;
+  Param<double> rib_mass_kg;
+  Param<double> rib_cg_mm;      // the centre of mass's distance from the hinge p6
+  Param<double> rib_cg_angle_deg;  // its direction from the rocker line p6 -> p5
+  Param<double> g_m_s2;
+  SourceLoc loc;
+};
+
 // [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
 struct PartDesc {
   Param<std::string> name;
@@ -95,6 +106,7 @@ struct SceneDesc {
   SixBarDesc mechanism;
   DriveDesc drive;
   LayoutDesc layout;
+  LoadDesc load;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   RenderDesc render;

@@ -162,6 +162,13 @@ class TableReader {
     return {static_cast<int>(p.value), p.loc};
   }
 
+  Param<bool> Boolean(std::string_view key, bool fallback) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {fallback, loc_};
+    if (!node->is_boolean()) Fail(Loc(*node), Quoted(key) + " must be true or false");
+    return {node->value<bool>().value_or(fallback), Loc(*node)};
+  }
+
   Param<std::string> String(std::string_view key, const std::string& fallback) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
@@ -272,6 +279,7 @@ class SceneParser {
     scene.mechanism = ParseMechanism(root);
     scene.drive = ParseDrive(root);
     scene.layout = ParseLayout(root);
+    scene.load = ParseLoad(root);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
@@ -280,7 +288,7 @@ class SceneParser {
 
  private:
   static inline const Names kSections = {"scene",  "mechanism", "drive", "layout",
-                                         "render", "view",      "part"};
+                                         "load",   "render",    "view",  "part"};
 
   static bool IsArrayOfTables(std::string_view name) { return name == "view" || name == "part"; }
 
@@ -427,6 +435,24 @@ class SceneParser {
     RequirePositive(l.p1_radius_mm, "p1_radius_mm");
     l.p1_height_mm = r.Number("p1_height_mm", 50.0);
     l.azimuth0_deg = r.Number("azimuth0_deg", 0.0);
+    return l;
+  }
+
+  LoadDesc ParseLoad(const toml::table& root) const {
+    TableReader r = Section(root, "load",
+                            {"gravity", "rib_mass_kg", "rib_cg_mm", "rib_cg_angle_deg", "g_m_s2"});
+    r.RejectUnknownKeys();
+    // thesis §3.5-3.6: 0.4 kg a rib, its centre of mass L7 + L8 = 612.3 mm from the hinge
+    LoadDesc l;
+    l.loc = r.loc();
+    l.gravity = r.Boolean("gravity", true);
+    l.rib_mass_kg = r.Number("rib_mass_kg", 0.4);
+    RequirePositive(l.rib_mass_kg, "rib_mass_kg");
+    l.rib_cg_mm = r.Number("rib_cg_mm", 612.3);
+    RequirePositive(l.rib_cg_mm, "rib_cg_mm");
+    l.rib_cg_angle_deg = r.Number("rib_cg_angle_deg", 0.0);
+    l.g_m_s2 = r.Number("g_m_s2", 9.81);
+    RequirePositive(l.g_m_s2, "g_m_s2");
     return l;
   }
 

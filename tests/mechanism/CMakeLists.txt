@@ -1,3 +1,4 @@
 unfurl_test(six_bar_test six_bar_test.cpp unfurl_mechanism)
 unfurl_test(antenna_layout_test antenna_layout_test.cpp unfurl_mechanism)
 unfurl_test(rope_pulley_test rope_pulley_test.cpp unfurl_mechanism)
+unfurl_test(six_bar_statics_test six_bar_statics_test.cpp unfurl_mechanism)

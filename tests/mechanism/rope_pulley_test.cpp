@@ -228,7 +228,17 @@ TEST(RopePulleyTest, TakeUpForTheThesisDeployment) {
   EXPECT_NEAR(take_up.take_up_mm, expected, 1e-9);
   EXPECT_NEAR(take_up.drum_angle_rad, expected / 30.0, 1e-9);
   // the numbers quoted in docs/rope-pulley.md
-  EXPECT_NEAR(take_up.take_up_mm, 855.482, 1e-3);
+  EXPECT_NEAR(take_up.take_up_mm, 825.161, 1e-3);
+  const RopeState at_stowed = RopeAt(layout, stowed), at_deployed = RopeAt(layout, deployed);
+  EXPECT_NEAR(at_stowed.spans[0].free_length_mm, 110.844, 1e-3);
+  EXPECT_NEAR(at_deployed.spans[0].free_length_mm, 80.438, 1e-3);
+  EXPECT_NEAR(at_stowed.loop_length_mm, 2635.558, 1e-3);
+  EXPECT_NEAR(at_deployed.loop_length_mm, 1810.397, 1e-3);
+  EXPECT_NEAR(at_stowed.speed_ratio, -13.8982, 1e-4);
+  EXPECT_NEAR(at_deployed.speed_ratio, -7.9956, 1e-4);
+  // R_f = 234.3 mm is chosen so that the slider pulleys' wrap is the thesis's 60 deg when deployed
+  EXPECT_NEAR(at_stowed.wrap_rad[0] / kDeg, 120.601, 1e-3);
+  EXPECT_NEAR(at_deployed.wrap_rad[0] / kDeg, 59.964, 1e-3);
 }
 
 TEST(RopePulleyTest, BadLayoutsAreValuesWithMessages) {

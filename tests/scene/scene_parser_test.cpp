@@ -206,6 +206,12 @@ TEST(SceneParserErrorTest, UnknownKeyFarFromAnyListsTheValidKeys) {
             "theta1_rate_deg_s, x_start_mm, x_rate_mm_s, t_start_s, t_end_s, sample_interval_s");
 }
 
+TEST(SceneParserErrorTest, LoadKeysAreTyped) {
+  EXPECT_EQ(ErrorOf("[load]\ngravity = 1\n"), "s.toml:2:11: error: 'gravity' must be true or false");
+  EXPECT_EQ(ErrorOf("[load]\nrib_mass_kg = -0.4\n"),
+            "s.toml:2:15: error: 'rib_mass_kg' must be positive, got -0.4");
+}
+
 TEST(SceneParserErrorTest, DriverMustBeACoordinateOfTheSixBar) {
   EXPECT_EQ(ErrorOf("[drive]\ndriver = \"rope\"\n"),
             "s.toml:2:10: error: 'driver' must be 'theta1' (the crank) or 'x' (the slider), got 'rope'");
@@ -235,10 +241,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, render, view, part");
+            "layout, load, render, view, part");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, render, view, part");
+            "drive, layout, load, render, view, part");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
