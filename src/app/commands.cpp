@@ -17,6 +17,7 @@
 #include "core/suggest.h"
 #include "image/diff.h"
 #include "image/png.h"
+#include "mechanism/rope_pulley.h"
 #include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
 #include "render/renderer.h"
@@ -109,6 +110,34 @@ const char kRenderHelp[] =
     "  manifest.json                    every file written, with its size and SHA-256\n"
     "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
     "[render] table; --view renders one of its views only.\n";
+
+}  // namespace
+
+namespace {
+
+// the scene's [rope] as the rope-pulley module's layout, placed like the six-bars
+RopeLayout RopeLayoutOf(const SceneDesc& scene) {
+  RopeLayout rope;
+  rope.ribs = scene.layout.ribs.value;
+  rope.azimuth0_rad = scene.layout.azimuth0_deg.value * kDeg;
+  rope.fixed_radius_mm = scene.rope.fixed_radius_mm.value;
+  rope.fixed_pulley_radius_mm = scene.rope.fixed_pulley_radius_mm.value;
+  rope.slider_pulley_radius_mm = scene.rope.slider_pulley_radius_mm.value;
+  rope.slider_pulley_offset_mm = scene.rope.slider_pulley_offset_mm.value;
+  rope.drum_radius_mm = scene.rope.drum_radius_mm.value;
+  return rope;
+}
+
+// the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
+// is blamed on the [rope] table with the instant
+RopeState RopeStateAt(const SceneDesc& scene, const AntennaAnimation& animation, double t_s) {
+  const RopeState state = RopeAt(RopeLayoutOf(scene), SliderPinRadius(animation.PoseAt(t_s),
+                                                                    scene.layout.p1_radius_mm.value));
+  if (!state.ok()) {
+    throw InputError(scene.rope.loc, "rope cannot be routed at t = " + Fixed(t_s, 3) + " s: " + state.detail);
+  }
+  return state;
+}
 
 }  // namespace
 
@@ -217,6 +246,16 @@ int RunCheck(const std::vector<std::string>& args) {
   const Theta1Interval& interval = animation.feasible_theta1();
   const GrashofClass grashof = ClassifyFourBar(animation.geometry());
   const GrublerCount grubler;
+  // the rope must route at every instant, checked before a word of the report is printed
+  double rope_from_mm = 0, rope_to_mm = 0;
+  if (scene.rope.present) {
+    constexpr int kRopeSamples = 400;
+    for (int i = 0; i <= kRopeSamples; ++i) {
+      const RopeState rope = RopeStateAt(scene, animation, animation.TimeAt(static_cast<double>(i) / kRopeSamples));
+      if (i == 0) rope_from_mm = rope.loop_length_mm;
+      if (i == kRopeSamples) rope_to_mm = rope.loop_length_mm;
+    }
+  }
   std::printf("%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s\n", scene.path.c_str(),
               scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
               scene.views.size() == 1 ? "" : "s");
@@ -237,6 +276,14 @@ int RunCheck(const std::vector<std::string>& args) {
   for (const SixBarSingularity& singular : FindSingularities(interval)) {
     std::printf("  %s at theta1 = %s deg\n", singular.kind.c_str(), Fixed(singular.theta1_rad / kDeg, 3).c_str());
   }
+  if (scene.rope.present) {
+    const double take_up = rope_from_mm - rope_to_mm;
+    std::printf("  rope: loop %s -> %s mm, the motor winds in %s mm (%s turns of the %s mm drum)\n",
+                Fixed(rope_from_mm, 3).c_str(), Fixed(rope_to_mm, 3).c_str(),
+                Fixed(take_up, 3).c_str(),
+                Fixed(take_up / scene.rope.drum_radius_mm.value / (2 * M_PI), 3).c_str(),
+                Fixed(scene.rope.drum_radius_mm.value, 1).c_str());
+  }
   std::printf("  rocker (rib) %s -> %s deg, theta0 %s -> %s deg, x %s -> %s mm\n",
               Fixed(stowed.rocker_rad / kDeg, 2).c_str(), Fixed(deployed.rocker_rad / kDeg, 2).c_str(),
               Fixed(stowed.theta0_rad / kDeg, 2).c_str(), Fixed(deployed.theta0_rad / kDeg, 2).c_str(),
@@ -255,7 +302,8 @@ int RunSolve(const std::vector<std::string>& args) {
       "theta0_dot_deg_s, theta0_ddot_deg_s2, transmission_deg, p2..p6 x and y in mm (thesis frame:\n"
       "p1 at the origin, slider on +x, +y up), rocker_deg (the rocker's and rib's direction),\n"
       "rib_moment_Nmm and crank_torque_Nmm (the [load] rib's weight and the torque at p1 that\n"
-      "holds it, by virtual work), and for a slider drive slider_force_N (the pull that holds it).\n";
+      "holds it, by virtual work), for a slider drive slider_force_N (the pull that holds it), and\n"
+      "with a [rope] table rope_loop_mm and rope_speed_mm_s (negative: the motor winds rope in).\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--csv", true, ""}, {"--samples", true, ""}}, "solve");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
@@ -273,7 +321,8 @@ int RunSolve(const std::vector<std::string>& args) {
       "crank_torque_Nmm";
   // the slider's holding force is unbounded at the dead centre, where a crank drive may start
   const bool slider_drive = scene.drive.driver.value == "x";
-  csv += slider_drive ? ",slider_force_N\n" : "\n";
+  csv += slider_drive ? ",slider_force_N" : "";
+  csv += scene.rope.present ? ",rope_loop_mm,rope_speed_mm_s\n" : "\n";
   RibLoad load;
   load.gravity = scene.load.gravity.value;
   load.mass_kg = scene.load.rib_mass_kg.value;
@@ -296,13 +345,19 @@ int RunSolve(const std::vector<std::string>& args) {
                           p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg,
                           statics.rib_moment_Nmm, statics.crank_torque_Nmm,
                           statics.slider_force_N};
-    const std::size_t columns = std::size(row) - (slider_drive ? 0 : 1);
-    for (std::size_t c = 0; c < columns; ++c) {
+    std::vector<double> values(std::begin(row), std::end(row) - (slider_drive ? 0 : 1));
+    if (scene.rope.present) {
+      // all sliders move together: dL/dt = (sum_k dL/dr_k) r_dot with r_s = p1_radius - p3.x
+      const RopeState rope = RopeStateAt(scene, animation, t);
+      values.push_back(rope.loop_length_mm);
+      values.push_back(rope.speed_ratio * -v.v_p3.x());
+    }
+    for (std::size_t c = 0; c < values.size(); ++c) {
       // the constructor proved the drive closes with finite rates; a NaN here would be a bug
-      if (!solution.ok() || !std::isfinite(row[c])) {
+      if (!solution.ok() || !std::isfinite(values[c])) {
         throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);
       }
-      csv += (c == 0 ? "" : ",") + Fixed(row[c], 6);
+      csv += (c == 0 ? "" : ",") + Fixed(values[c], 6);
     }
     csv += "\n";
   }

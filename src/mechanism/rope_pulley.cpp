@@ -45,7 +45,9 @@ double ChordRadius(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eig
 
 // the layout's own ranges, or "" when it is usable
 std::string LayoutFailure(const RopeLayout& layout, std::size_t slider_count) {
-  if (layout.ribs < 2) return Format("rope layout: ribs = %d, the loop needs at least 2", layout.ribs);
+  if (layout.ribs < 2) {
+    return Format("rope layout: ribs = %d, the loop needs at least 2", layout.ribs);
+  }
   if (!Positive(layout.fixed_radius_mm)) {
     return Format("rope layout: fixed_radius_mm = %g must be positive", layout.fixed_radius_mm);
   }
@@ -101,7 +103,7 @@ RopeTangent TangentSpan(const RopePulley& from, const RopePulley& to, int from_i
   span.centre_distance_mm = L;
 
   // the rope leaves `from` along t with each centre on the side its sense says: c = p + s r n,
-  // n = t turned a quarter counter-clockwise. Then d = D t + k n with k = s_to r_to - s_from r_from,
+  // n = t turned a quarter counter-clockwise. Then d = D t + k n, k = s_to r_to - s_from r_from,
   // so |d|^2 = D^2 + k^2 and, as complex numbers, t = d (D - i k) / L^2.
   const double k = Sign(to.sense) * to.radius_mm - Sign(from.sense) * from.radius_mm;
   const bool crossed = from.sense != to.sense;
@@ -136,9 +138,9 @@ RopeState RopeAt(const RopeLayout& layout, const std::vector<double>& slider_rad
   const int m = 2 * n;
   const double pitch_rad = 2.0 * kPi / n;
 
-  // the star: slider pulley Sk on rib k's radial line, wrapped clockwise, the rope under its inner
-  // side like a sling; fixed pulley Fk between ribs k and k + 1, wrapped counter-clockwise, the rope
-  // over its outer side
+  // the star: slider pulley Sk on rib k's radial line, wrapped clockwise, the rope under its
+  // inner side like a sling; fixed pulley Fk between ribs k and k + 1, wrapped counter-clockwise,
+  // the rope over its outer side
   state.pulleys.resize(m);
   for (int rib = 0; rib < n; ++rib) {
     const double r_s = slider_radii_mm[rib];
@@ -233,14 +235,15 @@ RopeState RopeAt(const RopeLayout& layout, const std::vector<double>& slider_rad
   }
   state.loop_length_mm = state.free_length_mm + state.wrap_length_mm;
 
-  // d(length)/d(centre) = t_in - t_out for every pulley (the rope's pull on it is T (t_out - t_in));
+  // d(length)/d(centre) = t_in - t_out for every pulley (the rope pulls it with T (t_out - t_in));
   // a slider pulley moves along its radial line with its pin
   state.dlength_dslider.resize(n);
   state.speed_ratio = 0;
   for (int rib = 0; rib < n; ++rib) {
     const int i = 2 * rib;
     const Eigen::Vector2d e_r = Unit(layout.azimuth0_rad + rib * pitch_rad);
-    const Eigen::Vector2d gradient = state.spans[(i + m - 1) % m].direction - state.spans[i].direction;
+    const Eigen::Vector2d gradient =
+        state.spans[(i + m - 1) % m].direction - state.spans[i].direction;
     state.dlength_dslider[rib] = gradient.dot(e_r);
     state.speed_ratio += state.dlength_dslider[rib];
   }

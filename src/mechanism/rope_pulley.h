@@ -1,7 +1,6 @@
-// The rope-and-pulley base that turns the eight six-bars into one mechanism (thesis §3.4, App. A.2):
-// one rope zigzags between a pulley on every slider and fixed pulleys on the hub; a motor drum in
-// the loop winds it in and pulls every slider outward. Planar, in the rope's plane; design in
-// docs/rope-pulley.md.
+// The rope-and-pulley base that turns the eight six-bars into one mechanism (thesis §3.4,
+// App. A.2): one rope zigzags between a pulley on every slider and fixed pulleys on the hub, and a
+// motor drum in the loop winds it in, pulling every slider outward. Design: docs/rope-pulley.md.
 #pragma once
 
 #include <Eigen/Core>
@@ -17,9 +16,9 @@ namespace unfurl {
 // The scene exposes every field under the same name.
 struct RopeLayout {
   int ribs = 8;
-  double azimuth0_rad = 0;  // rib 0's radial plane, from world +x toward +y (BayLayout::azimuth0_rad)
-  // fixed pulley k sits on the hub at radius R_f, at azimuth azimuth0 + (k + fraction) * 2 pi / ribs:
-  // with 0.5, halfway between the radial planes of ribs k and k + 1 (the thesis's theta1 = pi / ribs)
+  double azimuth0_rad = 0;  // rib 0's radial plane, from world +x toward +y (as BayLayout's)
+  // fixed pulley k sits on the hub at radius R_f, at azimuth azimuth0 + (k + fraction) 2 pi / ribs:
+  // with 0.5, halfway between the planes of ribs k and k + 1 (the thesis's theta1 = pi / ribs)
   // R_f (thesis App. A.2's R2, "distance between fixed pulley and origin"): chosen so that the rope
   // wraps each slider pulley by the thesis's beta = 60 deg (§3.6) at full deployment
   double fixed_radius_mm = 234.3;
@@ -32,7 +31,7 @@ struct RopeLayout {
   // torque (§3.6, tau_r = R F_R cos(beta) = 8.9416 N cm with F_R = 5.9611 N) implies R = 30 mm
   int drum_station = 0;
   double drum_radius_mm = 30;
-  double rope_height_mm = 25;  // the rope's plane above the base plate's top (world z); drawing only
+  double rope_height_mm = 25;  // the rope's plane above the base plate's top (world z), for drawing
 };
 
 // How the rope runs around a pulley, seen from world +z.
@@ -55,7 +54,7 @@ std::string PulleyName(const RopePulley& pulley);
 enum class RopeStatus {
   kOk,
   kBadLayout,       // a radius or count out of range, or the wrong number of slider radii
-  kNoTangent,       // two consecutive pulleys too close for the rope's tangent (L < r1 + r2 crossed)
+  kNoTangent,       // consecutive pulleys too close for the rope's tangent (L < r1 + r2 crossed)
   kPulleysOverlap,  // two pulleys that are not consecutive in the loop intersect
   kWrongSide,       // a slider pulley outside the line between its fixed pulleys: the rope would
                     // pull it inward and leave the pulley

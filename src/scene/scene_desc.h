@@ -64,6 +64,17 @@ struct LoadDesc {
   SourceLoc loc;
 };
 
+// [rope]: the rope-pulley base (thesis App. A.2, docs/rope-pulley.md); only when the table is given.
+struct RopeDesc {
+  bool present = false;
+  Param<double> fixed_radius_mm;          // the hub's fixed pulleys' distance from the axis
+  Param<double> fixed_pulley_radius_mm;
+  Param<double> slider_pulley_radius_mm;
+  Param<double> slider_pulley_offset_mm;  // the slider pulley's axle outward of the pin p3
+  Param<double> drum_radius_mm;
+  SourceLoc loc;
+};
+
 // [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
 struct PartDesc {
   Param<std::string> name;
@@ -107,6 +118,7 @@ struct SceneDesc {
   DriveDesc drive;
   LayoutDesc layout;
   LoadDesc load;
+  RopeDesc rope;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   RenderDesc render;

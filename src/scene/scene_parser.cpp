@@ -280,6 +280,7 @@ class SceneParser {
     scene.drive = ParseDrive(root);
     scene.layout = ParseLayout(root);
     scene.load = ParseLoad(root);
+    scene.rope = ParseRope(root);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
@@ -287,8 +288,8 @@ class SceneParser {
   }
 
  private:
-  static inline const Names kSections = {"scene",  "mechanism", "drive", "layout",
-                                         "load",   "render",    "view",  "part"};
+  static inline const Names kSections = {"scene", "mechanism", "drive", "layout", "load",
+                                         "rope",  "render",    "view",  "part"};
 
   static bool IsArrayOfTables(std::string_view name) { return name == "view" || name == "part"; }
 
@@ -454,6 +455,28 @@ class SceneParser {
     l.g_m_s2 = r.Number("g_m_s2", 9.81);
     RequirePositive(l.g_m_s2, "g_m_s2");
     return l;
+  }
+
+  RopeDesc ParseRope(const toml::table& root) const {
+    TableReader r = Section(root, "rope",
+                            {"fixed_radius_mm", "fixed_pulley_radius_mm", "slider_pulley_radius_mm",
+                             "slider_pulley_offset_mm", "drum_radius_mm"});
+    r.RejectUnknownKeys();
+    // defaults: docs/rope-pulley.md (60 deg of wrap on the slider pulleys when deployed, §3.6's
+    // 3 cm drum)
+    RopeDesc rope;
+    rope.present = root.get("rope") != nullptr;
+    rope.loc = r.loc();
+    rope.fixed_radius_mm = r.Number("fixed_radius_mm", 234.3);
+    RequirePositive(rope.fixed_radius_mm, "fixed_radius_mm");
+    rope.fixed_pulley_radius_mm = r.Number("fixed_pulley_radius_mm", 30.0);
+    RequirePositive(rope.fixed_pulley_radius_mm, "fixed_pulley_radius_mm");
+    rope.slider_pulley_radius_mm = r.Number("slider_pulley_radius_mm", 10.0);
+    RequirePositive(rope.slider_pulley_radius_mm, "slider_pulley_radius_mm");
+    rope.slider_pulley_offset_mm = r.Number("slider_pulley_offset_mm", 0.0);
+    rope.drum_radius_mm = r.Number("drum_radius_mm", 30.0);
+    RequirePositive(rope.drum_radius_mm, "drum_radius_mm");
+    return rope;
   }
 
   RenderDesc ParseRender(const toml::table& root) const {

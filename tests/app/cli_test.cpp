@@ -224,6 +224,23 @@ TEST(CliTest, CheckSummarisesTheDefaultScene) {
   EXPECT_NE(r.out.find("mobility 1 (Grubler 3 (6 - 1) - 2 * 7 - 0)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("four-bar triple-rocker (non-Grashof)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("slider-crank dead centre at theta1 = 0.000 deg"), std::string::npos) << r.out;
+  // docs/rope-pulley.md: 2635.558 mm of loop stowed, 1810.397 deployed
+  EXPECT_NE(r.out.find("rope: loop 2635.558 -> 1810.397 mm, the motor winds in 825.161 mm"),
+            std::string::npos)
+      << r.out;
+}
+
+TEST(CliTest, RopeThatCannotPullTheSlidersOutIsRefused) {
+  // fixed pulleys at 150 mm sit inside the stowed sliders (140 mm and the pulley's 10 mm)
+  const Variant v = CheckVariant("cli_rope", "fixed_radius_mm = 234.3", "fixed_radius_mm = 150.0");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_EQ(v.result.out, "");
+  EXPECT_EQ(v.result.err.rfind(v.path + ":" + std::to_string(LineOf(SceneVariant("", ""), "[rope]")) +
+                                   ":1: error: rope cannot be routed at t = 0.000 s: slider pulley S0 "
+                                   "lies outside the line between",
+                               0),
+            0u)
+      << v.result.err;
 }
 
 TEST(CliTest, SolveWritesTheThesisRun) {
@@ -234,7 +251,8 @@ TEST(CliTest, SolveWritesTheThesisRun) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 162);  // header and 161 samples, every 0.05 s
   EXPECT_EQ(csv.rfind("t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
                       "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,"
-                      "p3_y_mm,p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm",
+                      "p3_y_mm,p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm,rocker_deg,"
+                      "rib_moment_Nmm,crank_torque_Nmm,rope_loop_mm,rope_speed_mm_s\n",
                       0),
             0u);
   // the MATLAB run's first and last rows: x from 70 mm, and theta0 = 2 pi - ((gamma - phi) + (alpha + beta))

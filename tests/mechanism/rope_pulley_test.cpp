@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -28,8 +29,8 @@ RopePulley MakePulley(PulleyKind kind, double x_mm, double radius_mm, WrapSense 
 // the symmetric loop worked independently of RopeAt: the thesis's per-bay length with its typos
 // corrected, 2 {D + (r1 + r2) alpha + r1 theta1} per bay (docs/rope-pulley.md), where the triangle
 // origin - slider pulley - fixed pulley gives L by the law of cosines, epsilon (the angle at the
-// slider pulley) by the law of cosines again, delta = asin((r1 + r2) / L) the crossed tangent's tilt
-// and alpha = epsilon + delta - 90 deg half the slider pulley's wrap
+// slider pulley) by the law of cosines again, delta = asin((r1 + r2) / L) the crossed tangent's
+// tilt and alpha = epsilon + delta - 90 deg half the slider pulley's wrap
 struct ClosedForm {
   double L_mm, D_mm, alpha_rad, loop_mm, dlength_dslider;
 };
@@ -215,6 +216,26 @@ TEST(RopePulleyTest, WindingInPullsEverySliderOutward) {
   }
 }
 
+TEST(RopePulleyTest, NoSpanPassesThroughAnotherPulley) {
+  // RopeAt does not check this; docs/rope-pulley.md says the defaults never need it
+  const RopeLayout layout;
+  for (int i = 0; i <= 72; ++i) {
+    const SixBarPose pose = SolveSixBar(SixBarGeometry{}, i * kDeg).pose;
+    const RopeState state = RopeAt(layout, SliderPinRadius(pose, kP1RadiusMm));
+    ASSERT_TRUE(state.ok()) << state.detail;
+    for (const RopeSpan& span : state.spans) {
+      for (int j = 0; j < static_cast<int>(state.pulleys.size()); ++j) {
+        if (j == span.from || j == span.to) continue;
+        const RopePulley& p = state.pulleys[j];
+        const Eigen::Vector2d v = p.p_WC_mm - span.p_W_leave_mm;
+        const double along = std::clamp(v.dot(span.direction), 0.0, span.free_length_mm);
+        const double gap = (v - along * span.direction).norm() - p.radius_mm;
+        EXPECT_GT(gap, 1.0) << PulleyName(p) << " at theta1 = " << i << " deg";
+      }
+    }
+  }
+}
+
 TEST(RopePulleyTest, TakeUpForTheThesisDeployment) {
   const RopeLayout layout;
   const double stowed = StowedRadius(), deployed = DeployedRadius();
@@ -224,7 +245,8 @@ TEST(RopePulleyTest, TakeUpForTheThesisDeployment) {
       TakeUp(layout, std::vector<double>(8, stowed), std::vector<double>(8, deployed));
   ASSERT_TRUE(take_up.ok()) << take_up.detail;
   EXPECT_GT(take_up.take_up_mm, 0.0);
-  const double expected = SymmetricLoop(layout, stowed).loop_mm - SymmetricLoop(layout, deployed).loop_mm;
+  const double expected =
+      SymmetricLoop(layout, stowed).loop_mm - SymmetricLoop(layout, deployed).loop_mm;
   EXPECT_NEAR(take_up.take_up_mm, expected, 1e-9);
   EXPECT_NEAR(take_up.drum_angle_rad, expected / 30.0, 1e-9);
   // the numbers quoted in docs/rope-pulley.md

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include <string>
 #include <string_view>
 
@@ -52,7 +54,14 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
   EXPECT_EQ(scene.views[0].fov_deg.value, 30.0);
   ASSERT_EQ(scene.parts.size(), 10u);
   EXPECT_EQ(scene.parts[0].name.value, "base plate");
-  EXPECT_EQ(scene.parts[0].loc.line, 50);
+  // the first [[part]] header's line, found in the file rather than written here
+  std::ifstream in(path);
+  int line = 0, first_part_line = 0;
+  for (std::string text; std::getline(in, text) && first_part_line == 0;) {
+    ++line;
+    if (text == "[[part]]") first_part_line = line;
+  }
+  EXPECT_EQ(scene.parts[0].loc.line, first_part_line);
   const PartDesc& rib = scene.parts.back();
   EXPECT_EQ(rib.body.value, "rocker");
   EXPECT_EQ(rib.material.value, "honeycomb");
@@ -241,10 +250,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, load, render, view, part");
+            "layout, load, rope, render, view, part");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, load, render, view, part");
+            "drive, layout, load, rope, render, view, part");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
