@@ -28,3 +28,9 @@ if(BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 endif()
+
+# benchmarks, where Google Benchmark is installed
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

@@ -18,6 +18,7 @@
 #include "image/diff.h"
 #include "image/png.h"
 #include "mechanism/rope_pulley.h"
+#include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
 #include "render/renderer.h"
@@ -139,6 +140,65 @@ RopeState RopeStateAt(const SceneDesc& scene, const AntennaAnimation& animation,
   return state;
 }
 
+// The scene's [ring] as the seven-bar module's parameters: the ribs hinge where the six-bar's p6 is,
+// and swing as its rocker does (the rib's angle above the radial line is 180 deg - rocker).
+SevenBarParams RingParamsOf(const SceneDesc& scene, const AntennaAnimation& animation) {
+  SevenBarParams p;
+  p.ribs = scene.layout.ribs.value;
+  p.azimuth0_deg = scene.layout.azimuth0_deg.value;
+  p.hinge_radius_mm = scene.layout.p1_radius_mm.value - animation.geometry().C3_mm();
+  p.hinge_height_mm = scene.layout.p1_height_mm.value + animation.geometry().C4_mm;
+  p.mount_distance_mm = scene.ring.mount_distance_mm.value;
+  p.mount_height_mm = scene.ring.mount_height_mm.value;
+  p.mount_offset_mm = scene.ring.mount_offset_mm.value;
+  p.stroke_min_mm = scene.ring.stroke_min_mm.value;
+  p.stroke_max_mm = scene.ring.stroke_max_mm.value;
+  p.stowed_deg = 180.0 - animation.PoseAt(animation.TimeAt(0.0)).rocker_rad / kDeg;
+  p.deployed_deg = 180.0 - animation.PoseAt(animation.TimeAt(1.0)).rocker_rad / kDeg;
+  p.duration_s = animation.TimeAt(1.0) - animation.TimeAt(0.0);
+  return p;
+}
+
+// The ring solved at the given instants, with the scene's perturbations (the ring then opened at
+// rib 0, docs/seven-bar.md). Throws InputError at the [ring] line for a design that cannot work.
+RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, const std::vector<double>& times) {
+  const SevenBarParams params = RingParamsOf(scene, animation);
+  const std::vector<std::string> design = CheckSevenBarParams(params);
+  if (!design.empty()) throw InputError(scene.ring.loc, design.front());
+  const bool perturbed = !scene.ring.perturbations.empty();
+  KinematicModel model =
+      BuildSevenBar(params, perturbed ? SevenBarTopology::kOpenAtRib0 : SevenBarTopology::kClosedRing,
+                    params.stowed_deg);
+  for (const RingPerturbationDesc& desc : scene.ring.perturbations) {
+    JointPerturbation perturbation;
+    perturbation.joint = desc.joint.value;
+    perturbation.kind = desc.kind.value == "point_shift" ? PerturbationKind::kPointShift : PerturbationKind::kAxisTilt;
+    perturbation.direction_F = desc.direction.value;
+    perturbation.amount = desc.amount.value;
+    const std::vector<std::string> problems = PerturbJoints({perturbation}, &model);
+    if (!problems.empty()) throw InputError(desc.joint.loc, problems.front());
+  }
+  std::vector<RibDriveSample> drive;
+  for (double t : times) {
+    const SixBarSolution motion = animation.MotionAt(t);
+    drive.push_back({t, 180.0 - motion.pose.rocker_rad / kDeg, -motion.rates.theta0_dot / kDeg});
+  }
+  RingRun run = RunSevenBar(model, params, drive);
+  if (!run.problems.empty()) throw InputError(scene.ring.loc, "seven-bar ring: " + run.problems.front());
+  for (const RingSample& sample : run.samples) {
+    if (!sample.result.ok()) {
+      throw InputError(scene.ring.loc, "seven-bar ring does not close at t = " + Fixed(sample.t_s, 3) +
+                                           " s: " + sample.result.detail);
+    }
+    if (!sample.stroke_faults.empty()) throw InputError(scene.ring.loc, sample.stroke_faults.front());
+  }
+  if (run.samples.size() < times.size()) {
+    throw InputError(scene.ring.loc, "seven-bar ring: the solve stopped after " +
+                                         std::to_string(run.samples.size()) + " samples");
+  }
+  return run;
+}
+
 }  // namespace
 
 int RunRender(const std::vector<std::string>& args) {
@@ -256,6 +316,37 @@ int RunCheck(const std::vector<std::string>& args) {
       if (i == kRopeSamples) rope_to_mm = rope.loop_length_mm;
     }
   }
+  // the ring over the drive and its mobility by rank, before printing
+  std::string ring_report;
+  if (scene.ring.present) {
+    std::vector<double> times;
+    for (int i = 0; i <= 40; ++i) times.push_back(animation.TimeAt(i / 40.0));
+    const RingRun run = SolveRing(scene, animation, times);
+    KinematicSolver solver(BuildSevenBar(RingParamsOf(scene, animation), SevenBarTopology::kClosedRing,
+                                         RingParamsOf(scene, animation).stowed_deg));
+    const MobilityReport mobility = solver.AnalyzeMobility(solver.InitialState(), 0.0);
+    if (mobility.mobility != scene.ring.mobility.value) {
+      throw InputError(scene.ring.mobility.loc,
+                       "the seven-bar ring's Jacobian has rank " + std::to_string(mobility.rank_without_drivers) +
+                           " of " + std::to_string(mobility.coordinates) + " coordinates: mobility " +
+                           std::to_string(mobility.mobility) + ", not the " +
+                           std::to_string(scene.ring.mobility.value) + " the scene expects");
+    }
+    double spread = 0;
+    for (const RingSample& sample : run.samples) {
+      for (double lag : sample.out_of_step_deg) spread = std::max(spread, std::abs(lag));
+    }
+    ring_report = "  seven-bar ring: " + std::to_string(scene.layout.ribs.value) + " loops, " +
+                  std::to_string(mobility.coordinates) + " coordinates, " +
+                  std::to_string(mobility.constraint_rows) + " joint equations: Kutzbach " +
+                  std::to_string(mobility.kutzbach) + ", rank " + std::to_string(mobility.rank_without_drivers) +
+                  ", mobility " + std::to_string(mobility.mobility) + " (" +
+                  std::to_string(mobility.redundant_constraints) + " redundant)\n" +
+                  "  seven-bar sliders " + Fixed(run.samples.front().slider_mm.front(), 3) + " -> " +
+                  Fixed(run.samples.back().slider_mm.front(), 3) + " mm; ribs out of step by at most " +
+                  Fixed(spread, 6) + " deg" +
+                  (scene.ring.perturbations.empty() ? "" : " (perturbed, the ring opened at rib 0)") + "\n";
+  }
   std::printf("%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s\n", scene.path.c_str(),
               scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
               scene.views.size() == 1 ? "" : "s");
@@ -284,6 +375,7 @@ int RunCheck(const std::vector<std::string>& args) {
                 Fixed(take_up / scene.rope.drum_radius_mm.value / (2 * M_PI), 3).c_str(),
                 Fixed(scene.rope.drum_radius_mm.value, 1).c_str());
   }
+  std::fputs(ring_report.c_str(), stdout);
   std::printf("  rocker (rib) %s -> %s deg, theta0 %s -> %s deg, x %s -> %s mm\n",
               Fixed(stowed.rocker_rad / kDeg, 2).c_str(), Fixed(deployed.rocker_rad / kDeg, 2).c_str(),
               Fixed(stowed.theta0_rad / kDeg, 2).c_str(), Fixed(deployed.theta0_rad / kDeg, 2).c_str(),
@@ -322,7 +414,27 @@ int RunSolve(const std::vector<std::string>& args) {
   // the slider's holding force is unbounded at the dead centre, where a crank drive may start
   const bool slider_drive = scene.drive.driver.value == "x";
   csv += slider_drive ? ",slider_force_N" : "";
-  csv += scene.rope.present ? ",rope_loop_mm,rope_speed_mm_s\n" : "\n";
+  csv += scene.rope.present ? ",rope_loop_mm,rope_speed_mm_s" : "";
+  // the seven-bar ring, solved at the same instants, warm-started sample to sample
+  std::vector<double> times;
+  for (int i = 0; i < samples; ++i) {
+    times.push_back(parsed.Has("--samples") ? animation.TimeAt(static_cast<double>(i) / (samples - 1))
+                                            : std::min(t1, t0 + i * step));
+  }
+  RingRun ring;
+  if (scene.ring.present) {
+    ring = SolveRing(scene, animation, times);
+    const RingSample& first = ring.samples.front();
+    for (std::size_t k = 0; k < first.rib_deg.size(); ++k) {
+      csv += k < static_cast<std::size_t>(scene.layout.ribs.value) ? ",ring_rib" + std::to_string(k) + "_deg"
+                                                                    : std::string(",ring_closure_deg");
+    }
+    for (std::size_t k = 0; k < first.slider_mm.size(); ++k) {
+      csv += ",ring_slider" + std::to_string(k) + "_mm,ring_slider" + std::to_string(k) + "_mm_s";
+    }
+    csv += ",ring_out_of_step_deg";
+  }
+  csv += "\n";
   RibLoad load;
   load.gravity = scene.load.gravity.value;
   load.mass_kg = scene.load.rib_mass_kg.value;
@@ -330,8 +442,7 @@ int RunSolve(const std::vector<std::string>& args) {
   load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
   load.g_m_s2 = scene.load.g_m_s2.value;
   for (int i = 0; i < samples; ++i) {
-    const double t = parsed.Has("--samples") ? animation.TimeAt(static_cast<double>(i) / (samples - 1))
-                                             : std::min(t1, t0 + i * step);
+    const double t = times[static_cast<std::size_t>(i)];
     const SixBarSolution solution = animation.MotionAt(t);
     const SixBarPose& p = solution.pose;
     const SixBarRates& v = solution.rates;
@@ -351,6 +462,17 @@ int RunSolve(const std::vector<std::string>& args) {
       const RopeState rope = RopeStateAt(scene, animation, t);
       values.push_back(rope.loop_length_mm);
       values.push_back(rope.speed_ratio * -v.v_p3.x());
+    }
+    if (scene.ring.present) {
+      const RingSample& r = ring.samples[static_cast<std::size_t>(i)];
+      double spread = 0;
+      values.insert(values.end(), r.rib_deg.begin(), r.rib_deg.end());
+      for (std::size_t k = 0; k < r.slider_mm.size(); ++k) {
+        values.push_back(r.slider_mm[k]);
+        values.push_back(r.slider_mm_s[k]);
+      }
+      for (double lag : r.out_of_step_deg) spread = std::max(spread, std::abs(lag));
+      values.push_back(spread);
     }
     for (std::size_t c = 0; c < values.size(); ++c) {
       // the constructor proved the drive closes with finite rates; a NaN here would be a bug

@@ -81,8 +81,8 @@ ConstraintEquations::ConstraintEquations(const KinematicModel& model) {
       continue;
     }
     // spatial joints: basis (u, w, a) of F on A and of M on B
-    const Eigen::Vector3d u_A = R_AF * u, w_A = R_AF * w, a_A = R_AF * axis;
-    const Eigen::Vector3d u_B = R_BM * u, w_B = R_BM * w, a_B = R_BM * axis;
+    const Eigen::Vector3d u_A = R_AF * u, w_A = R_AF * w;
+    const Eigen::Vector3d w_B = R_BM * w, a_B = R_BM * axis;
     auto perpendicular = [&](const Eigen::Vector3d& c_A, const Eigen::Vector3d& c_B) {
       ConstraintBlock block = base;
       block.primitive = ConstraintPrimitive::kPerpendicular;

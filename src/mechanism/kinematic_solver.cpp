@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 
 namespace unfurl {
 
@@ -79,6 +78,38 @@ KinematicSolver::KinematicSolver(const KinematicModel& model, const SolverOption
   Linear& L = *linear_;
   const int n = equations_->coordinates();
   const int m = equations_->rows();
+
+  // scaling to one unit, mm: angle rows and rotation columns times a length of the model (the RMS
+  // of its joint offsets), so that ranks, least squares and the merit do not depend on units
+  double length = options_.length_scale_mm;
+  if (!(length > 0)) {
+    double sum = 0;
+    int count = 0;
+    for (const ConstraintBlock& block : equations_->blocks()) {
+      for (const Eigen::Vector3d& offset : {block.s_A, block.s_B}) {
+        if (offset.norm() > 0) {
+          sum += offset.squaredNorm();
+          ++count;
+        }
+      }
+    }
+    length = count > 0 ? std::sqrt(sum / count) : 1.0;
+  }
+  length_scale_mm_ = length;
+  row_scale_ = Eigen::VectorXd::Ones(m);
+  for (int i = 0; i < m; ++i) {
+    if (equations_->blocks()[equations_->row_block()[i]].angular) row_scale_[i] = length;
+  }
+  col_scale_ = Eigen::VectorXd::Ones(n);
+  for (int b = 0; b < model_.body_count(); ++b) {
+    const int offset = equations_->BodyOffset(b);
+    if (model_.body(b).kind == BodyKind::kSpatial) col_scale_.segment<3>(offset + 3).setConstant(1.0 / length);
+    if (model_.body(b).kind == BodyKind::kPlanar) col_scale_[offset + 2] = 1.0 / length;
+  }
+  entry_scale_.resize(equations_->entry_count());
+  for (int k = 0; k < equations_->entry_count(); ++k) {
+    entry_scale_[k] = row_scale_[equations_->entry_row()[k]] * col_scale_[equations_->entry_col()[k]];
+  }
   L.values.assign(equations_->entry_count(), 0.0);
   L.dense = n <= options_.dense_max_coordinates;
   if (L.dense) {
@@ -134,6 +165,7 @@ bool KinematicSolver::Converged(const Eigen::VectorXd& phi) const {
 bool KinematicSolver::Factorize(const KinematicState& q, const DriverValues& drivers) {
   Linear& L = *linear_;
   equations_->JacobianValues(q, drivers, L.values.data());
+  for (size_t k = 0; k < L.values.size(); ++k) L.values[k] *= entry_scale_[k];
   const std::vector<int>& rows = equations_->entry_row();
   const std::vector<int>& cols = equations_->entry_col();
   if (L.dense) {
@@ -217,18 +249,21 @@ bool KinematicSolver::Factorize(const KinematicState& q, const DriverValues& dri
 }
 
 void KinematicSolver::SolveLinear(const Eigen::VectorXd& rhs, Eigen::VectorXd* x) {
+  // the factorisations are of D_r J D_c: solve D_r J D_c y = D_r rhs, then x = D_c y
   Linear& L = *linear_;
   if (L.dense) {
-    *x = L.cod.solve(rhs);
+    const Eigen::VectorXd scaled_rhs = row_scale_.cwiseProduct(rhs);
+    *x = col_scale_.cwiseProduct(L.cod.solve(scaled_rhs));
     return;
   }
-  for (int i = 0; i < L.rank; ++i) L.rhs_sel[i] = rhs[L.selected_rows[i]];
+  for (int i = 0; i < L.rank; ++i) L.rhs_sel[i] = row_scale_[L.selected_rows[i]] * rhs[L.selected_rows[i]];
   if (L.square) {
     *x = L.lu.solve(L.rhs_sel);
   } else {
     const Eigen::VectorXd y = L.ldlt.solve(L.rhs_sel);
     *x = L.J_sel.transpose() * y;
   }
+  *x = x->cwiseProduct(col_scale_);
 }
 
 void KinematicSolver::Orthonormalize(KinematicState* state) const {
@@ -240,13 +275,13 @@ void KinematicSolver::Orthonormalize(KinematicState* state) const {
 }
 
 std::vector<std::string> KinematicSolver::JointsByResidual(const Eigen::VectorXd& phi) const {
-  // each joint's share: the largest |Phi_i| over its rows (driver rows count for the driven joint)
+  // each joint's share: the largest scaled |Phi_i| over its rows (driver rows count for the driven joint)
   std::vector<double> share(model_.joint_count(), 0.0);
   const std::vector<ConstraintBlock>& blocks = equations_->blocks();
   const std::vector<int>& row_block = equations_->row_block();
   for (int i = 0; i < phi.size(); ++i) {
     const int j = blocks[row_block[i]].joint;
-    share[j] = std::max(share[j], std::isfinite(phi[i]) ? std::abs(phi[i]) : HUGE_VAL);
+    share[j] = std::max(share[j], std::isfinite(phi[i]) ? std::abs(row_scale_[i] * phi[i]) : HUGE_VAL);
   }
   const double largest = share.empty() ? 0.0 : *std::max_element(share.begin(), share.end());
   std::vector<int> order;
@@ -261,11 +296,13 @@ std::vector<std::string> KinematicSolver::JointsByResidual(const Eigen::VectorXd
 
 std::vector<std::string> KinematicSolver::JointsInLeftNullSpace(const KinematicState& q,
                                                                 const DriverValues& drivers,
-                                                                bool with_drivers, int* rank) const {
+                                                                bool with_drivers, double tolerance,
+                                                                int* rank) const {
   const int n = equations_->coordinates();
   const int m = with_drivers ? equations_->rows() : equations_->constraint_rows();
   std::vector<double> values(equations_->entry_count());
   equations_->JacobianValues(q, drivers, values.data());
+  for (size_t k = 0; k < values.size(); ++k) values[k] *= entry_scale_[k];
   const std::vector<int>& rows = equations_->entry_row();
   const std::vector<int>& cols = equations_->entry_col();
   // weight of each row in the left null space {y : J^T y = 0}
@@ -281,7 +318,7 @@ std::vector<std::string> KinematicSolver::JointsInLeftNullSpace(const KinematicS
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeFullU);
     const Eigen::VectorXd sigma = svd.singularValues();
-    const double threshold = options_.rank_tolerance * std::max(sigma.size() > 0 ? sigma[0] : 0.0, 1e-300);
+    const double threshold = tolerance * std::max(sigma.size() > 0 ? sigma[0] : 0.0, 1e-300);
     int r = 0;
     while (r < sigma.size() && sigma[r] > threshold) ++r;
     *rank = r;
@@ -297,7 +334,7 @@ std::vector<std::string> KinematicSolver::JointsInLeftNullSpace(const KinematicS
     double max_norm = 0;
     for (int c = 0; c < Jt.cols(); ++c) max_norm = std::max(max_norm, Jt.col(c).norm());
     Eigen::SparseQR<SparseMatrix, Eigen::COLAMDOrdering<int>> qr;
-    qr.setPivotThreshold(options_.rank_tolerance * std::max(max_norm, 1.0));
+    qr.setPivotThreshold(tolerance * std::max(max_norm, 1.0));
     qr.compute(Jt);
     const int r = static_cast<int>(qr.rank());
     *rank = r;
@@ -346,8 +383,7 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
   const int m = equations_->rows();
   Eigen::VectorXd phi(m), phi_trial(m), step;
   equations_->Residual(*state, drivers, &phi);
-  double norm = phi.norm();
-  bool stalled = false;
+  double norm = row_scale_.cwiseProduct(phi).norm();  // the merit, in mm
   bool fresh = false;  // the factorisation is of the current iterate
   KinematicState trial = *state;
   int it = 0;
@@ -369,7 +405,7 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
       const Eigen::VectorXd scaled = alpha * step;
       RetractState(model_, scaled, &trial);
       equations_->Residual(trial, drivers, &phi_trial);
-      const double trial_norm = phi_trial.norm();
+      const double trial_norm = row_scale_.cwiseProduct(phi_trial).norm();
       const bool enough = fresh ? trial_norm < norm : trial_norm < kReuseContraction * norm;
       if (enough && std::isfinite(trial_norm)) {
         accepted = true;
@@ -385,7 +421,6 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
       continue;
     }
     if (!accepted) {
-      stalled = true;
       break;
     }
     std::swap(state->p_WB_mm, trial.p_WB_mm);
@@ -394,7 +429,15 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
     phi.swap(phi_trial);
     fresh = false;
   }
-  result.iterations = it;
+  // Newton failed: Levenberg-Marquardt to the nearest least-squares point, where the residual
+  // that is left shows which equations conflict (or to a solution Newton's steps overshot)
+  int lm_iterations = 0;
+  bool stationary = false;
+  if (!Converged(phi)) {
+    stationary = LeastSquares(drivers, state, &phi, &lm_iterations);
+    norm = row_scale_.cwiseProduct(phi).norm();
+  }
+  result.iterations = it + lm_iterations;
   result.residual_norm = MaxResidual(phi);
   result.rank = -1;
   if (Converged(phi)) {
@@ -410,35 +453,38 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
   }
 
   // classify the failure at the last iterate
-  int rank_now = 0;
-  const std::vector<std::string> null_joints = JointsInLeftNullSpace(*state, drivers, true, &rank_now);
+  // rank to the strict tolerance for the report; to the loose one to call a configuration singular,
+  // since Newton never reaches a singular point exactly: it creeps toward it, the Jacobian nearly
+  // but not numerically rank-deficient
+  int rank_now = 0, rank_loose = 0;
+  JointsInLeftNullSpace(*state, drivers, true, options_.rank_tolerance, &rank_now);
+  const std::vector<std::string> null_joints =
+      JointsInLeftNullSpace(*state, drivers, true, options_.singular_tolerance, &rank_loose);
   result.rank = rank_now;
-  const bool rank_drop = reference_rank_ >= 0 ? rank_now < reference_rank_ : rank_now < equations_->coordinates();
-  Eigen::VectorXd gradient(equations_->coordinates());
-  {
-    const SparseMatrix J = Jacobian(*state, t_s);
-    gradient = J.transpose() * phi;
-  }
-  const bool stationary = stalled || gradient.norm() <= 1e-8 * std::max(norm, 1e-300) * std::max(1.0, std::sqrt(static_cast<double>(m)));
-  const std::string where = Format("at t = %.6g s, largest residual %.3g", t_s, result.residual_norm);
+  const int expected_rank = reference_rank_ >= 0 ? reference_rank_ : equations_->coordinates();
+  const bool rank_drop = rank_loose < expected_rank;
+  const std::string where = Format("at t = %.6g s (largest residual %.3g)", t_s, result.residual_norm);
   if (rank_drop && result.residual_norm < kSmallResidual) {
+    // Newton creeps toward a solution where the Jacobian loses rank
     result.status = SolveStatus::kSingular;
     result.joints_at_fault = null_joints;
     result.detail = "singular configuration " + where;
-  } else if (stationary) {
-    result.status = model_.driver_count() > 0 ? SolveStatus::kDriverOutOfRange : SolveStatus::kCannotClose;
-    result.joints_at_fault = JointsByResidual(phi);
-    result.detail = (model_.driver_count() > 0 ? "drivers out of range: the joints cannot all close "
-                                               : "the joints cannot all close ") + where;
-  } else if (rank_drop) {
-    result.status = SolveStatus::kSingular;
-    result.joints_at_fault = null_joints;
-    result.detail = "singular configuration " + where;
+  } else if (stationary || rank_drop) {
+    // a least-squares point with residual left (or creeping toward one, the Jacobian losing rank
+    // there): the equations conflict, and the rows in the left null space are the conflict
+    const bool driven = model_.driver_count() > 0;
+    result.status = driven ? SolveStatus::kDriverOutOfRange : SolveStatus::kCannotClose;
+    // at a least-squares point the residual lies in the left null space: its rows are the conflict
+    result.joints_at_fault = stationary || null_joints.empty() ? JointsByResidual(phi) : null_joints;
+    std::string names;
+    for (int d = 0; d < model_.driver_count(); ++d) names += (d > 0 ? ", '" : "'") + model_.driver(d).name + "'";
+    result.detail = driven ? "driver " + names + " out of range " + where + ": the joints cannot all close"
+                           : "the joints cannot all close " + where;
   } else {
     result.status = SolveStatus::kNotConverged;
     result.joints_at_fault = JointsByResidual(phi);
-    result.detail = Format("no convergence in %g iterations, largest residual %.3g",
-                           options_.max_iterations, result.residual_norm);
+    result.detail = Format("no convergence in %g iterations at t = %.6g s", result.iterations, t_s) +
+                    Format(" (largest residual %.3g)", result.residual_norm, 0.0);
   }
   if (!result.joints_at_fault.empty()) {
     std::string list;
@@ -447,6 +493,71 @@ SolveResult KinematicSolver::SolvePosition(double t_s, KinematicState* state) {
   }
   L.valid = false;
   return result;
+}
+
+bool KinematicSolver::LeastSquares(const DriverValues& drivers, KinematicState* state, Eigen::VectorXd* phi,
+                                   int* iterations) {
+  // minimise |D_r Phi|^2 over y = D_c^-1 dq: (J_s^T J_s + mu I) y = -J_s^T D_r Phi, J_s = D_r J D_c
+  const int n = equations_->coordinates();
+  std::vector<double> values(equations_->entry_count());
+  std::vector<Eigen::Triplet<double>> triplets(values.size());
+  SparseMatrix J_s(equations_->rows(), n);
+  Eigen::VectorXd phi_trial(equations_->rows());
+  KinematicState trial = *state;
+  double merit = row_scale_.cwiseProduct(*phi).squaredNorm();
+  double mu = -1;
+  for (*iterations = 0; *iterations < options_.max_least_squares_iterations; ++*iterations) {
+    if (Converged(*phi)) return false;
+    equations_->JacobianValues(*state, drivers, values.data());
+    for (size_t k = 0; k < values.size(); ++k) {
+      triplets[k] = Eigen::Triplet<double>(equations_->entry_row()[k], equations_->entry_col()[k],
+                                           values[k] * entry_scale_[k]);
+    }
+    J_s.setFromTriplets(triplets.begin(), triplets.end());
+    const Eigen::VectorXd scaled_phi = row_scale_.cwiseProduct(*phi);
+    const Eigen::VectorXd gradient = J_s.transpose() * scaled_phi;
+    const SparseMatrix JtJ = J_s.transpose() * J_s;
+    double largest = 0;
+    for (int i = 0; i < n; ++i) largest = std::max(largest, JtJ.coeff(i, i));
+    // stationary: the residual is orthogonal to every direction the joints can move in
+    if (gradient.norm() <= 1e-10 * std::sqrt(largest) * std::sqrt(merit)) return true;
+    if (mu < 0) mu = 1e-3 * largest;
+    bool accepted = false;
+    while (!accepted && mu <= 1e12 * std::max(largest, 1e-300)) {
+      SparseMatrix A = JtJ;
+      for (int i = 0; i < n; ++i) A.coeffRef(i, i) += mu;
+      Eigen::VectorXd y;
+      if (n <= options_.dense_max_coordinates) {
+        y = Eigen::MatrixXd(A).ldlt().solve(-gradient);
+      } else {
+        Eigen::SimplicialLDLT<SparseMatrix> ldlt(A);
+        y = ldlt.solve(-gradient);
+      }
+      trial.p_WB_mm = state->p_WB_mm;
+      trial.R_WB = state->R_WB;
+      trial.angle_rad = state->angle_rad;
+      const Eigen::VectorXd step = col_scale_.cwiseProduct(y);
+      RetractState(model_, step, &trial);
+      equations_->Residual(trial, drivers, &phi_trial);
+      const double trial_merit = row_scale_.cwiseProduct(phi_trial).squaredNorm();
+      if (std::isfinite(trial_merit) && trial_merit < merit) {
+        accepted = true;
+        // no measurable progress left: a least-squares point
+        const bool flat = merit - trial_merit <= 1e-14 * merit;
+        std::swap(state->p_WB_mm, trial.p_WB_mm);
+        std::swap(state->R_WB, trial.R_WB);
+        std::swap(state->angle_rad, trial.angle_rad);
+        phi->swap(phi_trial);
+        merit = trial_merit;
+        mu = std::max(mu / 3.0, 1e-12 * largest);
+        if (flat) return true;
+      } else {
+        mu *= 4.0;
+      }
+    }
+    if (!accepted) return true;  // no step of any length lowers the residual
+  }
+  return false;
 }
 
 SolveResult KinematicSolver::SolveVelocity(double t_s, KinematicState* state) {
@@ -471,7 +582,7 @@ SolveResult KinematicSolver::SolveVelocity(double t_s, KinematicState* state) {
   if (reference_rank_ >= 0 && linear_->rank < reference_rank_) {
     result.status = SolveStatus::kSingular;
     int rank = 0;
-    result.joints_at_fault = JointsInLeftNullSpace(*state, drivers, true, &rank);
+    result.joints_at_fault = JointsInLeftNullSpace(*state, drivers, true, options_.singular_tolerance, &rank);
     result.detail = "velocity: singular configuration";
   }
   return result;
@@ -518,8 +629,9 @@ MobilityReport KinematicSolver::AnalyzeMobility(const KinematicState& state, dou
   report.coordinates = equations_->coordinates();
   report.constraint_rows = equations_->constraint_rows();
   report.driver_rows = equations_->rows() - equations_->constraint_rows();
-  report.redundant_joints = JointsInLeftNullSpace(state, drivers, false, &report.rank_without_drivers);
-  JointsInLeftNullSpace(state, drivers, true, &report.rank_with_drivers);
+  report.redundant_joints =
+      JointsInLeftNullSpace(state, drivers, false, options_.rank_tolerance, &report.rank_without_drivers);
+  JointsInLeftNullSpace(state, drivers, true, options_.rank_tolerance, &report.rank_with_drivers);
   report.mobility = report.coordinates - report.rank_without_drivers;
   report.mobility_with_drivers = report.coordinates - report.rank_with_drivers;
   report.redundant_constraints = report.constraint_rows - report.rank_without_drivers;

@@ -58,11 +58,20 @@ struct SolverOptions {
   double angle_tolerance = 1e-12;      // |Phi_i| for angle and cosine rows at convergence
   // a pivot below rank_tolerance * the largest pivot counts as zero in the rank-revealing factorisations
   double rank_tolerance = 1e-9;
+  // after a failed solve, a Jacobian whose rank to this looser tolerance is below the reference rank
+  // (with a small residual) makes the outcome kSingular
+  double singular_tolerance = 1e-4;
   // systems with at most this many coordinates use dense factorisations, larger ones sparse
   int dense_max_coordinates = 64;
   int max_backtracks = 16;
-  // reuse the last factorisation for the next solve's first steps while Newton contracts fast enough
-  // (simplified Newton); the final steps always use a fresh Jacobian
+  // after Newton fails, at most this many Levenberg-Marquardt steps toward a least-squares point
+  int max_least_squares_iterations = 200;
+  // the length (mm) that makes angle rows and rotation coordinates commensurate with lengths in the
+  // rank decisions, least-squares steps and merit; 0: the RMS of the model's joint offsets
+  double length_scale_mm = 0;
+  // keep the last factorisation (from an earlier iterate or frame) while each step shrinks the
+  // residual at least 4-fold (simplified Newton), refactorising otherwise; the converged residual
+  // is evaluated exactly either way, so accuracy is the same and only the step count changes
   bool reuse_factorization = true;
 };
 
@@ -77,6 +86,7 @@ class KinematicSolver {
   const KinematicModel& model() const { return model_; }
   const std::vector<std::string>& problems() const { return problems_; }
   const ConstraintEquations& equations() const { return *equations_; }
+  double length_scale_mm() const { return length_scale_mm_; }
   KinematicState InitialState() const { return model_.InitialState(); }
 
   // The driver's function of time; starts as the model's profile.
@@ -112,9 +122,11 @@ class KinematicSolver {
   bool Factorize(const KinematicState& q, const DriverValues& drivers);
   // x = the minimum-norm least-squares solution of Phi_q x = rhs with the current factorisation
   void SolveLinear(const Eigen::VectorXd& rhs, Eigen::VectorXd* x);
+  // Levenberg-Marquardt from *state; true when it stops at a least-squares (stationary) point
+  bool LeastSquares(const DriverValues& drivers, KinematicState* state, Eigen::VectorXd* phi, int* iterations);
   std::vector<std::string> JointsByResidual(const Eigen::VectorXd& phi) const;
   std::vector<std::string> JointsInLeftNullSpace(const KinematicState& q, const DriverValues& drivers,
-                                                 bool with_drivers, int* rank) const;
+                                                 bool with_drivers, double tolerance, int* rank) const;
   void Orthonormalize(KinematicState* state) const;
 
   KinematicModel model_;
@@ -123,7 +135,10 @@ class KinematicSolver {
   std::unique_ptr<ConstraintEquations> equations_;
   std::vector<DriverProfile> profiles_;
   std::unique_ptr<Linear> linear_;
-  int reference_rank_ = -1;  // rank at the last analysed converged configuration
+  int reference_rank_ = -1;
+  double length_scale_mm_ = 1.0;
+  Eigen::VectorXd row_scale_, col_scale_;  // D_r (angle rows) and D_c (rotation columns)
+  std::vector<double> entry_scale_;        // D_r J D_c entry by entry  // rank at the last analysed converged configuration
 };
 
 }  // namespace unfurl

@@ -75,6 +75,29 @@ struct RopeDesc {
   SourceLoc loc;
 };
 
+// [[ring_perturbation]]: one fabrication error on one joint of the seven-bar ring (issue: tolerances)
+struct RingPerturbationDesc {
+  Param<std::string> joint;               // e.g. "loop3_u1" (docs/seven-bar.md names them)
+  Param<std::string> kind;                // "axis_tilt" (amount in deg) or "point_shift" (mm)
+  Param<Eigen::Vector3d> direction;       // in the joint's frame
+  Param<double> amount;
+  SourceLoc loc;
+};
+
+// [ring]: the seven-bar spatial ring between neighbouring ribs (thesis ch. 4, docs/seven-bar.md);
+// only when the table is given. The ribs follow the six-bar; the ring is solved alongside.
+struct RingDesc {
+  bool present = false;
+  Param<double> mount_distance_mm;  // the U joints' distance from the rib hinge, along the rib
+  Param<double> mount_height_mm;    // and off the rib's line in its plane
+  Param<double> mount_offset_mm;    // and off the rib's plane
+  Param<double> stroke_min_mm;
+  Param<double> stroke_max_mm;
+  Param<int> mobility;              // what the ring's Jacobian rank must show; `check` fails otherwise
+  std::vector<RingPerturbationDesc> perturbations;
+  SourceLoc loc;
+};
+
 // [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
 struct PartDesc {
   Param<std::string> name;
@@ -119,6 +142,7 @@ struct SceneDesc {
   LayoutDesc layout;
   LoadDesc load;
   RopeDesc rope;
+  RingDesc ring;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   RenderDesc render;

@@ -281,6 +281,7 @@ class SceneParser {
     scene.layout = ParseLayout(root);
     scene.load = ParseLoad(root);
     scene.rope = ParseRope(root);
+    scene.ring = ParseRing(root);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
@@ -288,10 +289,13 @@ class SceneParser {
   }
 
  private:
-  static inline const Names kSections = {"scene", "mechanism", "drive", "layout", "load",
-                                         "rope",  "render",    "view",  "part"};
+  static inline const Names kSections = {"scene", "mechanism", "drive",  "layout", "load",
+                                         "rope",  "ring",      "render", "view",   "part",
+                                         "ring_perturbation"};
 
-  static bool IsArrayOfTables(std::string_view name) { return name == "view" || name == "part"; }
+  static bool IsArrayOfTables(std::string_view name) {
+    return name == "view" || name == "part" || name == "ring_perturbation";
+  }
 
   // Top-level names are tables, so the message shows them as headers: [x] or [[x]].
   void RejectUnknownSections(const toml::table& root) const {
@@ -477,6 +481,51 @@ class SceneParser {
     rope.drum_radius_mm = r.Number("drum_radius_mm", 30.0);
     RequirePositive(rope.drum_radius_mm, "drum_radius_mm");
     return rope;
+  }
+
+  RingDesc ParseRing(const toml::table& root) const {
+    TableReader r = Section(root, "ring",
+                            {"mount_distance_mm", "mount_height_mm", "mount_offset_mm", "stroke_min_mm",
+                             "stroke_max_mm", "mobility"});
+    r.RejectUnknownKeys();
+    // defaults: docs/seven-bar.md
+    RingDesc ring;
+    ring.present = root.get("ring") != nullptr;
+    ring.loc = r.loc();
+    ring.mount_distance_mm = r.Number("mount_distance_mm", 400.0);
+    RequirePositive(ring.mount_distance_mm, "mount_distance_mm");
+    ring.mount_height_mm = r.Number("mount_height_mm", 0.0);
+    ring.mount_offset_mm = r.Number("mount_offset_mm", 0.0);
+    ring.stroke_min_mm = r.Number("stroke_min_mm", 15.0);
+    RequirePositive(ring.stroke_min_mm, "stroke_min_mm");
+    ring.stroke_max_mm = r.Number("stroke_max_mm", 400.0);
+    if (!(ring.stroke_max_mm.value > ring.stroke_min_mm.value)) {
+      Fail(ring.stroke_max_mm.loc, "'stroke_max_mm' must be greater than stroke_min_mm (" +
+                                       FormatNumber(ring.stroke_min_mm.value) + "), got " +
+                                       FormatNumber(ring.stroke_max_mm.value));
+    }
+    ring.mobility = r.Integer("mobility", 1, 0, 1000000);
+    const Names keys = {"joint", "kind", "direction", "amount"};
+    for (const toml::table* table : ArrayOfTables(root, "ring_perturbation")) {
+      TableReader t(path_, table, "[[ring_perturbation]]", LocOf(path_, table->source()), keys);
+      t.RejectUnknownKeys();
+      RingPerturbationDesc p;
+      p.loc = t.loc();
+      p.joint = t.RequiredString("joint");
+      p.kind = t.String("kind", "axis_tilt");
+      if (p.kind.value != "axis_tilt" && p.kind.value != "point_shift") {
+        Fail(p.kind.loc, "'kind' must be 'axis_tilt' (amount in deg) or 'point_shift' (mm), got '" +
+                             p.kind.value + "'");
+      }
+      p.direction = t.Vector3("direction", Eigen::Vector3d::UnitX(), false);
+      if (p.direction.value.norm() == 0.0) Fail(p.direction.loc, "'direction' must not be zero");
+      p.amount = t.Number("amount", 0.1);
+      ring.perturbations.push_back(p);
+    }
+    if (!ring.perturbations.empty() && !ring.present) {
+      Fail(ring.perturbations.front().loc, "[[ring_perturbation]] needs a [ring] table");
+    }
+    return ring;
   }
 
   RenderDesc ParseRender(const toml::table& root) const {

@@ -205,6 +205,69 @@ TEST(CliTest, SliderDriveFromTheDeadCentreIsRefused) {
                        "cannot turn the crank (joints p1, p2, p3)\n");
 }
 
+// The seven-bar ring (scenes/seven_bar.toml): mobility 1 by rank although Kutzbach counts 0, ribs
+// in step when nominal, out of step when one axis is tilted, and the scene's mistakes named.
+TEST(CliTest, SevenBarRingReportsItsMobilityByRank) {
+  const RunResult r = RunUnfurl("check scenes/seven_bar.toml");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("seven-bar ring: 8 loops, 240 coordinates, 240 joint equations: Kutzbach 0, "
+                       "rank 239, mobility 1 (1 redundant)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("ribs out of step by at most 0.000000 deg"), std::string::npos) << r.out;
+}
+
+TEST(CliTest, SevenBarSolveWritesEveryRibAndSlider) {
+  const RunResult r = RunUnfurl("solve scenes/seven_bar.toml --samples 3");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string header = r.out.substr(0, r.out.find('\n'));
+  EXPECT_NE(header.find(",ring_rib0_deg,ring_rib1_deg,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",ring_slider7_mm,ring_slider7_mm_s,ring_out_of_step_deg"), std::string::npos) << header;
+  EXPECT_EQ(r.out.find("nan"), std::string::npos);
+  // the stowed rib stands 180 - 103.317 = 76.683 deg above the radial line; the leg is 124.094 mm
+  EXPECT_NE(r.out.find(",76.682868,76.682868,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(",124.093742,"), std::string::npos) << r.out;
+}
+
+TEST(CliTest, TiltedAxisPutsRibsOutOfStep) {
+  const std::string base = SceneVariant("", "") + "\n[[ring_perturbation]]\njoint = \"loop3_u1\"\n"
+                           "kind = \"axis_tilt\"\ndirection = [1.0, 0.0, 0.0]\namount = ";
+  const std::filesystem::path dir = ScratchDir("cli_ring_tilt");
+  std::string seven = base;
+  seven.replace(seven.find("name = \"six_bar\""), 16, "name = \"tilt\"");
+  const std::string ring =
+      "[ring]\nmount_distance_mm = 400.0\nmobility = 1\n\n";
+  seven.insert(seven.find("[render]"), ring);
+  auto spread = [&](const std::string& amount) {
+    const std::string path = WriteText(dir / ("s" + amount + ".toml"), seven + amount + "\n");
+    const RunResult r = RunUnfurl("check " + path);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    const std::size_t at = r.out.find("out of step by at most ");
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + 23));
+  };
+  const double small = spread("0.1"), large = spread("0.2");
+  EXPECT_GT(small, 0.01);       // docs/seven-bar.md: 0.0311 deg for 0.1 deg out of the rib's plane
+  EXPECT_NEAR(large / small, 2.0, 0.05);
+  // a joint that does not exist is named with the scene line
+  const std::string bad = seven + "0.1\n";
+  std::string text = bad;
+  text.replace(text.find("loop3_u1"), 8, "loop3_u9");
+  const std::string path = WriteText(dir / "bad.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(text, "loop3_u9")) +
+                       ":9: error: joint 'loop3_u9': no such joint to perturb\n");
+}
+
+TEST(CliTest, RingMobilityOtherThanTheSceneSaysIsRefused) {
+  const Variant v = CheckVariant("cli_ring_mobility", "\n[render]", "\n[ring]\nmobility = 2\n\n[render]");
+  EXPECT_EQ(v.result.exit_code, 2);
+  EXPECT_NE(v.result.err.find(":12: error: the seven-bar ring's Jacobian has rank 239 of 240 coordinates: "
+                              "mobility 1, not the 2 the scene expects\n"),
+            std::string::npos)
+      << v.result.err;
+}
+
 TEST(CliTest, OutputFolderThatCannotBeCreated) {
   const RunResult r = RunUnfurl("render --out /dev/null/out --frames 1 --size 32x32");
   EXPECT_EQ(r.exit_code, 2);
