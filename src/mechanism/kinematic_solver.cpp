@@ -31,6 +31,12 @@ std::string Format(const char* format, double a, double b) {
   return buffer;
 }
 
+// worst first; shares equal to 9 digits keep the model's order, so ties do not depend on round-off
+void SortByShare(const std::vector<double>& share, double largest, std::vector<int>* order) {
+  auto key = [&](int j) { return std::round(share[j] / largest * 1e9); };
+  std::stable_sort(order->begin(), order->end(), [&](int a, int b) { return key(a) > key(b); });
+}
+
 }  // namespace
 
 const char* ToString(SolveStatus status) {
@@ -288,7 +294,7 @@ std::vector<std::string> KinematicSolver::JointsByResidual(const Eigen::VectorXd
   for (int j = 0; j < model_.joint_count(); ++j) {
     if (largest > 0 && share[j] >= kFaultShare * largest) order.push_back(j);
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share[a] > share[b]; });
+  SortByShare(share, largest, &order);
   std::vector<std::string> names;
   for (int j : order) names.push_back(model_.joint(j).name);
   return names;
@@ -365,7 +371,7 @@ std::vector<std::string> KinematicSolver::JointsInLeftNullSpace(const KinematicS
     // shares are squared components of unit null vectors; 1e-12 keeps round-off out
     if (largest > 0 && share[j] >= 1e-12 && share[j] >= kFaultShare * kFaultShare * largest) order.push_back(j);
   }
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return share[a] > share[b]; });
+  SortByShare(share, largest, &order);
   std::vector<std::string> names;
   for (int j : order) names.push_back(model_.joint(j).name);
   return names;

@@ -195,10 +195,11 @@ TEST_F(SixBarModelTest, DrivingPastTheFourBarsReachIsAValueNamingP4P5P6) {
   EXPECT_FALSE(Contains(result.joints_at_fault, "p3")) << result.detail;
   EXPECT_FALSE(Contains(result.joints_at_fault, "slider")) << result.detail;
   EXPECT_GT(result.residual_norm, 1.0);
-  // the least-squares point leaves the 2 mm gap spread over the four-bar's joints, worst first
+  // the least-squares point leaves the 2 mm gap spread over the four-bar's joints: equal shares at
+  // p4, p5, p6 (one force along the aligned coupler and rocker) in model order, then p1
   EXPECT_EQ(result.detail,
             "driver 'theta1' out of range at t = 0 s (largest residual 1.93): the joints cannot all close "
-            "(joints p5, p6, p4, p1)");
+            "(joints p4, p5, p6, p1)");
   for (const Eigen::Vector3d& p : q.p_WB_mm) EXPECT_TRUE(p.allFinite());
   // back in range, the same solver recovers from the failed iterate's neighbourhood
   solver.SetDriverProfile(0, DriverProfile{70 * kDeg, 0.0, 0.0, 0.0});

@@ -215,6 +215,27 @@ TEST(SceneParserErrorTest, UnknownKeyFarFromAnyListsTheValidKeys) {
             "theta1_rate_deg_s, x_start_mm, x_rate_mm_s, t_start_s, t_end_s, sample_interval_s");
 }
 
+TEST(SceneParserErrorTest, RingAndItsPerturbations) {
+  EXPECT_EQ(ErrorOf("[ring]\nstroke_min_mm = 50\nstroke_max_mm = 40\n"),
+            "s.toml:3:17: error: 'stroke_max_mm' must be greater than stroke_min_mm (50), got 40");
+  EXPECT_EQ(ErrorOf("[ring]\n[[ring_perturbation]]\njoint = \"loop0_u1\"\ndirection = [0, 0, 0]\n"),
+            "s.toml:4:13: error: 'direction' must not be zero");
+  EXPECT_EQ(ErrorOf("[ring]\n[[ring_perturbation]]\njoint = \"loop0_u1\"\nkind = \"bend\"\n"),
+            "s.toml:4:8: error: 'kind' must be 'axis_tilt' (amount in deg) or 'point_shift' (mm), got 'bend'");
+  EXPECT_EQ(ErrorOf("[[ring_perturbation]]\njoint = \"loop0_u1\"\n"),
+            "s.toml:1:1: error: [[ring_perturbation]] needs a [ring] table");
+  EXPECT_EQ(ErrorOf("[ring]\n[[ring_perturbation]]\namount = 0.1\n"),
+            "s.toml:2:1: error: missing required key 'joint' in [[ring_perturbation]]");
+}
+
+TEST(SceneParserTest, RingIsPresentOnlyWhenGiven) {
+  EXPECT_FALSE(ParseScene("", "s.toml").ring.present);
+  const SceneDesc scene = ParseScene("[ring]\nmount_distance_mm = 300\n", "s.toml");
+  EXPECT_TRUE(scene.ring.present);
+  EXPECT_EQ(scene.ring.mount_distance_mm.value, 300.0);
+  EXPECT_EQ(scene.ring.mobility.value, 1);
+}
+
 TEST(SceneParserErrorTest, LoadKeysAreTyped) {
   EXPECT_EQ(ErrorOf("[load]\ngravity = 1\n"), "s.toml:2:11: error: 'gravity' must be true or false");
   EXPECT_EQ(ErrorOf("[load]\nrib_mass_kg = -0.4\n"),
