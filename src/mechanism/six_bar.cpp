@@ -24,10 +24,11 @@ Eigen::Vector2d Unit(double angle) { return Eigen::Vector2d(std::cos(angle), std
 // the unit vector turned a quarter counter-clockwise: d/d(angle) of Unit(angle)
 Eigen::Vector2d Normal(double angle) { return Eigen::Vector2d(-std::sin(angle), std::cos(angle)); }
 
+// an angle within one turn of [0, 2 pi) into it (atan2 results and sums of two of them)
 double WrapPositive(double angle) {
-  double a = std::fmod(angle, 2.0 * kPi);
-  if (a < 0) a += 2.0 * kPi;
-  return a;
+  if (angle < 0) angle += 2.0 * kPi;
+  if (angle >= 2.0 * kPi) angle -= 2.0 * kPi;
+  return angle;
 }
 
 // |p6 - p4| for a crank angle: the four-bar's diagonal E of App. A.1
@@ -114,8 +115,10 @@ SixBarSolution SolveSixBar(const SixBarGeometry& g, double theta1_rad) {
   // App. A.3's output angle, theta0 = 2 pi - ((gamma - phi) + (alpha + beta)); since the rocker
   // points at pi + phi - (alpha + beta), theta0 = rocker + pi - gamma
   pose.theta0_rad = WrapPositive(pose.rocker_rad + kPi - g.gamma_rad);
-  const double cos_mu = d_45.dot(d_65) / (d_45.norm() * d_65.norm());
-  pose.transmission_rad = std::acos(std::clamp(cos_mu, -1.0, 1.0));
+  // the transmission angle between coupler and rocker, from their directions: |rocker - coupler|
+  // brought into [0, pi]
+  const double mu = std::abs(std::remainder(pose.rocker_rad - pose.coupler_rad, 2.0 * kPi));
+  pose.transmission_rad = mu;
   return solution;
 }
 
