@@ -58,7 +58,8 @@ std::string ClosureFailure(const SixBarGeometry& g, double theta1) {
 }  // namespace
 
 double SixBarGeometry::L6_mm() const { return std::hypot(C3_mm(), C4_mm); }
-double SixBarGeometry::phi_rad() const { return std::atan2(C4_mm, C3_mm()); }
+// C3 > 0 (lengths are positive), so atan is atan2 here, and cheaper
+double SixBarGeometry::phi_rad() const { return std::atan(C4_mm / C3_mm()); }
 
 SixBarSolution SolveSixBar(const SixBarGeometry& g, double theta1_rad) {
   SixBarSolution solution;
@@ -117,7 +118,9 @@ SixBarSolution SolveSixBar(const SixBarGeometry& g, double theta1_rad) {
   pose.theta0_rad = WrapPositive(pose.rocker_rad + kPi - g.gamma_rad);
   // the transmission angle between coupler and rocker, from their directions: |rocker - coupler|
   // brought into [0, pi]
-  const double mu = std::abs(std::remainder(pose.rocker_rad - pose.coupler_rad, 2.0 * kPi));
+  double mu = std::abs(pose.rocker_rad - pose.coupler_rad);  // in [0, 3 pi): coupler in (-pi, pi]
+  if (mu > 2.0 * kPi) mu -= 2.0 * kPi;
+  if (mu > kPi) mu = 2.0 * kPi - mu;
   pose.transmission_rad = mu;
   return solution;
 }
