@@ -4,6 +4,7 @@
 
 #include "mechanism/kinematic_ring_example.h"
 #include "mechanism/kinematic_solver.h"
+#include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar.h"
 #include "mechanism/six_bar_model.h"
 
@@ -98,6 +99,37 @@ BENCHMARK(BM_Ring)
     ->Args({48, 1, 0})
     ->Args({48, 0, 0})
     ->Args({48, 1, 1})
+    ->Unit(benchmark::kMicrosecond);
+
+// The thesis's seven-bar ring itself (seven_bar_ring.h): N loops of U-P-U legs between N ribs,
+// rib 0's hinge driven from stowed (76.683 deg) to deployed (0.5715 deg) and back in 160 frames,
+// each solve warm-started from the last frame's solution.
+void BM_SevenBarRing(benchmark::State& state) {
+  SevenBarParams params;
+  params.ribs = static_cast<int>(state.range(0));
+  KinematicSolver solver(BuildSevenBarRing(params));
+  KinematicState q = solver.InitialState();
+  const DriverIndex drive_index = solver.model().FindDriver("rib0_angle");
+  solver.SetDriverProfile(drive_index, DriverProfile{params.stowed_deg * kDeg, 0.0, 0.0, 0.0});
+  solver.SolvePosition(0.0, &q);  // the once-per-model rank analysis: not timed
+  PingPong drive(params.deployed_deg * kDeg, params.stowed_deg * kDeg, 160);
+  int failures = 0;
+  for (auto _ : state) {
+    solver.SetDriverProfile(drive_index, DriverProfile{drive.Next(), 0.0, 0.0, 0.0});
+    const SolveResult result = state.range(1) ? solver.Solve(0.0, &q) : solver.SolvePosition(0.0, &q);
+    failures += result.ok() ? 0 : 1;
+    benchmark::DoNotOptimize(q.p_WB_mm.data());
+  }
+  state.counters["failures"] = failures;
+  state.counters["coordinates"] = solver.equations().coordinates();
+  state.SetItemsProcessed(state.iterations());
+}
+BENCHMARK(BM_SevenBarRing)
+    ->ArgNames({"ribs", "rates"})
+    ->Args({8, 0})
+    ->Args({8, 1})
+    ->Args({48, 0})
+    ->Args({48, 1})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

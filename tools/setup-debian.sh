@@ -11,6 +11,7 @@ packages=(
   libpng-dev                 # libpng: PNG frames and figures
   libtomlplusplus-dev        # toml++: scene files
   libgtest-dev               # GoogleTest: the test suite
+  libbenchmark-dev           # Google Benchmark: build/mechanism_bench
 )
 
 missing=()

@@ -2,7 +2,9 @@
 // message naming the file and line. None of these needs a GL context.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <regex>
+#include <sstream>
 
 #include "app/run_unfurl.h"
 #include "image/png.h"
@@ -329,6 +331,33 @@ TEST(CliTest, SolveWritesTheThesisRun) {
   EXPECT_EQ(n.exit_code, 0) << n.err;
   EXPECT_EQ(std::count(n.out.begin(), n.out.end(), '\n'), 6);
   EXPECT_NE(n.out.find("\n2.000000,18.000000,"), std::string::npos) << n.out;
+}
+
+// The thesis's MATLAB run from the scene made for it: t = 0:0.05:8, x from 70 mm rising with theta1.
+TEST(CliTest, SolveReproducesTheMatlabRunOfTheLinkageScene) {
+  const std::filesystem::path dir = ScratchDir("cli_solve_linkage");
+  const RunResult r = RunUnfurl("solve scenes/six_bar_linkage.toml --csv " + (dir / "run.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(ReadText(dir / "run.csv"));
+  std::string line;
+  std::getline(csv, line);
+  int rows = 0;
+  double last_x = -1;
+  while (std::getline(csv, line)) {
+    std::vector<double> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(std::stod(cell));
+    ASSERT_GE(cells.size(), 21u);
+    for (double v : cells) ASSERT_TRUE(std::isfinite(v)) << line;
+    EXPECT_NEAR(cells[0], 0.05 * rows, 1e-9);  // t_s
+    EXPECT_NEAR(cells[1], 0.45 * rows, 1e-9);  // theta1_deg = 9 deg/s * t
+    if (rows == 0) EXPECT_NEAR(cells[5], 70.0, 1e-9);  // x_mm starts at 70
+    if (rows > 0) EXPECT_GT(cells[5], last_x);        // and rises as theta1 opens
+    last_x = cells[5];
+    ++rows;
+  }
+  EXPECT_EQ(rows, 161);
+  EXPECT_NEAR(last_x, 140.915554, 1e-6);
 }
 
 TEST(CliTest, DiffExitCodes) {
