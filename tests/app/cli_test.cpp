@@ -351,8 +351,11 @@ TEST(CliTest, SolveReproducesTheMatlabRunOfTheLinkageScene) {
     for (double v : cells) ASSERT_TRUE(std::isfinite(v)) << line;
     EXPECT_NEAR(cells[0], 0.05 * rows, 1e-9);  // t_s
     EXPECT_NEAR(cells[1], 0.45 * rows, 1e-9);  // theta1_deg = 9 deg/s * t
-    if (rows == 0) EXPECT_NEAR(cells[5], 70.0, 1e-9);  // x_mm starts at 70
-    if (rows > 0) EXPECT_GT(cells[5], last_x);        // and rises as theta1 opens
+    if (rows == 0) {
+      EXPECT_NEAR(cells[5], 70.0, 1e-9);  // x_mm starts at 70
+    } else {
+      EXPECT_GT(cells[5], last_x);  // and rises as theta1 opens
+    }
     last_x = cells[5];
     ++rows;
   }
