@@ -566,7 +566,11 @@ bool KinematicSolver::LeastSquares(const DriverValues& drivers, KinematicState* 
   return false;
 }
 
-SolveResult KinematicSolver::SolveVelocity(double t_s, KinematicState* state) {
+// Velocities from Phi_q v = -Phi_t, or accelerations from Phi_q a = gamma (which needs v): one
+// linear solve with the position's Jacobian. A rank below the assembled configuration's is a
+// singular configuration, reported with the joints in the Jacobian's left null space.
+SolveResult KinematicSolver::SolveRates(double t_s, KinematicState* state, bool acceleration) {
+  const std::string what = acceleration ? "acceleration" : "velocity";
   SolveResult result;
   if (!problems_.empty()) {
     result.status = SolveStatus::kInvalidModel;
@@ -576,44 +580,35 @@ SolveResult KinematicSolver::SolveVelocity(double t_s, KinematicState* state) {
   const DriverValues drivers = DriversAt(t_s);
   if (!Factorize(*state, drivers)) {
     result.status = SolveStatus::kSingular;
-    result.detail = "velocity: the Jacobian cannot be factorised";
+    result.detail = what + ": the Jacobian cannot be factorised";
     return result;
   }
   result.rank = linear_->rank;
-  Eigen::VectorXd phi_t(equations_->rows());
-  equations_->TimeDerivative(*state, drivers, &phi_t);
-  Eigen::VectorXd v;
-  SolveLinear(-phi_t, &v);
-  state->v = v;
+  Eigen::VectorXd rhs(equations_->rows());
+  if (acceleration) {
+    equations_->Gamma(*state, drivers, &rhs);
+  } else {
+    equations_->TimeDerivative(*state, drivers, &rhs);
+    rhs = -rhs;
+  }
+  Eigen::VectorXd x;
+  SolveLinear(rhs, &x);
+  (acceleration ? state->a : state->v) = x;
   if (reference_rank_ >= 0 && linear_->rank < reference_rank_) {
     result.status = SolveStatus::kSingular;
     int rank = 0;
     result.joints_at_fault = JointsInLeftNullSpace(*state, drivers, true, options_.singular_tolerance, &rank);
-    result.detail = "velocity: singular configuration";
+    result.detail = what + ": singular configuration";
   }
   return result;
 }
 
+SolveResult KinematicSolver::SolveVelocity(double t_s, KinematicState* state) {
+  return SolveRates(t_s, state, false);
+}
+
 SolveResult KinematicSolver::SolveAcceleration(double t_s, KinematicState* state) {
-  SolveResult result;
-  if (!problems_.empty()) {
-    result.status = SolveStatus::kInvalidModel;
-    result.detail = problems_.front();
-    return result;
-  }
-  const DriverValues drivers = DriversAt(t_s);
-  if (!Factorize(*state, drivers)) {
-    result.status = SolveStatus::kSingular;
-    result.detail = "acceleration: the Jacobian cannot be factorised";
-    return result;
-  }
-  result.rank = linear_->rank;
-  Eigen::VectorXd gamma(equations_->rows());
-  equations_->Gamma(*state, drivers, &gamma);
-  Eigen::VectorXd a;
-  SolveLinear(gamma, &a);
-  state->a = a;
-  return result;
+  return SolveRates(t_s, state, true);
 }
 
 SolveResult KinematicSolver::Solve(double t_s, KinematicState* state) {

@@ -122,6 +122,7 @@ class KinematicSolver {
   bool Factorize(const KinematicState& q, const DriverValues& drivers);
   // x = the minimum-norm least-squares solution of Phi_q x = rhs with the current factorisation
   void SolveLinear(const Eigen::VectorXd& rhs, Eigen::VectorXd* x);
+  SolveResult SolveRates(double t_s, KinematicState* state, bool acceleration);
   // Levenberg-Marquardt from *state; true when it stops at a least-squares (stationary) point
   bool LeastSquares(const DriverValues& drivers, KinematicState* state, Eigen::VectorXd* phi, int* iterations);
   std::vector<std::string> JointsByResidual(const Eigen::VectorXd& phi) const;

@@ -231,6 +231,13 @@ void RequirePositive(const Param<double>& p, std::string_view key) {
   }
 }
 
+// a number that must be > 0 (a length, a mass), defaulted to `fallback`
+Param<double> PositiveNumber(const TableReader& r, std::string_view key, double fallback) {
+  Param<double> p = r.Number(key, fallback);
+  RequirePositive(p, key);
+  return p;
+}
+
 void RequireOpenRange(const Param<double>& p, std::string_view key, double lo, double hi) {
   if (!(p.value > lo && p.value < hi)) {
     Fail(p.loc, "'" + std::string(key) + "' must be in (" + FormatNumber(lo) + ", " +
@@ -421,8 +428,7 @@ class SceneParser {
                               FormatNumber(d.t_start_s.value) + "), got " +
                               FormatNumber(d.t_end_s.value));
     }
-    d.sample_interval_s = r.Number("sample_interval_s", 0.05);
-    RequirePositive(d.sample_interval_s, "sample_interval_s");
+    d.sample_interval_s = PositiveNumber(r, "sample_interval_s", 0.05);
     if ((d.t_end_s.value - d.t_start_s.value) / d.sample_interval_s.value > 1e6) {
       Fail(d.sample_interval_s.loc, "'sample_interval_s' gives more than a million samples");
     }
@@ -436,8 +442,7 @@ class SceneParser {
     LayoutDesc l;
     l.loc = r.loc();
     l.ribs = r.Integer("ribs", 8, 1, 64);
-    l.p1_radius_mm = r.Number("p1_radius_mm", 270.0);
-    RequirePositive(l.p1_radius_mm, "p1_radius_mm");
+    l.p1_radius_mm = PositiveNumber(r, "p1_radius_mm", 270.0);
     l.p1_height_mm = r.Number("p1_height_mm", 50.0);
     l.azimuth0_deg = r.Number("azimuth0_deg", 0.0);
     return l;
@@ -451,13 +456,10 @@ class SceneParser {
     LoadDesc l;
     l.loc = r.loc();
     l.gravity = r.Boolean("gravity", true);
-    l.rib_mass_kg = r.Number("rib_mass_kg", 0.4);
-    RequirePositive(l.rib_mass_kg, "rib_mass_kg");
-    l.rib_cg_mm = r.Number("rib_cg_mm", 612.3);
-    RequirePositive(l.rib_cg_mm, "rib_cg_mm");
+    l.rib_mass_kg = PositiveNumber(r, "rib_mass_kg", 0.4);
+    l.rib_cg_mm = PositiveNumber(r, "rib_cg_mm", 612.3);
     l.rib_cg_angle_deg = r.Number("rib_cg_angle_deg", 0.0);
-    l.g_m_s2 = r.Number("g_m_s2", 9.81);
-    RequirePositive(l.g_m_s2, "g_m_s2");
+    l.g_m_s2 = PositiveNumber(r, "g_m_s2", 9.81);
     return l;
   }
 
@@ -471,15 +473,11 @@ class SceneParser {
     RopeDesc rope;
     rope.present = root.get("rope") != nullptr;
     rope.loc = r.loc();
-    rope.fixed_radius_mm = r.Number("fixed_radius_mm", 234.3);
-    RequirePositive(rope.fixed_radius_mm, "fixed_radius_mm");
-    rope.fixed_pulley_radius_mm = r.Number("fixed_pulley_radius_mm", 30.0);
-    RequirePositive(rope.fixed_pulley_radius_mm, "fixed_pulley_radius_mm");
-    rope.slider_pulley_radius_mm = r.Number("slider_pulley_radius_mm", 10.0);
-    RequirePositive(rope.slider_pulley_radius_mm, "slider_pulley_radius_mm");
+    rope.fixed_radius_mm = PositiveNumber(r, "fixed_radius_mm", 234.3);
+    rope.fixed_pulley_radius_mm = PositiveNumber(r, "fixed_pulley_radius_mm", 30.0);
+    rope.slider_pulley_radius_mm = PositiveNumber(r, "slider_pulley_radius_mm", 10.0);
     rope.slider_pulley_offset_mm = r.Number("slider_pulley_offset_mm", 0.0);
-    rope.drum_radius_mm = r.Number("drum_radius_mm", 30.0);
-    RequirePositive(rope.drum_radius_mm, "drum_radius_mm");
+    rope.drum_radius_mm = PositiveNumber(r, "drum_radius_mm", 30.0);
     return rope;
   }
 
@@ -492,12 +490,10 @@ class SceneParser {
     RingDesc ring;
     ring.present = root.get("ring") != nullptr;
     ring.loc = r.loc();
-    ring.mount_distance_mm = r.Number("mount_distance_mm", 400.0);
-    RequirePositive(ring.mount_distance_mm, "mount_distance_mm");
+    ring.mount_distance_mm = PositiveNumber(r, "mount_distance_mm", 400.0);
     ring.mount_height_mm = r.Number("mount_height_mm", 0.0);
     ring.mount_offset_mm = r.Number("mount_offset_mm", 0.0);
-    ring.stroke_min_mm = r.Number("stroke_min_mm", 15.0);
-    RequirePositive(ring.stroke_min_mm, "stroke_min_mm");
+    ring.stroke_min_mm = PositiveNumber(r, "stroke_min_mm", 15.0);
     ring.stroke_max_mm = r.Number("stroke_max_mm", 400.0);
     if (!(ring.stroke_max_mm.value > ring.stroke_min_mm.value)) {
       Fail(ring.stroke_max_mm.loc, "'stroke_max_mm' must be greater than stroke_min_mm (" +
