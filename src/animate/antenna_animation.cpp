@@ -12,7 +12,8 @@ namespace unfurl {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
 // how many steps of the drive the constructor solves to prove the linkage closes throughout
 constexpr int kClosureSamples = 2000;
 
@@ -74,13 +75,40 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
   CheckDriveStaysFeasible();
 
+  // the seven-bar ring hinges where p6 is and swings with the rocker: its rib angle above the
+  // radial line is 180 deg - rocker (docs/frames.md)
+  if (scene_.ring.present) {
+    SevenBarParams p;
+    p.ribs = layout_.ribs;
+    p.azimuth0_deg = scene_.layout.azimuth0_deg.value;
+    p.hinge_radius_mm = layout_.p1_radius_mm - geometry_.C3_mm();
+    p.hinge_height_mm = layout_.p1_height_mm + geometry_.C4_mm;
+    p.mount_distance_mm = scene_.ring.mount_distance_mm.value;
+    p.mount_height_mm = scene_.ring.mount_height_mm.value;
+    p.mount_offset_mm = scene_.ring.mount_offset_mm.value;
+    p.stroke_min_mm = scene_.ring.stroke_min_mm.value;
+    p.stroke_max_mm = scene_.ring.stroke_max_mm.value;
+    p.stowed_deg = 180.0 - PoseAt(TimeAt(0.0)).rocker_rad / kDeg;
+    p.deployed_deg = 180.0 - PoseAt(TimeAt(1.0)).rocker_rad / kDeg;
+    p.duration_s = TimeAt(1.0) - TimeAt(0.0);
+    const std::vector<std::string> problems = CheckSevenBarParams(p);
+    if (!problems.empty()) throw InputError(scene_.ring.loc, problems.front());
+    ring_ = p;
+  }
+
   // bind each part; each file is read once however many parts name it
   for (const PartDesc& desc : scene_.parts) {
     BoundPart part;
     part.name = desc.name.value;
     const std::optional<BodyId> body = BodyFromName(desc.body.value);
-    if (!body) throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
-    part.body = *body;
+    const std::optional<RingBody> ring_body = RingBodyFromName(desc.body.value);
+    if (!body && !ring_body) throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
+    if (ring_body && !ring_) {
+      throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs a [ring] table");
+    }
+    part.on_ring = ring_body.has_value();
+    if (ring_body) part.ring_body = *ring_body;
+    if (body) part.body = *body;
     std::unique_ptr<TriangleMesh>& mesh = meshes_[desc.resolved_path];
     if (!mesh) mesh = std::make_unique<TriangleMesh>(ImportMesh(desc.resolved_path, desc.file.loc));
     part.mesh = mesh.get();
@@ -142,6 +170,48 @@ SixBarSolution AntennaAnimation::MotionAt(double t_s) const { return SolveDriven
 
 SixBarPose AntennaAnimation::PoseAt(double t_s) const { return MotionAt(t_s).pose; }
 
+std::optional<RingBody> RingBodyFromName(const std::string& name) {
+  const std::pair<const char*, RingBody> names[] = {{"ring_cross_a", RingBody::kCrossA},
+                                                    {"ring_housing", RingBody::kHousing},
+                                                    {"ring_stage", RingBody::kStage},
+                                                    {"ring_rod", RingBody::kRod},
+                                                    {"ring_cross_b", RingBody::kCrossB}};
+  for (const auto& [text, body] : names) {
+    if (name == text) return body;
+  }
+  return std::nullopt;
+}
+
+void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<SevenBarLoopPose>& loops,
+                                    DrawList* list) const {
+  const int stages = scene_.ring.telescope_stages.value;
+  const double stage_mm = scene_.ring.stage_length_mm.value;
+  for (const SevenBarLoopPose& loop : loops) {
+    DrawItem item;
+    item.mesh = part.mesh;
+    item.material = part.material;
+    switch (part.ring_body) {
+      case RingBody::kCrossA: item.X_WM = loop.X_W_cross_a * part.X_BM; break;
+      case RingBody::kHousing: item.X_WM = loop.X_W_housing * part.X_BM; break;
+      case RingBody::kRod: item.X_WM = loop.X_W_rod * part.X_BM; break;
+      case RingBody::kCrossB: item.X_WM = loop.X_W_cross_b * part.X_BM; break;
+      case RingBody::kStage: {
+        // the middle stages, evenly between the housing's (starting 6 mm from A) and the rod's
+        // (ending 6 mm short of B), so neighbours overlap however long the leg
+        const double travel = loop.leg_length_mm - 12.0 - stage_mm;
+        for (int j = 1; j + 1 < stages; ++j) {
+          DrawItem stage = item;
+          stage.X_WM = Eigen::Translation3d((6.0 + travel * j / (stages - 1)) * loop.d_W) *
+                       loop.X_W_housing * part.X_BM;
+          list->items.push_back(stage);
+        }
+        continue;
+      }
+    }
+    list->items.push_back(item);
+  }
+}
+
 std::vector<DirectionalLight> StudioLights(const Camera& camera) {
   const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
   const Eigen::Vector3d right = camera.up_W.cross(back).normalized();
@@ -159,9 +229,19 @@ std::vector<DirectionalLight> StudioLights(const Camera& camera) {
 }
 
 DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
-  const std::vector<RibBodyPoses> ribs = PlaceSixBars(PoseAt(t_s), layout_);
+  const SixBarPose pose = PoseAt(t_s);
+  const std::vector<RibBodyPoses> ribs = PlaceSixBars(pose, layout_);
+  // the ring's loops in their symmetric closed form (the nominal ring keeps every rib in step)
+  std::vector<SevenBarLoopPose> loops;
+  if (ring_) {
+    for (int k = 0; k < ring_->ribs; ++k) loops.push_back(SymmetricLoopPose(*ring_, k, kPi - pose.rocker_rad));
+  }
   DrawList list;
   for (const BoundPart& part : parts_) {
+    if (part.on_ring) {
+      AddRingItems(part, loops, &list);
+      continue;
+    }
     const int body = static_cast<int>(part.body);
     const int instances = IsPerRib(part.body) ? layout_.ribs : 1;
     for (int k = 0; k < instances; ++k) {

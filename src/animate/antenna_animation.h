@@ -5,20 +5,29 @@
 #include <Eigen/Geometry>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "animate/draw_list.h"
 #include "mechanism/antenna_layout.h"
 #include "mechanism/drive.h"
+#include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar.h"
 #include "scene/scene_desc.h"
 
 namespace unfurl {
 
+// The seven-bar ring's bodies a part can ride on, one set a loop (docs/seven-bar.md). kStage is
+// the telescopic slider's middle stages, drawn evenly between housing and rod.
+enum class RingBody { kCrossA, kHousing, kStage, kRod, kCrossB };
+std::optional<RingBody> RingBodyFromName(const std::string& name);
+
 // A part ready to draw: its mesh (loaded once per file), body and mount X_BM.
 struct BoundPart {
   std::string name;
+  bool on_ring = false;          // rides on ring_body of every loop, not on a six-bar body
+  RingBody ring_body = RingBody::kHousing;
   BodyId body = BodyId::kHub;
   const TriangleMesh* mesh = nullptr;
   Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();
@@ -48,6 +57,9 @@ class AntennaAnimation {
   SixBarPose PoseAt(double t_s) const;
   // the interval of theta1 over which the linkage closes, holding the drive's start
   const Theta1Interval& feasible_theta1() const { return interval_; }
+  // the seven-bar ring's design, placed on this six-bar's hinges and swinging with its rockers;
+  // only when the scene has a [ring] table
+  const std::optional<SevenBarParams>& ring() const { return ring_; }
 
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;
@@ -61,12 +73,15 @@ class AntennaAnimation {
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
   // toggle or dead centre at any of kClosureSamples instants
   void CheckDriveStaysFeasible();
+  // the items of a part on a ring body, one set a loop
+  void AddRingItems(const BoundPart& part, const std::vector<SevenBarLoopPose>& loops, DrawList* list) const;
 
   SceneDesc scene_;
   SixBarGeometry geometry_;
   ConstantRateDrive drive_;
   BayLayout layout_;
   Theta1Interval interval_;
+  std::optional<SevenBarParams> ring_;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
 };

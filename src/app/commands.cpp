@@ -140,31 +140,10 @@ RopeState RopeStateAt(const SceneDesc& scene, const AntennaAnimation& animation,
   return state;
 }
 
-// The scene's [ring] as the seven-bar module's parameters: the ribs hinge where the six-bar's p6 is,
-// and swing as its rocker does (the rib's angle above the radial line is 180 deg - rocker).
-SevenBarParams RingParamsOf(const SceneDesc& scene, const AntennaAnimation& animation) {
-  SevenBarParams p;
-  p.ribs = scene.layout.ribs.value;
-  p.azimuth0_deg = scene.layout.azimuth0_deg.value;
-  p.hinge_radius_mm = scene.layout.p1_radius_mm.value - animation.geometry().C3_mm();
-  p.hinge_height_mm = scene.layout.p1_height_mm.value + animation.geometry().C4_mm;
-  p.mount_distance_mm = scene.ring.mount_distance_mm.value;
-  p.mount_height_mm = scene.ring.mount_height_mm.value;
-  p.mount_offset_mm = scene.ring.mount_offset_mm.value;
-  p.stroke_min_mm = scene.ring.stroke_min_mm.value;
-  p.stroke_max_mm = scene.ring.stroke_max_mm.value;
-  p.stowed_deg = 180.0 - animation.PoseAt(animation.TimeAt(0.0)).rocker_rad / kDeg;
-  p.deployed_deg = 180.0 - animation.PoseAt(animation.TimeAt(1.0)).rocker_rad / kDeg;
-  p.duration_s = animation.TimeAt(1.0) - animation.TimeAt(0.0);
-  return p;
-}
-
 // The ring solved at the given instants, with the scene's perturbations (the ring then opened at
 // rib 0, docs/seven-bar.md). Throws InputError at the [ring] line for a design that cannot work.
 RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, const std::vector<double>& times) {
-  const SevenBarParams params = RingParamsOf(scene, animation);
-  const std::vector<std::string> design = CheckSevenBarParams(params);
-  if (!design.empty()) throw InputError(scene.ring.loc, design.front());
+  const SevenBarParams& params = *animation.ring();
   const bool perturbed = !scene.ring.perturbations.empty();
   KinematicModel model =
       BuildSevenBar(params, perturbed ? SevenBarTopology::kOpenAtRib0 : SevenBarTopology::kClosedRing,
@@ -322,8 +301,8 @@ int RunCheck(const std::vector<std::string>& args) {
     std::vector<double> times;
     for (int i = 0; i <= 40; ++i) times.push_back(animation.TimeAt(i / 40.0));
     const RingRun run = SolveRing(scene, animation, times);
-    KinematicSolver solver(BuildSevenBar(RingParamsOf(scene, animation), SevenBarTopology::kClosedRing,
-                                         RingParamsOf(scene, animation).stowed_deg));
+    KinematicSolver solver(
+        BuildSevenBar(*animation.ring(), SevenBarTopology::kClosedRing, animation.ring()->stowed_deg));
     const MobilityReport mobility = solver.AnalyzeMobility(solver.InitialState(), 0.0);
     if (mobility.mobility != scene.ring.mobility.value) {
       throw InputError(scene.ring.mobility.loc,

@@ -243,6 +243,44 @@ TriangleMesh Rib(const ThesisPartDimensions& d) {
   return b.Build("rib");
 }
 
+// The seven-bar ring's parts (thesis §4.2: "90 degree parts", linear guide, slider, revolute pins),
+// in the frames of docs/seven-bar.md: x along the joint's first axis or the leg, y along n.
+const Eigen::Isometry3d kZToX(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()));
+const Eigen::Isometry3d kZToY(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()));
+
+// body ring_cross_a or ring_cross_b: the universal joint's spider, its pins along x (u1 or u4)
+// and y (n), centred on the joint
+TriangleMesh RingSpider() {
+  MeshBuilder b;
+  b.AddBox({-6, -6, -6}, {6, 6, 6}, kIdentity);
+  b.AddCylinder({0, 0}, 3.5, -16, 16, 24, kZToX);
+  b.AddCylinder({0, 0}, 3.5, -13, 13, 24, kZToY);
+  return b.Build("ring_spider");
+}
+
+// body ring_housing: the slider's guide, from the spider at A along the leg
+TriangleMesh RingHousing(const ThesisPartDimensions& d) {
+  MeshBuilder b;
+  b.AddBox({-4, -9, -7}, {4, 9, 7}, kIdentity);  // the yoke around the spider's n pin
+  b.AddBox({4, -7, -7}, {6 + d.ring_stage_length_mm, 7, 7}, kIdentity);
+  return b.Build("ring_housing");
+}
+
+// the telescope's middle stages, drawn between housing and rod (they carry no joint of their own)
+TriangleMesh RingStage(const ThesisPartDimensions& d) {
+  MeshBuilder b;
+  b.AddBox({0, -5.5, -5.5}, {d.ring_stage_length_mm, 5.5, 5.5}, kIdentity);
+  return b.Build("ring_stage");
+}
+
+// body ring_rod: the slider's last stage, from the spider at B back along the leg
+TriangleMesh RingRod(const ThesisPartDimensions& d) {
+  MeshBuilder b;
+  b.AddBox({-4, -9, -7}, {4, 9, 7}, kIdentity);
+  b.AddCylinder({0, 0}, 4, -6 - d.ring_stage_length_mm, -4, 24, kZToX);
+  return b.Build("ring_rod");
+}
+
 }  // namespace
 
 double RibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm) {
@@ -264,6 +302,10 @@ std::vector<GeneratedPart> BuildThesisParts(const ThesisPartDimensions& dims) {
   parts.push_back({"link_L4", "link_L4", LinkL4(dims)});
   parts.push_back({"rocker", "rocker", Rocker(dims)});
   parts.push_back({"rib", "rib", Rib(dims)});
+  parts.push_back({"ring_spider", "ring_cross_a", RingSpider()});
+  parts.push_back({"ring_housing", "ring_housing", RingHousing(dims)});
+  parts.push_back({"ring_stage", "ring_stage", RingStage(dims)});
+  parts.push_back({"ring_rod", "ring_rod", RingRod(dims)});
   return parts;
 }
 

@@ -28,6 +28,8 @@ struct ThesisPartDimensions {
   double focal_length_mm = 1600;
   double rim_radius_mm = 1200;
   double rib_thickness_mm = 20;
+  // the seven-bar ring's telescopic slider (thesis §4.2, docs/seven-bar.md): each stage's length
+  double ring_stage_length_mm = 80;
   // the rib's upper edge passes this far above its hinge p6 at the root, so the hinge sits
   // inside the panel; its depth tapers linearly from the root to the tip
   double rib_edge_above_hinge_mm = 22;
@@ -38,7 +40,9 @@ struct ThesisPartDimensions {
 // One generated part: `file_stem` names its file in assets/ (e.g. "bell_crank" -> bell_crank.glb).
 struct GeneratedPart {
   std::string file_stem;
-  std::string body;  // the body it is authored for: hub, bay, bell_crank, link_L2, slider, link_L4, rocker, rib
+  // the body it is authored for: hub, bay, bell_crank, link_L2, slider, link_L4, rocker, rib, or
+  // the seven-bar ring's ring_cross_a (and _b), ring_housing, ring_stage, ring_rod
+  std::string body;
   TriangleMesh mesh;
 };
 

@@ -94,6 +94,9 @@ struct RingDesc {
   Param<double> stroke_min_mm;
   Param<double> stroke_max_mm;
   Param<int> mobility;              // what the ring's Jacobian rank must show; `check` fails otherwise
+  // how the slider is drawn: a telescope of this many stages, each this long (ring_* parts)
+  Param<int> telescope_stages;
+  Param<double> stage_length_mm;
   std::vector<RingPerturbationDesc> perturbations;
   SourceLoc loc;
 };

@@ -292,6 +292,11 @@ class SceneParser {
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
+    for (const PartDesc& part : scene.parts) {
+      if (part.body.value.rfind("ring_", 0) == 0 && !scene.ring.present) {
+        Fail(part.body.loc, "body '" + part.body.value + "' belongs to the seven-bar ring: add a [ring] table");
+      }
+    }
     return scene;
   }
 
@@ -484,7 +489,7 @@ class SceneParser {
   RingDesc ParseRing(const toml::table& root) const {
     TableReader r = Section(root, "ring",
                             {"mount_distance_mm", "mount_height_mm", "mount_offset_mm", "stroke_min_mm",
-                             "stroke_max_mm", "mobility"});
+                             "stroke_max_mm", "mobility", "telescope_stages", "stage_length_mm"});
     r.RejectUnknownKeys();
     // defaults: docs/seven-bar.md
     RingDesc ring;
@@ -501,6 +506,8 @@ class SceneParser {
                                        FormatNumber(ring.stroke_max_mm.value));
     }
     ring.mobility = r.Integer("mobility", 1, 0, 1000000);
+    ring.telescope_stages = r.Integer("telescope_stages", 5, 2, 20);
+    ring.stage_length_mm = PositiveNumber(r, "stage_length_mm", 80.0);
     const Names keys = {"joint", "kind", "direction", "amount"};
     for (const toml::table* table : ArrayOfTables(root, "ring_perturbation")) {
       TableReader t(path_, table, "[[ring_perturbation]]", LocOf(path_, table->source()), keys);
@@ -596,7 +603,9 @@ class SceneParser {
                             ? p.file.value
                             : (std::filesystem::path(dir) / file).lexically_normal().string();
       p.body = r.RequiredString("body");
-      RequireOneOf(p.body, "body", ToNames(kBodyNames));
+      Names bodies = ToNames(kSixBarBodyNames);
+      bodies.insert(bodies.end(), kRingBodyNames.begin(), kRingBodyNames.end());
+      RequireOneOf(p.body, "body", bodies);
       p.material = r.String("material", "aluminium");
       RequireOneOf(p.material, "material", ToNames(kMaterialNames));
       p.has_color = r.Has("color");

@@ -15,9 +15,12 @@ inline constexpr std::array<std::string_view, 8> kMaterialNames = {
     "aluminium", "anodised_grey", "anodised_blue", "anodised_red",
     "honeycomb", "steel",         "brass",         "rubber"};
 
-// The six-bar's bodies a [[part]] may ride on (thesis Fig. 3.2); "bay" is the per-rib fixed frame.
-inline constexpr std::array<std::string_view, 7> kBodyNames = {
+// The bodies a [[part]] may ride on: the six-bar's (thesis Fig. 3.2; "bay" is the per-rib fixed
+// frame), and the seven-bar ring's, one set a loop (docs/seven-bar.md; they need a [ring] table).
+inline constexpr std::array<std::string_view, 7> kSixBarBodyNames = {
     "hub", "bay", "bell_crank", "link_L2", "slider", "link_L4", "rocker"};
+inline constexpr std::array<std::string_view, 5> kRingBodyNames = {
+    "ring_cross_a", "ring_housing", "ring_stage", "ring_rod", "ring_cross_b"};
 
 // Reads and parses the scene file at `path` (relative to the working directory or absolute).
 // Part files are resolved against the scene file's folder. Does not check that mesh files exist.

@@ -16,7 +16,8 @@ SceneDesc DefaultScene() { return LoadScene(std::string(UNFURL_SOURCE_DIR) + "/s
 
 TEST(AntennaAnimationTest, EverySceneNameHasADownstreamMeaning) {
   for (std::string_view name : kMaterialNames) EXPECT_TRUE(BuiltinMaterial(std::string(name))) << name;
-  for (std::string_view name : kBodyNames) EXPECT_TRUE(BodyFromName(std::string(name))) << name;
+  for (std::string_view name : kSixBarBodyNames) EXPECT_TRUE(BodyFromName(std::string(name))) << name;
+  for (std::string_view name : kRingBodyNames) EXPECT_TRUE(RingBodyFromName(std::string(name))) << name;
 }
 
 TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {

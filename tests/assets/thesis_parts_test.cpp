@@ -45,14 +45,15 @@ TEST(ThesisParts, BuildsTheListedPartsForTheirBodies) {
       {"base_plate", "hub"},   {"hub", "hub"},       {"crank_mount", "bay"},
       {"linear_guide", "bay"}, {"slider", "slider"}, {"bell_crank", "bell_crank"},
       {"link_L2", "link_L2"},  {"link_L4", "link_L4"}, {"rocker", "rocker"},
-      {"rib", "rib"}};
+      {"rib", "rib"},          {"ring_spider", "ring_cross_a"}, {"ring_housing", "ring_housing"},
+      {"ring_stage", "ring_stage"}, {"ring_rod", "ring_rod"}};
   std::map<std::string, std::string> got;
   for (const GeneratedPart& part : parts) got[part.file_stem] = part.body;
   EXPECT_EQ(got, expected);
   for (const GeneratedPart& part : parts) {
     SCOPED_TRACE(part.file_stem);
     EXPECT_EQ(part.mesh.name, part.file_stem);
-    EXPECT_GT(part.mesh.triangle_count(), 10u);
+    EXPECT_GE(part.mesh.triangle_count(), 12u);  // a box at least
     EXPECT_LT(part.mesh.triangle_count(), 5000u);
   }
 }

@@ -228,6 +228,11 @@ TEST(SceneParserErrorTest, RingAndItsPerturbations) {
             "s.toml:2:1: error: missing required key 'joint' in [[ring_perturbation]]");
 }
 
+TEST(SceneParserErrorTest, RingBodyNeedsARing) {
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"leg\"\nfile = \"l.glb\"\nbody = \"ring_rod\"\n"),
+            "s.toml:4:8: error: body 'ring_rod' belongs to the seven-bar ring: add a [ring] table");
+}
+
 TEST(SceneParserTest, RingIsPresentOnlyWhenGiven) {
   EXPECT_FALSE(ParseScene("", "s.toml").ring.present);
   const SceneDesc scene = ParseScene("[ring]\nmount_distance_mm = 300\n", "s.toml");
@@ -359,7 +364,8 @@ TEST(SceneParserErrorTest, BadBody) {
             "s.toml:4:8: error: unknown body 'rockr'; did you mean 'rocker'?");
   EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"antenna\"\n"),
             "s.toml:4:8: error: unknown body 'antenna'; valid names: hub, bay, bell_crank, "
-            "link_L2, slider, link_L4, rocker");
+            "link_L2, slider, link_L4, rocker, ring_cross_a, ring_housing, ring_stage, ring_rod, "
+            "ring_cross_b");
 }
 
 TEST(SceneParserErrorTest, BadMaterial) {
