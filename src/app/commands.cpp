@@ -206,16 +206,26 @@ int RunRender(const std::vector<std::string>& args) {
   for (const ViewDesc& view : views) {
     const Camera camera = animation.FrameView(view, aspect);
     const std::string& name = view.name.value;
+    // a figure whose instant is also a frame's (stowed is frame 0, deployed the last, half the
+    // middle one of an odd count) reuses that frame's bytes instead of drawing it again
+    const std::pair<const char*, double> figures[] = {{"stowed", 0.0}, {"half", 0.5}, {"deployed", 1.0}};
+    std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
     for (int i = 0; i < frames; ++i) {
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
       const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
-      out.Write("frames/" + FrameName(name, i), EncodePng(image));
+      const std::vector<std::uint8_t> png = EncodePng(image);
+      out.Write("frames/" + FrameName(name, i), png);
+      for (std::size_t f = 0; f < std::size(figures); ++f) {
+        if (figures[f].second == fraction) figure_png[f] = png;
+      }
     }
     out.RemoveStale("frames", name + "_");
-    const std::pair<const char*, double> figures[] = {{"stowed", 0.0}, {"half", 0.5}, {"deployed", 1.0}};
-    for (const auto& [state, fraction] : figures) {
-      const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
-      out.Write(std::string("figures/") + state + "_" + name + ".png", EncodePng(image));
+    for (std::size_t f = 0; f < std::size(figures); ++f) {
+      if (figure_png[f].empty()) {
+        const double t = animation.TimeAt(figures[f].second);
+        figure_png[f] = EncodePng(renderer.Render(animation.FrameAt(t, camera)));
+      }
+      out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
     }
   }
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)},
