@@ -20,6 +20,7 @@ find_package(PNG REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(src)
 

@@ -21,6 +21,7 @@
 #include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
+#include "plot/plot.h"
 #include "render/renderer.h"
 #include "scene/scene_parser.h"
 
@@ -176,6 +177,16 @@ RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, con
                                          std::to_string(run.samples.size()) + " samples");
   }
   return run;
+}
+
+// the instants `solve` and `plot` sample: every [drive] sample_interval_s from the drive's start
+std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimation& animation) {
+  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
+  const double step = scene.drive.sample_interval_s.value;
+  const int samples = static_cast<int>(std::floor((t1 - t0) / step + 1e-9)) + 1;
+  std::vector<double> times;
+  for (int i = 0; i < samples; ++i) times.push_back(std::min(t1, t0 + i * step));
+  return times;
 }
 
 }  // namespace
@@ -390,11 +401,13 @@ int RunSolve(const std::vector<std::string>& args) {
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
   const AntennaAnimation animation(scene);
   // the scene's own samples (every sample_interval_s from t_start_s), or N evenly over the drive
-  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
-  const double step = scene.drive.sample_interval_s.value;
-  const int samples = parsed.Has("--samples")
-                          ? ParseInt("--samples", parsed.Get("--samples"), 2, 1000000)
-                          : static_cast<int>(std::floor((t1 - t0) / step + 1e-9)) + 1;
+  std::vector<double> times = SceneSampleTimes(scene, animation);
+  if (parsed.Has("--samples")) {
+    const int n = ParseInt("--samples", parsed.Get("--samples"), 2, 1000000);
+    times.clear();
+    for (int i = 0; i < n; ++i) times.push_back(animation.TimeAt(static_cast<double>(i) / (n - 1)));
+  }
+  const int samples = static_cast<int>(times.size());
   std::string csv =
       "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
       "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
@@ -405,11 +418,6 @@ int RunSolve(const std::vector<std::string>& args) {
   csv += slider_drive ? ",slider_force_N" : "";
   csv += scene.rope.present ? ",rope_loop_mm,rope_speed_mm_s" : "";
   // the seven-bar ring, solved at the same instants, warm-started sample to sample
-  std::vector<double> times;
-  for (int i = 0; i < samples; ++i) {
-    times.push_back(parsed.Has("--samples") ? animation.TimeAt(static_cast<double>(i) / (samples - 1))
-                                            : std::min(t1, t0 + i * step));
-  }
   RingRun ring;
   if (scene.ring.present) {
     ring = SolveRing(scene, animation, times);
@@ -481,6 +489,128 @@ int RunSolve(const std::vector<std::string>& args) {
   } else {
     std::fputs(csv.c_str(), stdout);
   }
+  return 0;
+}
+
+namespace {
+
+Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<double> y) {
+  Series series;
+  series.label = label;
+  series.x = std::move(x);
+  series.y = std::move(y);
+  return series;
+}
+
+PlotSpec MakePlot(const std::string& title, const std::string& x_label, const std::string& y_label,
+                  std::vector<Series> series) {
+  PlotSpec spec;
+  spec.title = title;
+  spec.x.label = x_label;
+  spec.y.label = y_label;
+  spec.series = std::move(series);
+  return spec;
+}
+
+}  // namespace
+
+int RunPlot(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl plot SCENE [--out DIR]\n"
+      "\n"
+      "Plots the scene's kinematics over its drive as PNG and SVG (vector, for reports), with the\n"
+      "data behind each as CSV, under DIR (default out/<scene name>/): plots/<name>.png|.svg and\n"
+      "data/<name>.csv, and updates manifest.json. Plots: x against theta0 (thesis Fig. 3.3), the\n"
+      "MATLAB listing's velocity, link-length and acceleration plots (App. A.3), the crank torque\n"
+      "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
+      "(Figs 4.5, 4.6), with a [rope] the rope's speed.\n";
+  const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
+  const AntennaAnimation animation(scene);
+  const std::vector<double> times = SceneSampleTimes(scene, animation);
+
+  // the columns the plots draw, sampled as `solve` samples them
+  RibLoad load;
+  load.gravity = scene.load.gravity.value;
+  load.mass_kg = scene.load.rib_mass_kg.value;
+  load.cg_distance_mm = scene.load.rib_cg_mm.value;
+  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
+  load.g_m_s2 = scene.load.g_m_s2.value;
+  std::vector<double> t, theta1, theta0, x, x_dot, x_ddot, theta0_dot, theta0_ddot, torque, rope_speed;
+  std::vector<std::vector<double>> lengths(6);
+  for (double time : times) {
+    const SixBarSolution m = animation.MotionAt(time);
+    const SixBarPose& p = m.pose;
+    t.push_back(time);
+    theta1.push_back(p.theta1_rad / kDeg);
+    theta0.push_back(p.theta0_rad / kDeg);
+    x.push_back(p.x_mm);
+    x_dot.push_back(m.rates.x_dot_mm_s);
+    x_ddot.push_back(m.rates.x_ddot_mm_s2);
+    theta0_dot.push_back(m.rates.theta0_dot / kDeg);
+    theta0_ddot.push_back(m.rates.theta0_ddot / kDeg);
+    torque.push_back(SolveStatics(animation.geometry(), p.theta1_rad, load).crank_torque_Nmm);
+    // the MATLAB's d1..d6: every link's length from its joints, a check that they hold
+    const Eigen::Vector2d* ends[6][2] = {{&p.p1_mm, &p.p4_mm}, {&p.p4_mm, &p.p5_mm}, {&p.p5_mm, &p.p6_mm},
+                                         {&p.p1_mm, &p.p6_mm}, {&p.p1_mm, &p.p2_mm}, {&p.p2_mm, &p.p3_mm}};
+    for (int k = 0; k < 6; ++k) lengths[static_cast<std::size_t>(k)].push_back((*ends[k][1] - *ends[k][0]).norm());
+    if (scene.rope.present) {
+      rope_speed.push_back(RopeStateAt(scene, animation, time).speed_ratio * -m.rates.v_p3.x());
+    }
+  }
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  plots.push_back({"fig3_3_displacement",
+                   MakePlot("Displacement relationship (thesis Fig. 3.3)", "θ₀ (°)", "x (mm)",
+                            {MakeSeries("x against θ₀", theta0, x)})});
+  plots.push_back({"velocity", MakePlot("Slider and output velocities (App. A.3)", "ẋ (mm/s)",
+                                        "dθ₀/dt (°/s)", {MakeSeries("dθ₀/dt against ẋ", x_dot, theta0_dot)})});
+  const char* names[6] = {"L1 = |p1 p4|", "L4 = |p4 p5|", "L5 = |p5 p6|",
+                          "L6 = |p1 p6|", "L0 = |p1 p2|", "L2 = |p2 p3|"};
+  std::vector<Series> length_series;
+  for (int k = 0; k < 6; ++k) length_series.push_back(MakeSeries(names[k], theta1, lengths[static_cast<std::size_t>(k)]));
+  plots.push_back({"link_lengths", MakePlot("Link lengths over the drive (App. A.3)", "θ₁ (°)", "length (mm)",
+                                            std::move(length_series))});
+  plots.push_back({"x_acceleration", MakePlot("Slider acceleration", "t (s)", "ẍ (mm/s²)",
+                                              {MakeSeries("ẍ", t, x_ddot)})});
+  plots.push_back({"theta0_acceleration", MakePlot("Output angular acceleration", "t (s)", "d²θ₀/dt² (°/s²)",
+                                                   {MakeSeries("d²θ₀/dt²", t, theta0_ddot)})});
+  plots.push_back({"fig3_12_torque",
+                   MakePlot("Crank torque that holds one rib (thesis Fig. 3.12)", "θ₁ (°)", "torque at p1, counter-clockwise + (N·mm)",
+                            {MakeSeries(load.gravity ? "gravity on, no counterweight" : "zero g", theta1, torque)})});
+  if (scene.rope.present) {
+    plots.push_back({"rope_speed", MakePlot("Rope speed at the drum", "t (s)", "dL/dt (mm/s)",
+                                            {MakeSeries("loop length rate", t, rope_speed)})});
+  }
+  if (scene.ring.present) {
+    const RingRun ring = SolveRing(scene, animation, times);
+    std::vector<double> slider, slider_rate;
+    for (const RingSample& sample : ring.samples) {
+      slider.push_back(sample.slider_mm.front());
+      slider_rate.push_back(sample.slider_mm_s.front());
+    }
+    plots.push_back({"fig4_5_slider_position",
+                     MakePlot("Seven-bar slider position (thesis Fig. 4.5)", "t (s)", "leg length (mm)",
+                              {MakeSeries("loop 0", t, slider)})});
+    plots.push_back({"fig4_6_slider_velocity",
+                     MakePlot("Seven-bar slider velocity (thesis Fig. 4.6)", "t (s)", "slider rate (mm/s)",
+                              {MakeSeries("loop 0", t, slider_rate)})});
+  }
+
+  // every plot is drawn before the first file is written
+  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
+  for (const auto& [name, spec] : plots) {
+    const std::string svg = RenderPlotSvg(spec);
+    const std::string csv = SeriesCsv(spec);
+    files.push_back({"plots/" + name + ".png", RenderPlotPng(spec)});
+    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
+    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
+  }
+  OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
+  for (const auto& [path, bytes] : files) out.Write(path, bytes);
+  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
+  std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
+              plots.size());
   return 0;
 }
 

@@ -11,6 +11,7 @@ int RunRender(const std::vector<std::string>& args);
 int RunStill(const std::vector<std::string>& args);
 int RunCheck(const std::vector<std::string>& args);
 int RunSolve(const std::vector<std::string>& args);
+int RunPlot(const std::vector<std::string>& args);
 int RunDiff(const std::vector<std::string>& args);
 int RunAssets(const std::vector<std::string>& args);
 

@@ -19,6 +19,7 @@ const char kUsage[] =
     "  unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
     "  unfurl still  SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] -o FILE.png\n"
     "  unfurl solve  SCENE [--csv FILE] [--samples N]\n"
+    "  unfurl plot   SCENE [--out DIR]\n"
     "  unfurl check  SCENE\n"
     "  unfurl diff   A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
     "  unfurl assets [--out DIR]\n"
@@ -49,11 +50,12 @@ int Dispatch(const std::vector<std::string>& words) {
   if (command == "still") return unfurl::RunStill(args);
   if (command == "check") return unfurl::RunCheck(args);
   if (command == "solve") return unfurl::RunSolve(args);
+  if (command == "plot") return unfurl::RunPlot(args);
   if (command == "diff") return unfurl::RunDiff(args);
   if (command == "assets") return unfurl::RunAssets(args);
   throw unfurl::InputError(
       "unknown command '" + command + "'" +
-      unfurl::DidYouMean(command, {"render", "still", "check", "solve", "diff", "assets"}) +
+      unfurl::DidYouMean(command, {"render", "still", "check", "solve", "plot", "diff", "assets"}) +
       " (unfurl --help lists them)");
 }
 

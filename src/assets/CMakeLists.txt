@@ -5,3 +5,4 @@ add_library(unfurl_assets STATIC
   outline.cpp
   thesis_parts.cpp)
 target_link_libraries(unfurl_assets PUBLIC unfurl_core PRIVATE assimp::assimp)
+target_sources(unfurl_assets PRIVATE mass_properties.cpp)

@@ -6,3 +6,4 @@ target_sources(unfurl_mechanism PRIVATE rope_pulley.cpp)
 target_sources(unfurl_mechanism PRIVATE kinematic_model.cpp constraint_equations.cpp kinematic_solver.cpp
                kinematic_ring_example.cpp six_bar_model.cpp)
 target_sources(unfurl_mechanism PRIVATE seven_bar_ring.cpp)
+target_sources(unfurl_mechanism PRIVATE torsion_release.cpp)

@@ -95,8 +95,53 @@ void OutputFolder::RemoveStale(const std::string& folder, const std::string& pre
   for (const fs::path& path : stale) fs::remove(path, ec);
 }
 
+namespace {
+
+// the paths an earlier manifest.json in `root` lists (our own format: one {"path": ...} a line)
+std::vector<std::string> EarlierManifestPaths(const fs::path& root) {
+  std::vector<std::string> paths;
+  std::FILE* file = std::fopen((root / "manifest.json").string().c_str(), "rb");
+  if (file == nullptr) return paths;
+  char line[4096];
+  const std::string key = "{\"path\": \"";
+  while (std::fgets(line, sizeof(line), file) != nullptr) {
+    const std::string text = line;
+    const std::size_t at = text.find(key);
+    if (at == std::string::npos) continue;
+    const std::size_t end = text.find('"', at + key.size());
+    if (end != std::string::npos) paths.push_back(text.substr(at + key.size(), end - at - key.size()));
+  }
+  std::fclose(file);
+  return paths;
+}
+
+std::vector<std::uint8_t> ReadAll(const fs::path& path) {
+  std::vector<std::uint8_t> bytes;
+  std::FILE* file = std::fopen(path.string().c_str(), "rb");
+  if (file == nullptr) return bytes;
+  std::uint8_t buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), file)) > 0;) {
+    bytes.insert(bytes.end(), buffer, buffer + n);
+  }
+  std::fclose(file);
+  return bytes;
+}
+
+}  // namespace
+
 void OutputFolder::WriteManifest(const std::vector<std::pair<std::string, std::string>>& fields) {
+  // files an earlier command wrote here and this one did not stay listed, hashed afresh from what
+  // is on disk now (so `plot` after `render` keeps the frames in the manifest, truthfully)
   std::vector<Entry> sorted = entries_;
+  for (const std::string& path : EarlierManifestPaths(root_)) {
+    const bool rewritten = std::any_of(entries_.begin(), entries_.end(),
+                                       [&](const Entry& e) { return e.path == path; });
+    const fs::path full = fs::path(root_) / path;
+    std::error_code ec;
+    if (rewritten || path.find("..") != std::string::npos || !fs::is_regular_file(full, ec)) continue;
+    const std::vector<std::uint8_t> bytes = ReadAll(full);
+    sorted.push_back(Entry{path, bytes.size(), Sha256Hex(bytes)});
+  }
   std::sort(sorted.begin(), sorted.end(),
             [](const Entry& a, const Entry& b) { return a.path < b.path; });
   std::string json = "{\n";

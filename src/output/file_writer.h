@@ -28,7 +28,9 @@ class OutputFolder {
   // removes files in root/folder whose names start with `prefix` and are not recorded in this run
   void RemoveStale(const std::string& folder, const std::string& prefix);
   // manifest.json: {"files": [{"path", "bytes", "sha256"}...]} sorted by path, plus `fields`
-  // (already-JSON key/value pairs, such as the renderer string). Written atomically, last.
+  // (already-JSON key/value pairs, such as the renderer string). Written atomically, last. Files an
+  // earlier manifest here listed, and this run did not write, stay listed if they still exist,
+  // with their size and hash read from disk.
   void WriteManifest(const std::vector<std::pair<std::string, std::string>>& fields);
 
   struct Entry {

@@ -51,7 +51,7 @@ TEST(CliTest, HelpAndVersion) {
   r = RunUnfurl("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(std::regex_match(r.out, std::regex("unfurl [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
-  for (const char* command : {"render", "still", "solve", "check", "diff", "assets"}) {
+  for (const char* command : {"render", "still", "solve", "plot", "check", "diff", "assets"}) {
     r = RunUnfurl(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_EQ(r.out.rfind(std::string("usage: unfurl ") + command, 0), 0u) << r.out;
@@ -362,6 +362,34 @@ TEST(CliTest, SolveReproducesTheMatlabRunOfTheLinkageScene) {
   }
   EXPECT_EQ(rows, 161);
   EXPECT_NEAR(last_x, 140.915554, 1e-6);
+}
+
+// `unfurl plot`: every plot as PNG and SVG with its CSV, listed in the manifest beside what an
+// earlier `render` wrote there (no GL needed: plots are Cairo).
+TEST(CliTest, PlotWritesPngSvgAndCsvAndKeepsTheManifestWhole) {
+  const std::filesystem::path dir = ScratchDir("cli_plot");
+  WriteText(dir / "manifest.json", "");  // an empty earlier manifest is no obstacle
+  const RunResult r = RunUnfurl("plot scenes/seven_bar.toml --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, dir.string() + ": 9 plots (PNG and SVG) with their data (CSV) and manifest.json\n");
+  for (const char* name : {"fig3_3_displacement", "velocity", "link_lengths", "x_acceleration",
+                           "theta0_acceleration", "fig3_12_torque", "rope_speed", "fig4_5_slider_position",
+                           "fig4_6_slider_velocity"}) {
+    const Image png = ReadPng((dir / "plots" / (std::string(name) + ".png")).string());
+    EXPECT_EQ(png.width, 960) << name;
+    EXPECT_EQ(ReadText(dir / "plots" / (std::string(name) + ".svg")).rfind("<?xml", 0), 0u) << name;
+    EXPECT_FALSE(ReadText(dir / "data" / (std::string(name) + ".csv")).empty()) << name;
+  }
+  // Fig. 3.3's data: x from 70 mm at theta0 = 213.317 deg
+  const std::string csv = ReadText(dir / "data" / "fig3_3_displacement.csv");
+  EXPECT_NE(csv.find("213.31713"), std::string::npos) << csv.substr(0, 200);
+  const std::string manifest = ReadText(dir / "manifest.json");
+  EXPECT_NE(manifest.find("\"path\": \"plots/fig4_6_slider_velocity.svg\""), std::string::npos);
+  // a scene without a ring draws no ring plots
+  const RunResult six = RunUnfurl("plot scenes/six_bar_linkage.toml --out " + (dir / "linkage").string());
+  ASSERT_EQ(six.exit_code, 0) << six.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "linkage" / "plots" / "fig4_5_slider_position.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "linkage" / "plots" / "fig3_3_displacement.svg"));
 }
 
 TEST(CliTest, DiffExitCodes) {

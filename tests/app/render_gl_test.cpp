@@ -128,6 +128,21 @@ TEST_F(RenderTest, StatesDifferAndTheAntennaFillsTheFrame) {
   EXPECT_EQ(Bytes(*dir_ / "frames/iso_00003.png"), Bytes(*dir_ / "figures/deployed_iso.png"));
 }
 
+TEST_F(RenderTest, PlotAfterRenderKeepsTheFramesInTheManifest) {
+  ASSERT_EQ(result_->exit_code, 0) << result_->err;
+  const fs::path dir = ScratchDir("render_then_plot_" + std::to_string(::getpid()));
+  fs::copy(*dir_, dir, fs::copy_options::recursive);
+  const RunResult r = RunUnfurl("plot scenes/six_bar.toml --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string manifest = ReadText(dir / "manifest.json");
+  EXPECT_NE(manifest.find("\"path\": \"frames/iso_00003.png\", \"bytes\": " +
+                          std::to_string(Bytes(dir / "frames/iso_00003.png").size()) + ", \"sha256\": \"" +
+                          Sha256Hex(Bytes(dir / "frames/iso_00003.png")) + "\""),
+            std::string::npos)
+      << manifest;
+  EXPECT_NE(manifest.find("\"path\": \"plots/fig3_3_displacement.png\""), std::string::npos);
+}
+
 TEST_F(RenderTest, RerunIsByteIdenticalWhateverTheThreadCount) {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
   const fs::path again = ScratchDir("render_small_again_" + std::to_string(::getpid()));

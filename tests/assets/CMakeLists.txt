@@ -1,3 +1,4 @@
 unfurl_test(mesh_io_test mesh_io_test.cpp unfurl_assets)
 unfurl_test(thesis_parts_test thesis_parts_test.cpp unfurl_assets)
 unfurl_test(committed_assets_test committed_assets_test.cpp unfurl_assets)
+unfurl_test(mass_properties_test mass_properties_test.cpp unfurl_assets)

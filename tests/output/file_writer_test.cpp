@@ -112,3 +112,32 @@ TEST(FileWriterTest, JsonStringEscapes) {
 
 }  // namespace
 }  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+TEST(FileWriterManifestTest, AManifestKeepsWhatAnEarlierCommandWrote) {
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_scratch" / "merge";
+  std::filesystem::remove_all(dir);
+  {
+    OutputFolder render(dir.string());
+    render.Write("frames/a.png", {1, 2});
+    render.Write("frames/gone.png", {3});
+    render.WriteManifest({});
+  }
+  std::filesystem::remove(dir / "frames" / "gone.png");
+  OutputFolder plot(dir.string());
+  plot.Write("plots/p.png", {4, 5, 6});
+  plot.WriteManifest({});
+  std::ifstream in(dir / "manifest.json");
+  const std::string manifest((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(manifest.find("{\"path\": \"frames/a.png\", \"bytes\": 2, \"sha256\": \"" +
+                          Sha256Hex(std::vector<std::uint8_t>{1, 2}) + "\"}"),
+            std::string::npos)
+      << manifest;
+  EXPECT_NE(manifest.find("\"path\": \"plots/p.png\", \"bytes\": 3"), std::string::npos);
+  EXPECT_EQ(manifest.find("gone.png"), std::string::npos);  // deleted since: no longer listed
+}
+
+}  // namespace
+}  // namespace unfurl

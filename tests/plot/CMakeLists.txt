@@ -1,0 +1,2 @@
+unfurl_test(nice_ticks_test nice_ticks_test.cpp unfurl_plot)
+unfurl_test(plot_test plot_test.cpp unfurl_plot unfurl_image)
