@@ -179,6 +179,17 @@ RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, con
   return run;
 }
 
+// the scene's [load] as the statics' rib
+RibLoad RibLoadOf(const SceneDesc& scene) {
+  RibLoad load;
+  load.gravity = scene.load.gravity.value;
+  load.mass_kg = scene.load.rib_mass_kg.value;
+  load.cg_distance_mm = scene.load.rib_cg_mm.value;
+  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
+  load.g_m_s2 = scene.load.g_m_s2.value;
+  return load;
+}
+
 // the instants `solve` and `plot` sample: every [drive] sample_interval_s from the drive's start
 std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimation& animation) {
   const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
@@ -432,12 +443,7 @@ int RunSolve(const std::vector<std::string>& args) {
     csv += ",ring_out_of_step_deg";
   }
   csv += "\n";
-  RibLoad load;
-  load.gravity = scene.load.gravity.value;
-  load.mass_kg = scene.load.rib_mass_kg.value;
-  load.cg_distance_mm = scene.load.rib_cg_mm.value;
-  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
-  load.g_m_s2 = scene.load.g_m_s2.value;
+  const RibLoad load = RibLoadOf(scene);
   for (int i = 0; i < samples; ++i) {
     const double t = times[static_cast<std::size_t>(i)];
     const SixBarSolution solution = animation.MotionAt(t);
@@ -531,12 +537,7 @@ int RunPlot(const std::vector<std::string>& args) {
   const std::vector<double> times = SceneSampleTimes(scene, animation);
 
   // the columns the plots draw, sampled as `solve` samples them
-  RibLoad load;
-  load.gravity = scene.load.gravity.value;
-  load.mass_kg = scene.load.rib_mass_kg.value;
-  load.cg_distance_mm = scene.load.rib_cg_mm.value;
-  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
-  load.g_m_s2 = scene.load.g_m_s2.value;
+  const RibLoad load = RibLoadOf(scene);
   std::vector<double> t, theta1, theta0, x, x_dot, x_ddot, theta0_dot, theta0_ddot, torque, rope_speed;
   std::vector<std::vector<double>> lengths(6);
   for (double time : times) {
@@ -655,7 +656,8 @@ int RunAssets(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl assets [--out DIR]\n"
       "\n"
-      "Builds the thesis's parametric parts (hub, base plate, ribs, six-bar links, slider, guide)\n"
+      "Builds the thesis's parametric parts (hub, base plate, ribs, six-bar links, slider, guide,\n"
+      "and the seven-bar ring's spider, guide, stages and rod)\n"
       "from its dimensions and writes each as binary glTF (DIR/<part>.glb, default assets/),\n"
       "through assimp's exporter: the same path a user's CAD export is read through.\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "assets");
