@@ -57,6 +57,85 @@ void ExtendTransformed(Eigen::AlignedBox3d& box, const Eigen::AlignedBox3f& loca
 
 AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   geometry_ = GeometryOf(scene_.mechanism);
+  if (scene_.mechanism.type.value == "torsion_spring") {
+    SimulateReleaseScene();
+  } else {
+    SetUpSixBar();
+  }
+  BindParts();
+}
+
+void AntennaAnimation::SimulateReleaseScene() {
+  const ReleaseDesc& d = scene_.release;
+  layout_.ribs = scene_.layout.ribs.value;
+  layout_.p1_radius_mm = d.hinge_radius_mm.value;
+  layout_.p1_height_mm = d.hinge_height_mm.value;
+  layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
+  ReleaseFixture& f = fixture_;
+  f.ribs.assign(static_cast<std::size_t>(layout_.ribs), ReleaseRib{});
+  for (int k = 0; k < layout_.ribs; ++k) {
+    ReleaseRib& rib = f.ribs[static_cast<std::size_t>(k)];
+    rib.azimuth_deg = scene_.layout.azimuth0_deg.value + 360.0 * k / layout_.ribs;
+    rib.body.mass_kg = d.rib_mass_kg.value;
+    rib.body.cg_distance_mm = d.rib_cg_mm.value;
+    rib.body.inertia_kgmm2 = d.rib_inertia_kgmm2.value;
+    rib.spring.wire_diameter_mm = d.spring_wire_mm.value;
+    rib.spring.mean_coil_diameter_mm = d.spring_coil_mm.value;
+    rib.spring.turns = d.spring_turns.value;
+    rib.spring.arm1_length_mm = rib.spring.arm2_length_mm = d.spring_arm_mm.value;
+    rib.spring.free_angle_deg = d.spring_free_angle_deg.value;
+    rib.spring.youngs_modulus_MPa = d.spring_E_MPa.value;
+    rib.stowed_deg = d.stowed_deg.value;
+    rib.deployed_deg = d.deployed_deg.value;
+    rib.damping_Nmm_s_rad = d.damping_Nmm_s_rad.value;
+    rib.friction_Nmm = d.friction_Nmm.value;
+    const std::vector<double>& offsets = d.rope_offsets_mm.value;
+    if (static_cast<std::size_t>(k) < offsets.size()) rib.rope_offset_mm = offsets[static_cast<std::size_t>(k)];
+  }
+  if (d.rope_offsets_mm.value.size() > f.ribs.size()) {
+    throw InputError(d.rope_offsets_mm.loc, "'rope_offsets_mm' has " + std::to_string(d.rope_offsets_mm.value.size()) +
+                                                " values for " + std::to_string(f.ribs.size()) + " ribs");
+  }
+  f.rope.attach_mm = d.rope_attach_mm.value;
+  f.rope.hinge_radius_mm = d.hinge_radius_mm.value;
+  f.rope.pulley_height_mm = d.pulley_height_mm.value;
+  f.rope.EA_N = d.rope_EA_N.value;
+  f.rope.breaking_load_N = d.rope_breaking_N.value;
+  f.motor.kind = d.motor.value == "constant"    ? PayOutKind::kConstant
+                 : d.motor.value == "trapezoid" ? PayOutKind::kTrapezoid
+                                                : PayOutKind::kStepper;
+  f.motor.speed_mm_s = d.motor_speed_mm_s.value;
+  f.motor.accel_mm_s2 = d.motor_accel_mm_s2.value;
+  f.motor.total_mm = d.motor_total_mm.value;
+  f.motor.drum_radius_mm = d.drum_radius_mm.value;
+  f.motor.step_deg = d.step_deg.value;
+  f.motor.pulse_hz = d.pulse_hz.value;
+  f.gravity_on = d.gravity.value;
+  f.settings.t_release_s = d.t_release_s.value;
+  f.settings.t_end_s = d.t_end_s.value;
+  f.settings.sample_dt_s = d.sample_dt_s.value;
+  ReleaseResult result = SimulateRelease(f);
+  if (!result.ok()) throw InputError(d.loc, "torsion-spring release: " + result.message);
+  release_ = std::move(result);
+  drive_.t_start_s = 0.0;
+  drive_.t_end_s = d.t_end_s.value;
+}
+
+std::vector<double> AntennaAnimation::ReleaseAnglesAt(double t_s) const {
+  const std::vector<ReleaseSample>& samples = release_->samples;
+  const double dt = fixture_.settings.sample_dt_s;
+  const double index = std::clamp(t_s / dt, 0.0, static_cast<double>(samples.size() - 1));
+  const std::size_t i0 = static_cast<std::size_t>(std::floor(index));
+  const std::size_t i1 = std::min(i0 + 1, samples.size() - 1);
+  const double w = index - static_cast<double>(i0);
+  std::vector<double> angles;
+  for (std::size_t k = 0; k < samples[i0].ribs.size(); ++k) {
+    angles.push_back((1.0 - w) * samples[i0].ribs[k].angle_deg + w * samples[i1].ribs[k].angle_deg);
+  }
+  return angles;
+}
+
+void AntennaAnimation::SetUpSixBar() {
   const DriveDesc& d = scene_.drive;
   if (d.driver.value == "x") {
     drive_.coordinate = DriveCoordinate::kSliderX;
@@ -74,7 +153,10 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   layout_.p1_height_mm = scene_.layout.p1_height_mm.value;
   layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
   CheckDriveStaysFeasible();
+  SetUpRing();
+}
 
+void AntennaAnimation::SetUpRing() {
   // the seven-bar ring hinges where p6 is and swings with the rocker: its rib angle above the
   // radial line is 180 deg - rocker (docs/frames.md)
   if (scene_.ring.present) {
@@ -95,14 +177,23 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
     if (!problems.empty()) throw InputError(scene_.ring.loc, problems.front());
     ring_ = p;
   }
+}
 
+void AntennaAnimation::BindParts() {
   // bind each part; each file is read once however many parts name it
   for (const PartDesc& desc : scene_.parts) {
     BoundPart part;
     part.name = desc.name.value;
     const std::optional<BodyId> body = BodyFromName(desc.body.value);
     const std::optional<RingBody> ring_body = RingBodyFromName(desc.body.value);
-    if (!body && !ring_body) throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
+    part.on_release = desc.body.value == "release_bay" || desc.body.value == "release_rib";
+    part.turns_with_rib = desc.body.value == "release_rib";
+    if (part.on_release && !release_) {
+      throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs mechanism type torsion_spring");
+    }
+    if (!body && !ring_body && !part.on_release) {
+      throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
+    }
     if (ring_body && !ring_) {
       throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs a [ring] table");
     }
@@ -229,6 +320,7 @@ std::vector<DirectionalLight> StudioLights(const Camera& camera) {
 }
 
 DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
+  if (release_) return ReleaseFrameAt(t_s, camera);
   const SixBarPose pose = PoseAt(t_s);
   const std::vector<RibBodyPoses> ribs = PlaceSixBars(pose, layout_);
   // the ring's loops in their symmetric closed form (the nominal ring keeps every rib in step)
@@ -249,6 +341,35 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
       item.mesh = part.mesh;
       item.X_WM = ribs[static_cast<std::size_t>(k)][body] * part.X_BM;
       item.material = part.material;
+      list.items.push_back(item);
+    }
+  }
+  list.camera = camera;
+  list.lights = StudioLights(camera);
+  list.background_top_linear = SrgbToLinear(scene_.render.background_top.value);
+  list.background_bottom_linear = SrgbToLinear(scene_.render.background_bottom.value);
+  return list;
+}
+
+DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) const {
+  const std::vector<double> angles_deg = ReleaseAnglesAt(t_s);
+  DrawList list;
+  for (const BoundPart& part : parts_) {
+    const int instances = part.on_release ? layout_.ribs : 1;
+    for (int k = 0; k < instances; ++k) {
+      DrawItem item;
+      item.mesh = part.mesh;
+      item.material = part.material;
+      if (part.on_release) {
+        // the hinge frame of rib k (x radial, y up, z the hinge axis), turned by its elevation
+        Eigen::Isometry3d X_WH = BayFrame(layout_, k);
+        if (part.turns_with_rib) {
+          X_WH.rotate(Eigen::AngleAxisd(angles_deg[static_cast<std::size_t>(k)] * kDeg, Eigen::Vector3d::UnitZ()));
+        }
+        item.X_WM = X_WH * part.X_BM;
+      } else {
+        item.X_WM = part.X_BM;
+      }
       list.items.push_back(item);
     }
   }

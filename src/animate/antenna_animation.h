@@ -13,6 +13,7 @@
 #include "mechanism/antenna_layout.h"
 #include "mechanism/drive.h"
 #include "mechanism/seven_bar_ring.h"
+#include "mechanism/torsion_release.h"
 #include "mechanism/six_bar.h"
 #include "scene/scene_desc.h"
 
@@ -28,6 +29,9 @@ struct BoundPart {
   std::string name;
   bool on_ring = false;          // rides on ring_body of every loop, not on a six-bar body
   RingBody ring_body = RingBody::kHousing;
+  // rides on a torsion-spring rib's hinge frame: fixed ("release_bay") or turning with the rib
+  bool on_release = false;
+  bool turns_with_rib = false;
   BodyId body = BodyId::kHub;
   const TriangleMesh* mesh = nullptr;
   Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();
@@ -60,6 +64,11 @@ class AntennaAnimation {
   // the seven-bar ring's design, placed on this six-bar's hinges and swinging with its rockers;
   // only when the scene has a [ring] table
   const std::optional<SevenBarParams>& ring() const { return ring_; }
+  // the torsion-spring release, simulated once over [0, t_end] (mechanism type "torsion_spring")
+  const std::optional<ReleaseResult>& release() const { return release_; }
+  const ReleaseFixture& release_fixture() const { return fixture_; }
+  // each rib's elevation at time t, deg, interpolated between the simulation's samples
+  std::vector<double> ReleaseAnglesAt(double t_s) const;
 
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;
@@ -73,6 +82,13 @@ class AntennaAnimation {
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
   // toggle or dead centre at any of kClosureSamples instants
   void CheckDriveStaysFeasible();
+  // builds the release fixture from [release] and [layout] and simulates it; throws InputError at
+  // the [release] line when the simulation refuses the design
+  void SimulateReleaseScene();
+  void SetUpSixBar();
+  void SetUpRing();
+  void BindParts();
+  DrawList ReleaseFrameAt(double t_s, const Camera& camera) const;
   // the items of a part on a ring body, one set a loop
   void AddRingItems(const BoundPart& part, const std::vector<SevenBarLoopPose>& loops, DrawList* list) const;
 
@@ -82,6 +98,8 @@ class AntennaAnimation {
   BayLayout layout_;
   Theta1Interval interval_;
   std::optional<SevenBarParams> ring_;
+  ReleaseFixture fixture_;
+  std::optional<ReleaseResult> release_;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
 };

@@ -113,10 +113,6 @@ const char kRenderHelp[] =
     "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
     "[render] table; --view renders one of its views only.\n";
 
-}  // namespace
-
-namespace {
-
 // the scene's [rope] as the rope-pulley module's layout, placed like the six-bars
 RopeLayout RopeLayoutOf(const SceneDesc& scene) {
   RopeLayout rope;
@@ -177,6 +173,69 @@ RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, con
                                          std::to_string(run.samples.size()) + " samples");
   }
   return run;
+}
+
+// `check` for a torsion-spring scene: the spring, the release's events and how it ends
+void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animation) {
+  const ReleaseResult& release = *animation.release();
+  const ReleaseFixture& fixture = animation.release_fixture();
+  const SpringFigures spring = TorsionSpringRate(fixture.ribs.front().spring);
+  std::printf("%s: ok: %d ribs, %zu parts, %zu view%s\n", scene.path.c_str(), scene.layout.ribs.value,
+              scene.parts.size(), scene.views.size(), scene.views.size() == 1 ? "" : "s");
+  std::printf("  spring: C = %s, %s active turns, k = %s N mm/rad (%s N mm/deg)\n",
+              Fixed(spring.spring_index, 3).c_str(), Fixed(spring.active_turns, 4).c_str(),
+              Fixed(spring.rate_Nmm_rad, 2).c_str(), Fixed(spring.rate_Nmm_rad * kDeg, 3).c_str());
+  int latched = 0;
+  double last_latch = 0;
+  for (const ReleaseEvent& e : release.events) {
+    if (e.kind == ReleaseEventKind::kLatch) ++latched, last_latch = std::max(last_latch, e.t_s);
+  }
+  double peak = 0;
+  for (double p : release.peak_rope_N) peak = std::max(peak, p);
+  std::printf("  release at t = %s s; %d of %zu ribs latched, the last at t = %s s; peak rope tension %s N\n",
+              Fixed(fixture.settings.t_release_s, 3).c_str(), latched, fixture.ribs.size(),
+              Fixed(last_latch, 3).c_str(), Fixed(peak, 3).c_str());
+  std::printf("  %zu events, %d steps (%d rejected)\n", release.events.size(), release.steps_accepted,
+              release.steps_rejected);
+}
+
+// the CSV to --csv FILE (atomically) or to standard output
+int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
+  if (!parsed.Has("--csv")) {
+    std::fputs(csv.c_str(), stdout);
+    return 0;
+  }
+  const std::string path = parsed.Get("--csv");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty()) CreateDirectories(parent.string());
+  WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+  std::printf("%s: %ld samples\n", path.c_str(), static_cast<long>(std::count(csv.begin(), csv.end(), '\n')) - 1);
+  return 0;
+}
+
+// the release as CSV: per sample t_s, payout_mm, and per rib its angle, rate, rope tension,
+// spring torque, energy and whether it is latched (issue's column names)
+std::string ReleaseCsv(const ReleaseResult& release) {
+  const std::size_t ribs = release.samples.front().ribs.size();
+  std::string csv = "t_s,payout_mm";
+  for (std::size_t i = 0; i < ribs; ++i) {
+    const std::string r = std::to_string(i);
+    csv += ",rib" + r + "_deg,rib" + r + "_rate_deg_s,rope" + r + "_N,spring" + r + "_Nmm,energy" + r +
+           "_Nmm,latched" + r;
+  }
+  csv += "\n";
+  for (const ReleaseSample& sample : release.samples) {
+    csv += Fixed(sample.t_s, 6) + "," + Fixed(sample.payout_mm, 6);
+    for (const RibSample& rib : sample.ribs) {
+      for (double v : {rib.angle_deg, rib.rate_deg_s, rib.rope_N, rib.spring_Nmm, rib.energy_Nmm}) {
+        if (!std::isfinite(v)) throw SystemError("solve", "a non-finite value in the release at t = " + Fixed(sample.t_s, 3));
+        csv += "," + Fixed(v, 6);
+      }
+      csv += rib.latched ? ",1" : ",0";
+    }
+    csv += "\n";
+  }
+  return csv;
 }
 
 // the scene's [load] as the statics' rib
@@ -308,6 +367,10 @@ int RunCheck(const std::vector<std::string>& args) {
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "check", false));
   const AntennaAnimation animation(scene);
+  if (animation.release()) {
+    PrintReleaseReport(scene, animation);
+    return 0;
+  }
   std::size_t triangles = 0;
   for (const DrawItem& item : animation.FrameAt(animation.TimeAt(1.0), Camera{}).items) {
     triangles += item.mesh->triangle_count();
@@ -411,6 +474,7 @@ int RunSolve(const std::vector<std::string>& args) {
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
   const AntennaAnimation animation(scene);
+  if (animation.release()) return WriteCsv(parsed, ReleaseCsv(*animation.release()));
   // the scene's own samples (every sample_interval_s from t_start_s), or N evenly over the drive
   std::vector<double> times = SceneSampleTimes(scene, animation);
   if (parsed.Has("--samples")) {
@@ -486,16 +550,7 @@ int RunSolve(const std::vector<std::string>& args) {
     }
     csv += "\n";
   }
-  if (parsed.Has("--csv")) {
-    const std::string path = parsed.Get("--csv");
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty()) CreateDirectories(parent.string());
-    WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
-    std::printf("%s: %d samples\n", path.c_str(), samples);
-  } else {
-    std::fputs(csv.c_str(), stdout);
-  }
-  return 0;
+  return WriteCsv(parsed, csv);
 }
 
 namespace {
@@ -518,22 +573,46 @@ PlotSpec MakePlot(const std::string& title, const std::string& x_label, const st
   return spec;
 }
 
-}  // namespace
+// angle, rope tension and energy against time for every rib (at most eight drawn, so a 48-rib
+// antenna's plot stays readable: its ribs move alike unless their ropes differ)
+std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& release) {
+  const std::size_t ribs = std::min<std::size_t>(release.samples.front().ribs.size(), 8);
+  std::vector<double> t;
+  std::vector<std::vector<double>> angle(ribs), tension(ribs), energy(ribs);
+  for (const ReleaseSample& sample : release.samples) {
+    t.push_back(sample.t_s);
+    for (std::size_t i = 0; i < ribs; ++i) {
+      angle[i].push_back(sample.ribs[i].angle_deg);
+      tension[i].push_back(sample.ribs[i].rope_N);
+      energy[i].push_back(sample.ribs[i].energy_Nmm);
+    }
+  }
+  std::vector<Series> a, b, c;
+  for (std::size_t i = 0; i < ribs; ++i) {
+    const std::string label = "rib " + std::to_string(i);
+    a.push_back(MakeSeries(label, t, angle[i]));
+    b.push_back(MakeSeries(label, t, tension[i]));
+    c.push_back(MakeSeries(label, t, energy[i]));
+  }
+  // the first second, where ropes of different lengths take up the rib at different instants
+  PlotSpec start = MakePlot("Rope tension as the ropes take up the ribs", "t (s)", "tension (N)", b);
+  start.x.min = 0.0;
+  start.x.max = std::min(1.0, t.back());
+  for (Series& series : start.series) {
+    std::size_t n = 0;
+    while (n < series.x.size() && series.x[n] <= *start.x.max + 1e-12) ++n;
+    series.x.resize(n);
+    series.y.resize(n);
+  }
+  return {{"release_angle", MakePlot("Rib angle during release", "t (s)", "elevation (°)", a)},
+          {"release_tension", MakePlot("Rope tension during release", "t (s)", "tension (N)", b)},
+          {"release_tension_start", start},
+          {"release_energy", MakePlot("Energy of each rib (kinetic + spring + gravity)", "t (s)",
+                                      "energy (N·mm)", c)}};
+}
 
-int RunPlot(const std::vector<std::string>& args) {
-  static const char kHelp[] =
-      "usage: unfurl plot SCENE [--out DIR]\n"
-      "\n"
-      "Plots the scene's kinematics over its drive as PNG and SVG (vector, for reports), with the\n"
-      "data behind each as CSV, under DIR (default out/<scene name>/): plots/<name>.png|.svg and\n"
-      "data/<name>.csv, and updates manifest.json. Plots: x against theta0 (thesis Fig. 3.3), the\n"
-      "MATLAB listing's velocity, link-length and acceleration plots (App. A.3), the crank torque\n"
-      "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
-      "(Figs 4.5, 4.6), with a [rope] the rope's speed.\n";
-  const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
-  if (WantsHelp(parsed, kHelp)) return 0;
-  const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
-  const AntennaAnimation animation(scene);
+// the six-bar's plots: Fig. 3.3, the MATLAB listing's, Fig. 3.12, and the rope's and ring's
+std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene, const AntennaAnimation& animation) {
   const std::vector<double> times = SceneSampleTimes(scene, animation);
 
   // the columns the plots draw, sampled as `solve` samples them
@@ -597,8 +676,12 @@ int RunPlot(const std::vector<std::string>& args) {
                      MakePlot("Seven-bar slider velocity (thesis Fig. 4.6)", "t (s)", "slider rate (mm/s)",
                               {MakeSeries("loop 0", t, slider_rate)})});
   }
+  return plots;
+}
 
-  // every plot is drawn before the first file is written
+// every plot is drawn before the first file is written, then PNG, SVG and CSV of each
+int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
+               const std::vector<std::pair<std::string, PlotSpec>>& plots) {
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
   for (const auto& [name, spec] : plots) {
     const std::string svg = RenderPlotSvg(spec);
@@ -613,6 +696,31 @@ int RunPlot(const std::vector<std::string>& args) {
   std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
               plots.size());
   return 0;
+}
+
+}  // namespace
+
+int RunPlot(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl plot SCENE [--out DIR]\n"
+      "\n"
+      "Plots the scene's kinematics over its drive as PNG and SVG (vector, for reports), with the\n"
+      "data behind each as CSV, under DIR (default out/<scene name>/): plots/<name>.png|.svg and\n"
+      "data/<name>.csv, and updates manifest.json. Plots: x against theta0 (thesis Fig. 3.3), the\n"
+      "MATLAB listing's velocity, link-length and acceleration plots (App. A.3), the crank torque\n"
+      "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
+      "(Figs 4.5, 4.6), with a [rope] the rope's speed.\n";
+  const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
+  const AntennaAnimation animation(scene);
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  if (animation.release()) {
+    plots = ReleasePlots(*animation.release());
+  } else {
+    plots = SixBarPlots(scene, animation);
+  }
+  return WritePlots(parsed, scene, plots);
 }
 
 int RunDiff(const std::vector<std::string>& args) {

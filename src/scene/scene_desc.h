@@ -101,6 +101,25 @@ struct RingDesc {
   SourceLoc loc;
 };
 
+// [release]: the torsion-spring release of thesis ch. 5 (mechanism type "torsion_spring"): ribs
+// hinged on the hub, each opened by its spring and held back by a rope the motor pays out, latched
+// when deployed. Defaults: src/mechanism/torsion_release.h, docs/torsion-spring.md.
+struct ReleaseDesc {
+  Param<double> hinge_radius_mm, hinge_height_mm;  // where the hinges sit (drawing and rope)
+  Param<double> stowed_deg, deployed_deg;          // the rib's elevation above the radial line
+  Param<double> rib_mass_kg, rib_cg_mm, rib_inertia_kgmm2;
+  Param<double> spring_wire_mm, spring_coil_mm, spring_turns, spring_arm_mm, spring_free_angle_deg;
+  Param<double> spring_E_MPa;
+  Param<double> damping_Nmm_s_rad, friction_Nmm;
+  Param<bool> gravity;
+  Param<double> rope_attach_mm, pulley_height_mm, rope_EA_N, rope_breaking_N;
+  Param<std::vector<double>> rope_offsets_mm;  // per rib, the rope this much longer; missing: 0
+  Param<std::string> motor;                    // "constant", "trapezoid" or "stepper"
+  Param<double> motor_speed_mm_s, motor_accel_mm_s2, motor_total_mm, drum_radius_mm, step_deg, pulse_hz;
+  Param<double> t_release_s, t_end_s, sample_dt_s;
+  SourceLoc loc;
+};
+
 // [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
 struct PartDesc {
   Param<std::string> name;
@@ -146,6 +165,7 @@ struct SceneDesc {
   LoadDesc load;
   RopeDesc rope;
   RingDesc ring;
+  ReleaseDesc release;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   RenderDesc render;

@@ -162,6 +162,21 @@ class TableReader {
     return {static_cast<int>(p.value), p.loc};
   }
 
+  // an array of finite numbers (may be empty); absent: empty
+  Param<std::vector<double>> Numbers(std::string_view key) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {{}, loc_};
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of numbers");
+    std::vector<double> values;
+    for (const toml::node& element : *array) {
+      const std::optional<double> v = element.value<double>();
+      if (!v || !std::isfinite(*v)) Fail(Loc(element), Quoted(key) + " must be an array of finite numbers");
+      values.push_back(*v);
+    }
+    return {values, Loc(*node)};
+  }
+
   Param<bool> Boolean(std::string_view key, bool fallback) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
@@ -289,10 +304,17 @@ class SceneParser {
     scene.load = ParseLoad(root);
     scene.rope = ParseRope(root);
     scene.ring = ParseRing(root);
+    scene.release = ParseRelease(root);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
+    const bool release = scene.mechanism.type.value == "torsion_spring";
     for (const PartDesc& part : scene.parts) {
+      const bool release_body = part.body.value.rfind("release_", 0) == 0;
+      if (release_body != release && part.body.value != "hub") {
+        Fail(part.body.loc, "body '" + part.body.value + "' does not belong to a " + scene.mechanism.type.value +
+                                " mechanism" + (release ? " (it has hub, release_bay, release_rib)" : ""));
+      }
       if (part.body.value.rfind("ring_", 0) == 0 && !scene.ring.present) {
         Fail(part.body.loc, "body '" + part.body.value + "' belongs to the seven-bar ring: add a [ring] table");
       }
@@ -301,9 +323,9 @@ class SceneParser {
   }
 
  private:
-  static inline const Names kSections = {"scene", "mechanism", "drive",  "layout", "load",
-                                         "rope",  "ring",      "render", "view",   "part",
-                                         "ring_perturbation"};
+  static inline const Names kSections = {"scene", "mechanism", "drive",   "layout", "load",
+                                         "rope",  "ring",      "release", "render", "view",
+                                         "part",  "ring_perturbation"};
 
   static bool IsArrayOfTables(std::string_view name) {
     return name == "view" || name == "part" || name == "ring_perturbation";
@@ -386,8 +408,9 @@ class SceneParser {
     m.loc = r.loc();
     // the type first: another mechanism's keys would otherwise be reported as unknown
     m.type = r.String("type", "six_bar");
-    if (m.type.value != "six_bar") {
-      Fail(m.type.loc, "unknown mechanism type '" + m.type.value + "'; this version has: six_bar");
+    if (m.type.value != "six_bar" && m.type.value != "torsion_spring") {
+      Fail(m.type.loc, "unknown mechanism type '" + m.type.value +
+                           "'; this version has: six_bar, torsion_spring");
     }
     r.RejectUnknownKeys();
     // thesis Fig. 3.2 and App. A.3
@@ -531,6 +554,63 @@ class SceneParser {
     return ring;
   }
 
+  ReleaseDesc ParseRelease(const toml::table& root) const {
+    const Names keys = {"hinge_radius_mm", "hinge_height_mm", "stowed_deg", "deployed_deg", "rib_mass_kg",
+                        "rib_cg_mm", "rib_inertia_kgmm2", "spring_wire_mm", "spring_coil_mm", "spring_turns",
+                        "spring_arm_mm", "spring_free_angle_deg", "spring_E_MPa", "damping_Nmm_s_rad",
+                        "friction_Nmm", "gravity", "rope_attach_mm", "pulley_height_mm", "rope_EA_N",
+                        "rope_breaking_N", "rope_offsets_mm", "motor", "motor_speed_mm_s",
+                        "motor_accel_mm_s2", "motor_total_mm", "drum_radius_mm", "step_deg", "pulse_hz",
+                        "t_release_s", "t_end_s", "sample_dt_s"};
+    TableReader r = Section(root, "release", keys);
+    r.RejectUnknownKeys();
+    // thesis ch. 5 and docs/torsion-spring.md (the same defaults as torsion_release.h)
+    ReleaseDesc d;
+    d.loc = r.loc();
+    d.hinge_radius_mm = PositiveNumber(r, "hinge_radius_mm", 60.0);
+    d.hinge_height_mm = r.Number("hinge_height_mm", 80.0);
+    d.stowed_deg = r.Number("stowed_deg", 90.0);
+    d.deployed_deg = r.Number("deployed_deg", 0.0);
+    d.rib_mass_kg = PositiveNumber(r, "rib_mass_kg", 0.214);
+    d.rib_cg_mm = PositiveNumber(r, "rib_cg_mm", 120.4);
+    d.rib_inertia_kgmm2 = PositiveNumber(r, "rib_inertia_kgmm2", 4136.3);
+    d.spring_wire_mm = PositiveNumber(r, "spring_wire_mm", 2.0);
+    d.spring_coil_mm = PositiveNumber(r, "spring_coil_mm", 27.5);
+    d.spring_turns = PositiveNumber(r, "spring_turns", 4.0);
+    d.spring_arm_mm = PositiveNumber(r, "spring_arm_mm", 45.0);
+    d.spring_free_angle_deg = r.Number("spring_free_angle_deg", -35.0);
+    d.spring_E_MPa = PositiveNumber(r, "spring_E_MPa", 200000.0);
+    d.damping_Nmm_s_rad = r.Number("damping_Nmm_s_rad", 0.0);
+    d.friction_Nmm = r.Number("friction_Nmm", 0.0);
+    d.gravity = r.Boolean("gravity", true);
+    d.rope_attach_mm = PositiveNumber(r, "rope_attach_mm", 200.0);
+    d.pulley_height_mm = PositiveNumber(r, "pulley_height_mm", 250.0);
+    d.rope_EA_N = PositiveNumber(r, "rope_EA_N", 1500.0);
+    d.rope_breaking_N = PositiveNumber(r, "rope_breaking_N", 150.0);
+    d.rope_offsets_mm = r.Numbers("rope_offsets_mm");
+    d.motor = r.String("motor", "stepper");
+    if (d.motor.value != "constant" && d.motor.value != "trapezoid" && d.motor.value != "stepper") {
+      Fail(d.motor.loc, "'motor' must be 'constant', 'trapezoid' or 'stepper', got '" + d.motor.value + "'");
+    }
+    d.motor_speed_mm_s = PositiveNumber(r, "motor_speed_mm_s", 20.0);
+    d.motor_accel_mm_s2 = PositiveNumber(r, "motor_accel_mm_s2", 40.0);
+    d.motor_total_mm = PositiveNumber(r, "motor_total_mm", 320.0);
+    d.drum_radius_mm = PositiveNumber(r, "drum_radius_mm", 30.0);
+    d.step_deg = PositiveNumber(r, "step_deg", 1.8);
+    d.pulse_hz = PositiveNumber(r, "pulse_hz", 20.0);
+    d.t_release_s = r.Number("t_release_s", 0.0);
+    d.t_end_s = PositiveNumber(r, "t_end_s", 30.0);
+    d.sample_dt_s = PositiveNumber(r, "sample_dt_s", 0.01);
+    if (!(d.t_end_s.value > d.t_release_s.value)) {
+      Fail(d.t_end_s.loc, "'t_end_s' must be later than t_release_s (" + FormatNumber(d.t_release_s.value) +
+                              "), got " + FormatNumber(d.t_end_s.value));
+    }
+    if (d.t_end_s.value / d.sample_dt_s.value > 1e6) {
+      Fail(d.sample_dt_s.loc, "'sample_dt_s' gives more than a million samples");
+    }
+    return d;
+  }
+
   RenderDesc ParseRender(const toml::table& root) const {
     TableReader r =
         Section(root, "render",
@@ -605,6 +685,7 @@ class SceneParser {
       p.body = r.RequiredString("body");
       Names bodies = ToNames(kSixBarBodyNames);
       bodies.insert(bodies.end(), kRingBodyNames.begin(), kRingBodyNames.end());
+      bodies.insert(bodies.end(), kReleaseBodyNames.begin(), kReleaseBodyNames.end());
       RequireOneOf(p.body, "body", bodies);
       p.material = r.String("material", "aluminium");
       RequireOneOf(p.material, "material", ToNames(kMaterialNames));

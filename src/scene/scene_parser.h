@@ -21,6 +21,8 @@ inline constexpr std::array<std::string_view, 7> kSixBarBodyNames = {
     "hub", "bay", "bell_crank", "link_L2", "slider", "link_L4", "rocker"};
 inline constexpr std::array<std::string_view, 5> kRingBodyNames = {
     "ring_cross_a", "ring_housing", "ring_stage", "ring_rod", "ring_cross_b"};
+// the torsion-spring release's (thesis ch. 5): per rib, fixed at the hinge and turning about it
+inline constexpr std::array<std::string_view, 2> kReleaseBodyNames = {"release_bay", "release_rib"};
 
 // Reads and parses the scene file at `path` (relative to the working directory or absolute).
 // Part files are resolved against the scene file's folder. Does not check that mesh files exist.

@@ -392,6 +392,73 @@ TEST(CliTest, PlotWritesPngSvgAndCsvAndKeepsTheManifestWhole) {
   EXPECT_TRUE(std::filesystem::exists(dir / "linkage" / "plots" / "fig3_3_displacement.svg"));
 }
 
+// The torsion-spring release (scenes/two_rib_fixture.toml): simulated once, reported by check,
+// written by solve with the columns, plotted; rib 1's rope is 1 mm longer.
+TEST(CliTest, TwoRibFixtureReleasesAndLatchesBothRibs) {
+  RunResult r = RunUnfurl("check scenes/two_rib_fixture.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("k = 418.24 N mm/rad"), std::string::npos) << r.out;  // docs/torsion-spring.md
+  EXPECT_NE(r.out.find("2 of 2 ribs latched"), std::string::npos) << r.out;
+  r = RunUnfurl("solve scenes/two_rib_fixture.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(r.out);
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "t_s,payout_mm,rib0_deg,rib0_rate_deg_s,rope0_N,spring0_Nmm,energy0_Nmm,latched0,"
+                  "rib1_deg,rib1_rate_deg_s,rope1_N,spring1_Nmm,energy1_Nmm,latched1");
+  double peak0 = 0, peak1 = 0;
+  std::vector<double> last;
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(std::stod(cell));
+    ASSERT_EQ(cells.size(), 14u);
+    for (double v : cells) ASSERT_TRUE(std::isfinite(v)) << line;
+    EXPECT_GE(cells[4], 0.0);  // a rope never pushes
+    EXPECT_GE(cells[10], 0.0);
+    peak0 = std::max(peak0, cells[4]);
+    peak1 = std::max(peak1, cells[10]);
+    last = cells;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 10001);  // t = 0, 0.002, ..., 20 s
+  // both latched at the deployed angle, at rest
+  EXPECT_EQ(last[2], 0.0);
+  EXPECT_EQ(last[7], 1.0);
+  EXPECT_EQ(last[8], 0.0);
+  EXPECT_EQ(last[13], 1.0);
+  // the 1 mm longer rope takes up later and harder (docs/torsion-spring.md: 9.99 against 11.95 N)
+  EXPECT_GT(peak1, peak0 * 1.05) << peak0 << " " << peak1;
+  r = RunUnfurl("plot scenes/two_rib_fixture.toml --out " + ScratchDir("cli_fixture_plot").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find(": 4 plots (PNG and SVG)"), std::string::npos) << r.out;
+}
+
+TEST(CliTest, ReleaseMistakesAreNamed) {
+  std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/two_rib_fixture.toml");
+  text.replace(text.find("../assets/"), 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  text.replace(text.find("../assets/"), 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  const std::filesystem::path dir = ScratchDir("cli_release_errors");
+  auto check = [&](const std::string& from, const std::string& to) {
+    std::string variant = text;
+    variant.replace(variant.find(from), from.size(), to);
+    const std::string path = WriteText(dir / "s.toml", variant);
+    RunResult r = RunUnfurl("check " + path);
+    EXPECT_EQ(r.exit_code, 2) << from;
+    return std::make_pair(r.err, path + ":" + std::to_string(LineOf(variant, to)) + ":");
+  };
+  auto [err, where] = check("rope_offsets_mm = [0.0, 1.0]", "rope_offsets_mm = [0.0, 1.0, 2.0]");
+  EXPECT_EQ(err, where + "19: error: 'rope_offsets_mm' has 3 values for 2 ribs\n");
+  std::tie(err, where) = check("motor_total_mm = 320.0", "motor_total_mm = 100.0");
+  EXPECT_NE(err.find(": error: torsion-spring release: motor: by settings.t_end_s = 20 s it pays out 100"),
+            std::string::npos)
+      << err;
+  std::tie(err, where) = check("body = \"release_rib\"", "body = \"rocker\"");
+  EXPECT_EQ(err, where + "8: error: body 'rocker' does not belong to a torsion_spring mechanism (it has hub, "
+                         "release_bay, release_rib)\n");
+}
+
 TEST(CliTest, DiffExitCodes) {
   const std::filesystem::path dir = ScratchDir("cli_diff");
   Image a(20, 10), b(20, 10), c(20, 11);
