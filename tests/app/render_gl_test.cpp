@@ -185,6 +185,21 @@ TEST(SevenBarRenderTest, RingPartsAreDrawnBetweenTheRibs) {
   EXPECT_LT(d.failing_percent, 15.0);
 }
 
+// The two-rib fixture renders its release: ribs up when stowed, out when deployed.
+TEST(ReleaseRenderTest, FixtureRibsSwingOpen) {
+  const fs::path dir = ScratchDir("fixture_render");
+  const RunResult r = RunUnfurl("render scenes/two_rib_fixture.toml --out " + dir.string() +
+                                " --size 320x180 --frames 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image stowed = ReadPng((dir / "figures/stowed_iso.png").string());
+  const Image deployed = ReadPng((dir / "figures/deployed_iso.png").string());
+  DiffOptions options;
+  options.fail = 0.1;
+  EXPECT_GT(CompareImages(stowed, deployed, options).failing_percent, 2.0);
+  EXPECT_GT(CoveredExtent(stowed).second, 0.6);   // the ribs stand tall
+  EXPECT_GT(CoveredExtent(deployed).first, 0.6);  // and lie wide
+}
+
 // A machine that cannot give an OpenGL 4.5 core context is a failure of the machine: exit 3, the
 // reason on one line, and no output file. Mesa's version override makes llvmpipe refuse 4.5.
 TEST(MachineFailureTest, NoGlContextExitsThree) {
