@@ -764,8 +764,9 @@ int RunAssets(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl assets [--out DIR]\n"
       "\n"
-      "Builds the thesis's parametric parts (hub, base plate, ribs, six-bar links, slider, guide,\n"
-      "and the seven-bar ring's spider, guide, stages and rod)\n"
+      "Builds the thesis's parametric parts (hub, base plate, ribs, six-bar links, slider, guide;\n"
+      "the seven-bar ring's spider, guide, stages and rod; the torsion-spring release's ribs,\n"
+      "spring, bush, bracket, fixture plate, pulley, hub and feed horn)\n"
       "from its dimensions and writes each as binary glTF (DIR/<part>.glb, default assets/),\n"
       "through assimp's exporter: the same path a user's CAD export is read through.\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "assets");

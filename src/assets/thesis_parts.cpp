@@ -1,8 +1,13 @@
-// The thesis's six-bar prototype (ch. 3, Figs. 3.2 and 3.4-3.6) as parametric parts, each in
-// its body's frame (docs/frames.md). Sizes not given by the thesis are ours and named below.
+// The thesis's six-bar prototype (ch. 3, Figs. 3.2 and 3.4-3.6) and its torsion-spring release
+// (ch. 5) as parametric parts, each in its body's frame (docs/frames.md). Sizes not given by the
+// thesis are ours and named below.
 #include "assets/thesis_parts.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <map>
 
 #include "assets/mesh_builder.h"
 #include "assets/outline.h"
@@ -281,7 +286,479 @@ TriangleMesh RingRod(const ThesisPartDimensions& d) {
   return b.Build("ring_rod");
 }
 
+
+// ---- chapter 5: the torsion-spring release (two-rib fixture, 48-rib antenna) ----
+//
+// Frames. Rib parts (body release_rib) are authored in the rib-hinge frame H: origin on the
+// hinge axis, x radially outward along the deployed rib, y up (the antenna axis), z = x cross y
+// (the hinge axis, -e_theta). The rib turns about z: deployed as authored, stowed +90 degrees.
+// Per-rib fixed parts (body release_bay) use H's axes, unrotated. Hub parts (body hub) are in W,
+// z up, origin at the top centre of the fixture's base plate or of the antenna's hub drum; each
+// hinge sits at radius release_hinge_radius_mm (60) and release_hinge_height_mm (80) above it.
+//
+// Layers along H's z (the hinge axis), mm:
+//   bracket cheek -14 .. -8 | aluminium rib -6 .. 6 (honeycomb rib -10 .. 10) |
+//   spring wire 8 .. 20 (rib arm at z 9, fixed arm at z 19) | bracket cheek 22 .. 28
+
+constexpr double kGridMm = 4096.0;  // MeshBuilder's grid
+constexpr double kMandrelRadius = 10;       // under the 22 mm the wound coil allows (docs §2)
+constexpr double kMandrelBoreRadius = 10.2;
+constexpr double kAlRibBossRadius = 21;
+constexpr double kBracketCheekZ0 = -14, kBracketCheekZ1 = -8;
+constexpr double kBracketCheek2Z0 = 22, kBracketCheek2Z1 = 28;
+// the spring's wind-up at deployed (docs/torsion-spring.md §2, free_angle_deg = -35)
+constexpr double kSpringWindAtDeployedDeg = 35;
+// the fixed arm's direction in H, nearly straight down along the bracket to its stop pin
+constexpr double kSpringFixedArmDeg = -85;
+constexpr int kSpringAround = 16;   // tube segments round the wire
+constexpr int kSpringPerTurn = 32;  // 11.25 degrees per step keeps the spring under 5000 triangles
+
+// A mesh gathered from MeshBuilder solids and from swept and turned surfaces, vertices snapped
+// and merged as MeshBuilder does.
+class PartMesh {
+ public:
+  std::uint32_t Vertex(const Eigen::Vector3d& p_M, const Eigen::Vector3d& n_M) {
+    const Eigen::Vector3d n = n_M.normalized();
+    const std::array<float, 6> key = {Snap(p_M.x()), Snap(p_M.y()), Snap(p_M.z()),
+                                      static_cast<float>(n.x()), static_cast<float>(n.y()),
+                                      static_cast<float>(n.z())};
+    const auto found = index_of_.find(key);
+    if (found != index_of_.end()) return found->second;
+    const std::uint32_t index = static_cast<std::uint32_t>(mesh_.positions_mm.size());
+    index_of_.emplace(key, index);
+    mesh_.positions_mm.emplace_back(key[0], key[1], key[2]);
+    mesh_.normals.emplace_back(key[3], key[4], key[5]);
+    return index;
+  }
+  void Triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    mesh_.indices.insert(mesh_.indices.end(), {a, b, c});
+  }
+  void Add(const TriangleMesh& mesh) {
+    for (std::size_t i = 0; i < mesh.indices.size(); ++i) {
+      const std::uint32_t v = mesh.indices[i];
+      mesh_.indices.push_back(Vertex(mesh.positions_mm[v].cast<double>(), mesh.normals[v].cast<double>()));
+    }
+  }
+  TriangleMesh Build(const std::string& name) const {
+    TriangleMesh mesh = mesh_;
+    mesh.name = name;
+    return mesh;
+  }
+
+ private:
+  static float Snap(double v) { return static_cast<float>(std::round(v * kGridMm) / kGridMm); }
+  std::map<std::array<float, 6>, std::uint32_t> index_of_;
+  TriangleMesh mesh_;
+};
+
+// A solid of revolution about L's z axis: `profile` is a closed counter-clockwise polygon in the
+// (r, z) half-plane with r > 0 throughout. Flat along the profile, smooth round the axis.
+void AddLathe(const std::vector<Eigen::Vector2d>& profile_rz, int segments,
+              const Eigen::Isometry3d& X_ML, PartMesh* mesh) {
+  const Eigen::Matrix3d R_ML = X_ML.linear();
+  const std::size_t n = profile_rz.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& q0 = profile_rz[i];
+    const Eigen::Vector2d& q1 = profile_rz[(i + 1) % n];
+    const Eigen::Vector2d d = (q1 - q0).normalized();
+    const Eigen::Vector2d normal(d.y(), -d.x());  // right of the direction: outward
+    auto vertex = [&](const Eigen::Vector2d& q, int j) {
+      const double a = 2 * kPi * (j % segments) / segments;
+      const Eigen::Vector3d p_L(q.x() * std::cos(a), q.x() * std::sin(a), q.y());
+      const Eigen::Vector3d n_L(normal.x() * std::cos(a), normal.x() * std::sin(a), normal.y());
+      return mesh->Vertex(X_ML * p_L, R_ML * n_L);
+    };
+    for (int j = 0; j < segments; ++j) {
+      const std::uint32_t a = vertex(q0, j), b = vertex(q1, j);
+      const std::uint32_t c = vertex(q1, j + 1), e = vertex(q0, j + 1);
+      mesh->Triangle(a, e, c);
+      mesh->Triangle(a, c, b);
+    }
+  }
+}
+
+// A tube of `radius_mm` swept along the polyline `path` (frame M), its rings square to the mean
+// of the neighbouring segments' directions and turned by parallel transport, its ends capped flat.
+void AddTube(const std::vector<Eigen::Vector3d>& path, double radius_mm, int around,
+             PartMesh* mesh) {
+  const std::size_t n = path.size();
+  std::vector<Eigen::Vector3d> tangent(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d in = i > 0 ? Eigen::Vector3d((path[i] - path[i - 1]).normalized())
+                                     : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d out = i + 1 < n ? Eigen::Vector3d((path[i + 1] - path[i]).normalized())
+                                          : Eigen::Vector3d::Zero();
+    tangent[i] = (in + out).normalized();
+  }
+  // a start direction square to the first tangent, then parallel transport
+  Eigen::Vector3d u = std::abs(tangent[0].z()) < 0.9 ? Eigen::Vector3d::UnitZ()
+                                                     : Eigen::Vector3d::UnitX();
+  std::vector<std::vector<Eigen::Vector3d>> offsets(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    u = (u - u.dot(tangent[i]) * tangent[i]).normalized();
+    const Eigen::Vector3d v = tangent[i].cross(u);
+    for (int k = 0; k < around; ++k) {
+      const double a = 2 * kPi * k / around;
+      offsets[i].push_back(std::cos(a) * u + std::sin(a) * v);
+    }
+  }
+  auto side = [&](std::size_t i, int k) {
+    const Eigen::Vector3d& o = offsets[i][k % around];
+    return mesh->Vertex(path[i] + radius_mm * o, o);
+  };
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    for (int k = 0; k < around; ++k) {
+      const std::uint32_t a = side(i, k), b = side(i, k + 1);
+      const std::uint32_t c = side(i + 1, k + 1), e = side(i + 1, k);
+      mesh->Triangle(a, b, c);
+      mesh->Triangle(a, c, e);
+    }
+  }
+  // flat caps: a fan round each end's centre
+  for (const std::size_t i : {std::size_t{0}, n - 1}) {
+    const Eigen::Vector3d normal = i == 0 ? Eigen::Vector3d(-tangent[i]) : tangent[i];
+    const std::uint32_t centre = mesh->Vertex(path[i], normal);
+    for (int k = 0; k < around; ++k) {
+      const std::uint32_t a = mesh->Vertex(path[i] + radius_mm * offsets[i][k], normal);
+      const std::uint32_t b =
+          mesh->Vertex(path[i] + radius_mm * offsets[i][(k + 1) % around], normal);
+      if (i == 0) {
+        mesh->Triangle(centre, b, a);
+      } else {
+        mesh->Triangle(centre, a, b);
+      }
+    }
+  }
+}
+
+// a pose whose z axis runs from `from` toward `to`, origin at `from`
+Eigen::Isometry3d AlongSegment(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to - from).toRotationMatrix();
+  X.translation() = from;
+  return X;
+}
+
+// the spring's coil: the first (rib-arm) end's centreline sits 2 mm clear of the rib's +z face
+double SpringZ0(const ThesisPartDimensions& d) {
+  return d.release_al_rib_thickness_mm / 2 + 2 + d.spring_wire_diameter_mm / 2;
+}
+
+// the rib arm's direction in H with the rib deployed, radians: wound kSpringWindAtDeployedDeg
+// past its free direction (docs/torsion-spring.md §2), which puts it along the rib (0 degrees),
+// on the rib's spring pin
+double SpringRibArmDeployedRad(const ThesisPartDimensions& d) {
+  return Rad(kSpringFixedArmDeg + d.spring_free_arm_angle_deg + kSpringWindAtDeployedDeg);
+}
+
+// body release_rib, frame H: the aluminium rib link from the hinge to its splice with the
+// honeycomb rib (§5 item 1): a bossed root with the mandrel's bore, a pocketed web (item 4), the
+// pin the spring's rib arm bears on through its Teflon bush (item 5, §5.4), and a splice block
+// with cheeks that clamp the honeycomb rib's root
+TriangleMesh ReleaseAlRib(const ThesisPartDimensions& d) {
+  const double length = d.release_al_rib_length_mm;
+  const double half_t = d.release_al_rib_thickness_mm / 2;
+  const double e = d.release_edge_above_hinge_mm;
+  auto up = [&](double x) { return ReleaseRibUpperEdgeY(d, x); };
+  // the lower edge is tangent to the boss under the hinge and deepens to the honeycomb's root
+  const double root_depth = e + kAlRibBossRadius;
+  auto depth = [&](double x) {
+    return root_depth + (d.release_honeycomb_root_depth_mm - root_depth) * x / length;
+  };
+  auto lower = [&](double x) { return up(x) - depth(x); };
+
+  // where the upper edge meets the boss
+  double lo = -kAlRibBossRadius, hi = 0;
+  for (int i = 0; i < 60; ++i) {
+    const double mid = (lo + hi) / 2;
+    const double y = up(mid);
+    (mid * mid + y * y > kAlRibBossRadius * kAlRibBossRadius ? lo : hi) = mid;
+  }
+  const double x_root = hi;
+  const double step = 10;
+
+  // counter-clockwise: lower edge outward, tip, upper edge inward, the boss round the hinge
+  Outline link;
+  Ring& ring = link.outer;
+  for (double x = step; x < length - 1; x += step) ring.emplace_back(x, lower(x));
+  ring.emplace_back(length, lower(length));
+  ring.emplace_back(length, up(length));
+  for (double x = std::floor((length - 1) / step) * step; x > x_root + 1; x -= step) {
+    ring.emplace_back(x, up(x));
+  }
+  AppendArc({0, 0}, kAlRibBossRadius, std::atan2(up(x_root), x_root), Rad(270), kTurn, &ring);
+  link.holes.push_back(Reversed(CircleRing({0, 0}, kMandrelBoreRadius, kPinSegments)));
+
+  // pockets through the flanges, each closed by a thin web on the mid-plane (mass, §5 item 4)
+  const double flange = 3.5, stiffener = 6.0, web_half_t = 1.5;
+  const double x0 = 56, x1 = length - 30;
+  const int pockets = 4;
+  const double w = (x1 - x0 - (pockets - 1) * stiffener) / pockets;
+  std::vector<Outline> webs;
+  for (int k = 0; k < pockets; ++k) {
+    const double xa = x0 + k * (w + stiffener), xb = xa + w;
+    Outline web;
+    web.outer = {{xa, lower(xa) + flange}, {xb, lower(xb) + flange},
+                 {xb, up(xb) - flange}, {xa, up(xa) - flange}};
+    link.holes.push_back(Reversed(web.outer));
+    webs.push_back(web);
+  }
+
+  MeshBuilder b;
+  b.AddPrism(link, -half_t, half_t, kIdentity);
+  for (const Outline& web : webs) b.AddPrism(web, -web_half_t, web_half_t, kIdentity);
+
+  // the spring pin under the rib arm's Teflon bush (radius 3, 33..43 mm along the arm), on the
+  // side the wound arm presses toward
+  const double coil_r = d.spring_mean_diameter_mm / 2;
+  const double pin_r = 3;
+  const double a = SpringRibArmDeployedRad(d);
+  const Eigen::Vector2d arm_dir(std::cos(a), std::sin(a));
+  const Eigen::Vector2d arm_left(-arm_dir.y(), arm_dir.x());  // the coil's side of the arm
+  const Eigen::Vector2d pin = coil_r * arm_left + 38 * arm_dir - (3 + pin_r) * arm_left;
+  b.AddCylinder(pin, pin_r, half_t - 1, SpringZ0(d) + 3, kPinSegments, kIdentity);
+
+  // splice: a block as wide as the cheeks at the link's end, and the cheeks on the honeycomb's
+  // faces (starting 1 mm inside the block, so no edge of one lies on an edge of the other)
+  const double cheek_t = 2.0;
+  const double half_hc = d.rib_thickness_mm / 2;
+  auto band = [&](double xa, double xb) {
+    Outline o;
+    o.outer.emplace_back(xa, lower(xa));
+    // samples 5 mm on from xa: the cheek's never coincide with the block's
+    const int n = static_cast<int>(std::ceil((xb - xa) / 5 - 0.1)) - 1;
+    for (int i = 1; i <= n; ++i) o.outer.emplace_back(xa + 5 * i, lower(xa + 5 * i));
+    o.outer.emplace_back(xb, lower(xb));
+    o.outer.emplace_back(xb, up(xb));
+    for (int i = n; i >= 1; --i) o.outer.emplace_back(xa + 5 * i, up(xa + 5 * i));
+    o.outer.emplace_back(xa, up(xa));
+    return o;
+  };
+  b.AddPrism(band(length - 8, length), -half_hc - cheek_t, half_hc + cheek_t, kIdentity);
+  const Outline cheek = band(length - 1, length + 25);
+  b.AddPrism(cheek, half_hc, half_hc + cheek_t, kIdentity);
+  b.AddPrism(cheek, -half_hc - cheek_t, -half_hc, kIdentity);
+  return b.Build("release_al_rib");
+}
+
+// body release_rib, frame H: the honeycomb rib from the splice to the rim, 20 mm panel, its upper
+// edge on the paraboloid when deployed, with the aluminium mesh-mounting buttons of §5.5 every
+// mesh_button_pitch_mm along it, standing proud of both faces
+TriangleMesh ReleaseHoneycombRib(const ThesisPartDimensions& d) {
+  const double x0 = d.release_al_rib_length_mm;
+  const double x_tip = d.rim_radius_mm - d.release_hinge_radius_mm;
+  const double half_t = d.rib_thickness_mm / 2;
+  auto up = [&](double x) { return ReleaseRibUpperEdgeY(d, x); };
+  auto lower = [&](double x) {
+    const double s = (x - x0) / (x_tip - x0);
+    return up(x) - (d.release_honeycomb_root_depth_mm +
+                    (d.release_honeycomb_tip_depth_mm - d.release_honeycomb_root_depth_mm) * s);
+  };
+  const double step = 10;
+  Outline panel;
+  Ring& ring = panel.outer;
+  ring.emplace_back(x0, lower(x0));
+  for (double x = std::floor(x0 / step + 1) * step; x < x_tip - 1; x += step) {
+    ring.emplace_back(x, lower(x));
+  }
+  ring.emplace_back(x_tip, lower(x_tip));
+  ring.emplace_back(x_tip, up(x_tip));
+  for (double x = std::ceil(x_tip / step - 1) * step; x > x0 + 1; x -= step) ring.emplace_back(x, up(x));
+  ring.emplace_back(x0, up(x0));
+
+  MeshBuilder b;
+  b.AddPrism(panel, -half_t, half_t, kIdentity);
+  const double button_r = 6, button_below_edge = 8, button_proud = 2;
+  for (double x = x0 + 50; x < x_tip - 2 * button_r; x += d.mesh_button_pitch_mm) {
+    b.AddCylinder({x, up(x) - button_below_edge}, button_r, -half_t - button_proud,
+                  half_t + button_proud, kPinSegments, kIdentity);
+  }
+  return b.Build("release_honeycomb_rib");
+}
+
+// The spring's wire centreline in H, free state: the rib arm's tip, the coil about z from
+// z = SpringZ0 rising by the pitch each turn, and the fixed arm's tip. Both arms are straight and
+// tangent to the coil, in the planes of its ends; the fixed arm points at kSpringFixedArmDeg and
+// the rib arm spring_free_arm_angle_deg counter-clockwise of it.
+std::vector<Eigen::Vector3d> SpringCentreline(const ThesisPartDimensions& d) {
+  const double coil_r = d.spring_mean_diameter_mm / 2;
+  const double turns = SpringBodyTurns(d);
+  const double pitch = (d.spring_body_length_mm - d.spring_wire_diameter_mm) / turns;
+  const double z0 = SpringZ0(d);
+  const double rib_arm = Rad(kSpringFixedArmDeg + d.spring_free_arm_angle_deg);
+  // the rib arm leaves the coil's start backwards along the helix's tangent
+  const double phi0 = rib_arm + kPi / 2;
+  auto helix = [&](double phi) {
+    return Eigen::Vector3d(coil_r * std::cos(phi), coil_r * std::sin(phi),
+                           z0 + pitch * (phi - phi0) / (2 * kPi));
+  };
+  std::vector<Eigen::Vector3d> path;
+  path.push_back(helix(phi0) +
+                 d.spring_arm_length_mm * Eigen::Vector3d(std::cos(rib_arm), std::sin(rib_arm), 0));
+  const int steps = static_cast<int>(std::ceil(turns * kSpringPerTurn - 1e-9));
+  for (int i = 0; i <= steps; ++i) path.push_back(helix(phi0 + 2 * kPi * turns * i / steps));
+  const double fixed_arm = phi0 + 2 * kPi * turns + kPi / 2;
+  path.push_back(path.back() + d.spring_arm_length_mm *
+                                   Eigen::Vector3d(std::cos(fixed_arm), std::sin(fixed_arm), 0));
+  return path;
+}
+
+// body release_bay, frame H: the torsion spring of §5.2 as wound (free state, arms
+// spring_free_arm_angle_deg apart), its fixed arm where the bracket's stop pin holds it. A rigid
+// mesh cannot wind: installed, the rib arm lies kSpringWindAtDeployedDeg further round (along
+// the deployed rib, on its pin), and 90 degrees more when stowed.
+TriangleMesh TorsionSpring(const ThesisPartDimensions& d) {
+  PartMesh mesh;
+  AddTube(SpringCentreline(d), d.spring_wire_diameter_mm / 2, kSpringAround, &mesh);
+  return mesh.Build("torsion_spring");
+}
+
+// body release_rib, frame H: the Teflon bush on the rib arm's end (§5.4), a sleeve round the
+// wire where it bears on the rib's pin, drawn with the rib deployed
+TriangleMesh TeflonBush(const ThesisPartDimensions& d) {
+  const double coil_r = d.spring_mean_diameter_mm / 2;
+  const double a = SpringRibArmDeployedRad(d);
+  const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0);
+  // the arm's start on the coil, tangent there; the sleeve's axis along the arm
+  const Eigen::Vector3d start =
+      coil_r * Eigen::Vector3d(std::cos(a + kPi / 2), std::sin(a + kPi / 2), 0) +
+      SpringZ0(d) * Eigen::Vector3d::UnitZ();
+  PartMesh mesh;
+  const double r_in = d.spring_wire_diameter_mm / 2 + 0.05;
+  AddLathe({{r_in, 33}, {3, 33}, {3, 43}, {r_in, 43}}, kPinSegments, AlongSegment(start, start + dir),
+           &mesh);
+  return mesh.Build("teflon_bush");
+}
+
+// body release_bay, frame H: the rib bracket, a clevis on the plate (or hub drum) at y =
+// -release_hinge_height_mm: a foot, two cheeks straddling rib and spring, the hinge pin, the
+// spring's mandrel, the stop pin the fixed arm bears on, and a stub for the spar (§5 item 2)
+TriangleMesh ReleaseBracket(const ThesisPartDimensions& d) {
+  const double floor_y = -d.release_hinge_height_mm;
+  MeshBuilder b;
+  b.AddBox({-30, floor_y, kBracketCheekZ0}, {30, floor_y + 10, kBracketCheek2Z1}, kIdentity);
+  const Outline cheek = Tombstone({0, 0}, 16, floor_y + 8, -22, 22);
+  b.AddPrism(cheek, kBracketCheekZ0, kBracketCheekZ1, kIdentity);
+  b.AddPrism(cheek, kBracketCheek2Z0, kBracketCheek2Z1, kIdentity);
+  b.AddCylinder({0, 0}, kPinRadius, kBracketCheekZ0 - 2, kBracketCheek2Z1 + 2, kPinSegments, kIdentity);
+  b.AddCylinder({0, 0}, kMandrelRadius, kBracketCheekZ1 - 0.5, kBracketCheek2Z0 + 0.5, 32, kIdentity);
+  // the stop pin on the counter-clockwise side of the fixed arm, 8 mm from its tip: the wound
+  // spring drives that arm counter-clockwise
+  const std::vector<Eigen::Vector3d> path = SpringCentreline(d);
+  const Eigen::Vector2d tip = path.back().head<2>();
+  const Eigen::Vector2d dir = (path.back() - path[path.size() - 2]).head<2>().normalized();
+  const Eigen::Vector2d ccw_side(-dir.y(), dir.x());
+  const double stop_r = 3;
+  const Eigen::Vector2d stop = tip - 8 * dir +
+                               (d.spring_wire_diameter_mm / 2 + stop_r) * ccw_side;
+  b.AddCylinder(stop, stop_r, path.back().z() - 3, kBracketCheek2Z0 + 0.5, kPinSegments, kIdentity);
+  // the spar's stub off the outer cheek
+  b.AddBox({-10, floor_y + 18, kBracketCheekZ0 - 20}, {10, floor_y + 38, kBracketCheekZ0 + 0.5},
+           kIdentity);
+  return b.Build("release_bracket");
+}
+
+// body hub, frame W: the two-rib fixture's stainless base plate (§5.3), top face at z = 0, the
+// ribs' bays at azimuths 0 and 180 degrees along its length, corner bolt holes
+TriangleMesh FixtureBasePlate(const ThesisPartDimensions& d) {
+  const double hx = d.fixture_plate_length_mm / 2, hy = d.fixture_plate_width_mm / 2;
+  Outline plate;
+  plate.outer = RectangleRing({-hx, -hy}, {hx, hy});
+  // each hole's ring turned by its own fraction of a step, so that no two holes have points in
+  // line along x or y (the triangulation's hole bridges then never pass through a vertex)
+  int k = 0;
+  for (const double sx : {-1.0, 1.0}) {
+    for (const double sy : {-1.0, 1.0}) {
+      const Eigen::Vector2d c(sx * (hx - 25), sy * (hy - 25));
+      const double phase = (k++ + 0.5) / 4 * 2 * kPi / kPinSegments;
+      Ring hole;
+      for (int i = 0; i < kPinSegments; ++i) {
+        const double a = phase + 2 * kPi * i / kPinSegments;
+        hole.push_back(c + 6 * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+      plate.holes.push_back(Reversed(hole));
+    }
+  }
+  MeshBuilder b;
+  b.AddPrism(plate, -d.fixture_plate_thickness_mm, 0, kIdentity);
+  return b.Build("fixture_base_plate");
+}
+
+// body hub, frame W: the pulley at the plate's centre (§5.3), a grooved wheel turning about W's
+// y axis with its centre on the antenna axis pulley_above_hinge_mm above the hinges (the ideal
+// pulley of docs/torsion-spring.md §4), on an axle from a post beside the ropes' plane y = 0
+TriangleMesh FixturePulley(const ThesisPartDimensions& d) {
+  const double z_c = d.release_hinge_height_mm + d.pulley_above_hinge_mm;
+  const double post_y = -20, wheel_r = 20;
+  MeshBuilder b;
+  b.AddCylinder({0, post_y}, 30, 0, 8, 48, kIdentity);
+  b.AddCylinder({0, post_y}, 8, 7, z_c + 12, 32, kIdentity);
+  const Eigen::Isometry3d X_WA = Eigen::Translation3d(0, 0, z_c) * kZToY;
+  b.AddCylinder({0, 0}, 4, post_y + 1, 9, kPinSegments, X_WA);  // axle: W y from -19 to 9
+  PartMesh mesh;
+  mesh.Add(b.Build("fixture_pulley"));
+  AddLathe({{4.2, -6}, {wheel_r, -6}, {wheel_r, -5}, {wheel_r - 4, 0}, {wheel_r, 5}, {wheel_r, 6},
+            {4.2, 6}},
+           48, X_WA, &mesh);
+  return mesh.Build("fixture_pulley");
+}
+
+// body hub, frame W: the 48-rib antenna's hub drum (§5.6), radius 55, its top at z = 0 where the
+// brackets stand, with a bore for the feed's cable
+TriangleMesh ReleaseHub() {
+  Outline drum;
+  drum.outer = CircleRing({0, 0}, 55, 96);
+  drum.holes = {Reversed(CircleRing({0, 0}, 15, 32))};
+  MeshBuilder b;
+  b.AddPrism(drum, -40, 0, kIdentity);
+  return b.Build("release_hub");
+}
+
+// The paraboloid's vertex height in W: the ch. 5 upper edge, through the point
+// release_edge_above_hinge_mm above the hinge, continued to the axis.
+double ReleaseVertexZ(const ThesisPartDimensions& d) {
+  const double r0 = d.release_hinge_radius_mm;
+  return d.release_hinge_height_mm + d.release_edge_above_hinge_mm -
+         r0 * r0 / (4 * d.focal_length_mm);
+}
+
+// body hub, frame W: the feed (Fig. 5.9), a conical horn 120 mm across with its mouth facing the
+// dish in the focal plane z = vertex + f, a waveguide flange above its throat, and four struts
+// from the hub drum's top to the flange
+TriangleMesh FeedHorn(const ThesisPartDimensions& d) {
+  const double z_f = ReleaseVertexZ(d) + d.focal_length_mm;
+  const double z_t = z_f + 150, z_w = z_t + 25;
+  PartMesh mesh;
+  AddLathe({{57, z_f}, {60, z_f}, {24, z_t}, {30, z_t}, {30, z_w}, {16, z_w}, {16, z_t}}, 48,
+           kIdentity, &mesh);
+  MeshBuilder b;
+  for (int k = 0; k < 4; ++k) {
+    const double a = Rad(45 + 90 * k);
+    const Eigen::Vector3d e_r(std::cos(a), std::sin(a), 0);
+    const Eigen::Vector3d foot = 25 * e_r - 5 * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d top = 27 * e_r + (z_t + 10) * Eigen::Vector3d::UnitZ();
+    b.AddCylinder({0, 0}, 4, 0, (top - foot).norm(), 16, AlongSegment(foot, top));
+  }
+  mesh.Add(b.Build("feed_horn"));
+  return mesh.Build("feed_horn");
+}
+
 }  // namespace
+
+double ReleaseRibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm) {
+  const double r0 = dims.release_hinge_radius_mm;
+  const double r = r0 + x_mm;
+  return (r * r - r0 * r0) / (4 * dims.focal_length_mm) + dims.release_edge_above_hinge_mm;
+}
+
+double SpringBodyTurns(const ThesisPartDimensions& dims) {
+  // tangential arms leave the coil's ends half a turn apart plus the body's fraction of a turn:
+  // their angle is 360 N + 180 (mod 360); the first N at or past nominal that gives the angle
+  const double fraction = (180 - dims.spring_free_arm_angle_deg) / 360;
+  double turns = std::floor(dims.spring_turns) + fraction;
+  if (turns < dims.spring_turns) turns += 1;
+  return turns;
+}
 
 double RibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm) {
   const double r0 = dims.p1_radius_mm - dims.C1_mm - dims.C2_mm;
@@ -306,6 +783,16 @@ std::vector<GeneratedPart> BuildThesisParts(const ThesisPartDimensions& dims) {
   parts.push_back({"ring_housing", "ring_housing", RingHousing(dims)});
   parts.push_back({"ring_stage", "ring_stage", RingStage(dims)});
   parts.push_back({"ring_rod", "ring_rod", RingRod(dims)});
+  // chapter 5: the torsion-spring release, fixture and 48-rib antenna
+  parts.push_back({"release_al_rib", "release_rib", ReleaseAlRib(dims)});
+  parts.push_back({"release_honeycomb_rib", "release_rib", ReleaseHoneycombRib(dims)});
+  parts.push_back({"torsion_spring", "release_bay", TorsionSpring(dims)});
+  parts.push_back({"teflon_bush", "release_rib", TeflonBush(dims)});
+  parts.push_back({"release_bracket", "release_bay", ReleaseBracket(dims)});
+  parts.push_back({"fixture_base_plate", "hub", FixtureBasePlate(dims)});
+  parts.push_back({"fixture_pulley", "hub", FixturePulley(dims)});
+  parts.push_back({"release_hub", "hub", ReleaseHub()});
+  parts.push_back({"feed_horn", "hub", FeedHorn(dims)});
   return parts;
 }
 

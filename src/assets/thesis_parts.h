@@ -1,4 +1,5 @@
-// Parametric CAD parts of the thesis's eight-rib six-bar prototype (ch. 3), built from its
+// Parametric CAD parts of the thesis's eight-rib six-bar prototype (ch. 3) and its torsion-spring
+// release (ch. 5: two-rib fixture, 48-rib antenna), built from its
 // dimensions, each in the frame of the body it rides on (see docs/frames.md).
 #pragma once
 
@@ -35,13 +36,45 @@ struct ThesisPartDimensions {
   double rib_edge_above_hinge_mm = 22;
   double rib_root_depth_mm = 90;
   double rib_tip_depth_mm = 25;
+
+  // ch. 5 torsion-spring release (thesis §5.1-5.6, docs/torsion-spring.md). Each rib turns about
+  // its hinge at this radius and height above the plate's (or hub drum's) top, our choice
+  // matching the rope geometry of docs/torsion-spring.md §4. Note: 48 bays of about 45 mm
+  // along the hinge axis need a hinge radius of about 345 mm; at 60 mm neighbouring bays overlap.
+  double release_hinge_radius_mm = 60;
+  double release_hinge_height_mm = 80;
+  int release_ribs = 48;              // the antenna of §5.6; the fixture of §5.1 has two
+  // the upper edge (on the paraboloid when deployed) passes this far above the hinge at the root
+  double release_edge_above_hinge_mm = 16;
+  // the aluminium rib link (§5 item 1): hinge to its splice with the honeycomb rib
+  double release_al_rib_length_mm = 250;
+  double release_al_rib_thickness_mm = 12;
+  // the honeycomb rib from the splice to the rim: depth tapers from root to tip
+  double release_honeycomb_root_depth_mm = 30;
+  double release_honeycomb_tip_depth_mm = 20;
+  double mesh_button_pitch_mm = 150;  // §5.5 aluminium buttons along the upper edge
+  // the torsion spring (§5.2): wire, mean coil, body length, straight arms, free arm angle
+  double spring_wire_diameter_mm = 2;
+  double spring_mean_diameter_mm = 27.5;
+  double spring_body_length_mm = 12;
+  double spring_arm_length_mm = 45;
+  double spring_free_arm_angle_deg = 50;
+  double spring_turns = 4;  // nominal; the body is wound to the turn that gives the arm angle
+  // the two-rib fixture (§5.3): stainless base plate, ribs at azimuths 0 and 180 degrees
+  double fixture_plate_length_mm = 700;
+  double fixture_plate_width_mm = 300;
+  double fixture_plate_thickness_mm = 10;
+  // the ideal pulley on the axis this far above the hinges (docs/torsion-spring.md §4)
+  double pulley_above_hinge_mm = 250;
 };
 
 // One generated part: `file_stem` names its file in assets/ (e.g. "bell_crank" -> bell_crank.glb).
 struct GeneratedPart {
   std::string file_stem;
   // the body it is authored for: hub, bay, bell_crank, link_L2, slider, link_L4, rocker, rib, or
-  // the seven-bar ring's ring_cross_a (and _b), ring_housing, ring_stage, ring_rod
+  // the seven-bar ring's ring_cross_a (and _b), ring_housing, ring_stage, ring_rod; for the
+  // ch. 5 torsion-spring release release_rib (turning about the rib hinge, frame H),
+  // release_bay (fixed, one per rib, frame H unrotated) and hub (frame W)
   std::string body;
   TriangleMesh mesh;
 };
@@ -50,6 +83,16 @@ struct GeneratedPart {
 // deployed, it lies on the paraboloid z = r^2 / (4 f) lifted so that it passes
 // rib_edge_above_hinge_mm above the hinge, at hinge radius r0 = p1_radius - C1 - C2.
 double RibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm);
+
+// The ch. 5 rib's upper edge in the rib-hinge frame H (origin at the hinge, x radially outward
+// along the deployed rib, y up, z = x cross y the hinge axis), mm: the paraboloid
+// z = r^2 / (4 f) through a point release_edge_above_hinge_mm above the hinge at hinge radius
+// r0 = release_hinge_radius_mm (the formula of RibUpperEdgeY at that hinge).
+double ReleaseRibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm);
+
+// The ch. 5 torsion spring's body turns: the nominal turns wound on to the nearest turn count at
+// which tangential arms stand spring_free_arm_angle_deg apart (4 + 130/360 by default).
+double SpringBodyTurns(const ThesisPartDimensions& dims);
 
 // Builds every part. Deterministic; closed, outward-facing triangle meshes.
 std::vector<GeneratedPart> BuildThesisParts(const ThesisPartDimensions& dims);

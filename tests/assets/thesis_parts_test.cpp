@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "assets/mass_properties.h"
+
 #include <array>
 #include <cmath>
 #include <map>
@@ -46,7 +48,13 @@ TEST(ThesisParts, BuildsTheListedPartsForTheirBodies) {
       {"linear_guide", "bay"}, {"slider", "slider"}, {"bell_crank", "bell_crank"},
       {"link_L2", "link_L2"},  {"link_L4", "link_L4"}, {"rocker", "rocker"},
       {"rib", "rib"},          {"ring_spider", "ring_cross_a"}, {"ring_housing", "ring_housing"},
-      {"ring_stage", "ring_stage"}, {"ring_rod", "ring_rod"}};
+      {"ring_stage", "ring_stage"}, {"ring_rod", "ring_rod"},
+      // chapter 5: torsion-spring release
+      {"release_al_rib", "release_rib"}, {"release_honeycomb_rib", "release_rib"},
+      {"torsion_spring", "release_bay"}, {"teflon_bush", "release_rib"},
+      {"release_bracket", "release_bay"}, {"fixture_base_plate", "hub"},
+      {"fixture_pulley", "hub"},        {"release_hub", "hub"},
+      {"feed_horn", "hub"}};
   std::map<std::string, std::string> got;
   for (const GeneratedPart& part : parts) got[part.file_stem] = part.body;
   EXPECT_EQ(got, expected);
@@ -248,6 +256,102 @@ TEST(ThesisParts, SliderAndGuideShareTheLayerAndTheRailTop) {
   // the rail carries the block (±25 mm) over p3's travel, bay x from -130 to -59
   EXPECT_LT(guide.min().x(), -130.0 - 25.0);
   EXPECT_GT(guide.max().x(), -59.0 + 25.0);
+}
+
+TEST(ThesisParts, TorsionSpringIsAHelixOfTheThesisWireCoilAndArms) {
+  // §5.2: wire 2, mean coil 27.5, body 12 long, arms 45 at 50 degrees in the free state. The
+  // coil's centreline starts at z = 9 (2 mm clear of the 12 mm rib) at azimuth 55 degrees (the
+  // rib arm at -35, tangent there) and rises one pitch a turn over SpringBodyTurns turns
+  const ThesisPartDimensions dims;
+  const std::vector<GeneratedPart> parts = BuildThesisParts(dims);
+  const TriangleMesh& spring = Part(parts, "torsion_spring").mesh;
+  const double coil_r = 13.75, z0 = 9, phi0 = 55 * kPi / 180;
+  const double turns = SpringBodyTurns(dims);
+  EXPECT_NEAR(turns, 4 + 130.0 / 360, 1e-12);
+  const double pitch = 10 / turns;
+  int body = 0;
+  for (const Eigen::Vector3f& p : spring.positions_mm) {
+    if (p.z() < z0 + 1.5 || p.z() > z0 + 10 - 1.5) continue;  // the coil between the arms' planes
+    ++body;
+    const double rho = p.head<2>().cast<double>().norm();
+    const double psi = std::atan2(p.y(), p.x());
+    // the helix's centreline at this azimuth, on the nearest turn
+    const double base = z0 + pitch * (psi - phi0) / (2 * kPi);
+    const double z_c = base + pitch * std::round((p.z() - base) / pitch);
+    EXPECT_NEAR(std::hypot(rho - coil_r, p.z() - z_c), 1.0, 0.05) << p.transpose();
+  }
+  EXPECT_GT(body, 1000);
+  // the arms' tips: tangent arms of 45 from a coil of radius 13.75 end 47.05 from the axis, at
+  // atan(13.75 / 45) ahead of (rib arm) or behind (fixed arm) the arm's own direction
+  Eigen::Vector2d tip_rib = Eigen::Vector2d::Zero(), tip_fixed = Eigen::Vector2d::Zero();
+  int n_rib = 0, n_fixed = 0;
+  for (const Eigen::Vector3f& p : spring.positions_mm) {
+    if (p.head<2>().norm() < 44) continue;
+    if (p.z() < z0 + 5) {
+      tip_rib += p.head<2>().cast<double>();
+      ++n_rib;
+    } else {
+      tip_fixed += p.head<2>().cast<double>();
+      ++n_fixed;
+    }
+  }
+  ASSERT_GT(n_rib, 16);
+  ASSERT_GT(n_fixed, 16);
+  tip_rib /= n_rib;
+  tip_fixed /= n_fixed;
+  EXPECT_NEAR(tip_rib.norm(), std::hypot(45.0, coil_r), 1e-3);
+  EXPECT_NEAR(tip_fixed.norm(), std::hypot(45.0, coil_r), 1e-3);
+  const double lead = std::atan2(coil_r, 45.0);
+  const double rib_arm = std::atan2(tip_rib.y(), tip_rib.x()) - lead;
+  const double fixed_arm = std::atan2(tip_fixed.y(), tip_fixed.x()) + lead;
+  EXPECT_NEAR((rib_arm - fixed_arm) * 180 / kPi, 50.0, 0.01);
+  EXPECT_NEAR(fixed_arm * 180 / kPi, -85.0, 0.01);
+  // the wire stays within its layer: 8 to 20 along the hinge axis
+  const Eigen::AlignedBox3f box = spring.Bounds();
+  EXPECT_NEAR(box.min().z(), 8.0, 0.01);
+  EXPECT_NEAR(box.max().z(), 20.0, 0.01);
+}
+
+TEST(ThesisParts, HoneycombRibEdgeFollowsTheParabolaFromTheSpliceToTheRim) {
+  const ThesisPartDimensions dims;
+  const std::vector<GeneratedPart> parts = BuildThesisParts(dims);
+  const TriangleMesh& rib = Part(parts, "release_honeycomb_rib").mesh;
+  const double r0 = dims.release_hinge_radius_mm;
+  for (double x : {300.0, 600.0, 1000.0}) {
+    SCOPED_TRACE(x);
+    double top = -1e9;
+    for (const Eigen::Vector3f& p : rib.positions_mm) {
+      if (std::abs(p.x() - x) < 1e-3) top = std::max(top, static_cast<double>(p.y()));
+    }
+    const double parabola = ((r0 + x) * (r0 + x) - r0 * r0) / (4 * dims.focal_length_mm) +
+                            dims.release_edge_above_hinge_mm;
+    EXPECT_NEAR(top, parabola, 1e-3);
+    EXPECT_NEAR(top, ReleaseRibUpperEdgeY(dims, x), 1e-3);
+  }
+  // from the aluminium rib's end to the rim; the 20 mm panel with buttons 2 mm proud each side
+  const Eigen::AlignedBox3f box = rib.Bounds();
+  EXPECT_NEAR(box.min().x(), 250.0, 1e-3);
+  EXPECT_NEAR(box.max().x(), dims.rim_radius_mm - r0, 1e-3);
+  EXPECT_NEAR(box.max().z(), 12.0, 1e-6);
+}
+
+TEST(ThesisParts, AluminiumRibHasTheThesisMassAndCentreOfGravity) {
+  // §5.2: 214 g with its CG 120.4 mm from the hinge; aluminium 6061 at 2.7 g/cm^3 (§3.4.2)
+  const std::vector<GeneratedPart> parts = BuildThesisParts(ThesisPartDimensions{});
+  const TriangleMesh& rib = Part(parts, "release_al_rib").mesh;
+  const MassProperties props = ComputeMassProperties(rib, 2.7);
+  ASSERT_TRUE(props.ok()) << props.warning;
+  EXPECT_NEAR(props.mass_kg, 0.214, 0.02 * 0.214);
+  EXPECT_NEAR(props.p_MCm_mm.head<2>().norm(), 120.4, 2.5);
+}
+
+TEST(ThesisParts, FixtureBasePlateIs700By300WithItsTopAtZero) {
+  const std::vector<GeneratedPart> parts = BuildThesisParts(ThesisPartDimensions{});
+  const Eigen::AlignedBox3f box = Part(parts, "fixture_base_plate").mesh.Bounds();
+  EXPECT_NEAR(box.max().x() - box.min().x(), 700.0, 1e-3);
+  EXPECT_NEAR(box.max().y() - box.min().y(), 300.0, 1e-3);
+  EXPECT_NEAR(box.max().z(), 0.0, 1e-6);
+  EXPECT_NEAR(box.min().z(), -10.0, 1e-6);
 }
 
 }  // namespace

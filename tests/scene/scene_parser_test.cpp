@@ -276,10 +276,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, load, rope, ring, render, view, part, ring_perturbation");
+            "layout, load, rope, ring, release, render, view, part, ring_perturbation");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, load, rope, ring, render, view, part, ring_perturbation");
+            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
@@ -351,7 +351,7 @@ TEST(SceneParserErrorTest, EndNotAfterStart) {
 
 TEST(SceneParserErrorTest, UnknownMechanismType) {
   EXPECT_EQ(ErrorOf("[mechanism]\ntype = \"seven_bar\"\nslopes = 2\n"),
-            "s.toml:2:8: error: unknown mechanism type 'seven_bar'; this version has: six_bar");
+            "s.toml:2:8: error: unknown mechanism type 'seven_bar'; this version has: six_bar, torsion_spring");
 }
 
 TEST(SceneParserErrorTest, BadBranch) {
@@ -365,7 +365,7 @@ TEST(SceneParserErrorTest, BadBody) {
   EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"antenna\"\n"),
             "s.toml:4:8: error: unknown body 'antenna'; valid names: hub, bay, bell_crank, "
             "link_L2, slider, link_L4, rocker, ring_cross_a, ring_housing, ring_stage, ring_rod, "
-            "ring_cross_b");
+            "ring_cross_b, release_bay, release_rib");
 }
 
 TEST(SceneParserErrorTest, BadMaterial) {
