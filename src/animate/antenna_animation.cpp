@@ -6,7 +6,9 @@
 #include <cstdio>
 
 #include "animate/materials.h"
+#include "assets/mass_properties.h"
 #include "assets/mesh_io.h"
+#include "core/warning.h"
 
 namespace unfurl {
 
@@ -58,11 +60,59 @@ void ExtendTransformed(Eigen::AlignedBox3d& box, const Eigen::AlignedBox3f& loca
 AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   geometry_ = GeometryOf(scene_.mechanism);
   if (scene_.mechanism.type.value == "torsion_spring") {
+    // the parts first: the rib's mass may come from its meshes
+    BindParts();
     SimulateReleaseScene();
   } else {
     SetUpSixBar();
+    BindParts();
   }
-  BindParts();
+}
+
+RibMassOrigin AntennaAnimation::ReleaseRibBody(RibBody* body) const {
+  const ReleaseDesc& d = scene_.release;
+  body->mass_kg = d.rib_mass_kg.value;
+  body->cg_distance_mm = d.rib_cg_mm.value;
+  body->cg_angle_deg = 0;
+  body->inertia_kgmm2 = d.rib_inertia_kgmm2.value;
+  RibMassOrigin origin;
+  const std::vector<std::string>& names = d.rib_mass_parts.value;
+  if (names.empty()) return origin;
+  // sum the named parts' mass properties in the hinge frame H: mass, first moment, and the
+  // moment of inertia about the hinge axis H z through H's origin
+  double mass = 0, inertia = 0;
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto part = std::find_if(parts_.begin(), parts_.end(), [&](const BoundPart& p) { return p.name == names[i]; });
+    if (part == parts_.end() || !part->turns_with_rib) {
+      std::vector<std::string> candidates;
+      for (const BoundPart& p : parts_) {
+        if (p.turns_with_rib) candidates.push_back("'" + p.name + "'");
+      }
+      std::string list;
+      for (const std::string& c : candidates) list += (list.empty() ? "" : ", ") + c;
+      throw InputError(d.rib_mass_parts.loc, "'rib_mass_parts': no part '" + names[i] + "' on body release_rib" +
+                                                 (list.empty() ? std::string(" (there is none)") : " (there are " + list + ")"));
+    }
+    const MassProperties props = ComputeMassProperties(*part->mesh, d.rib_densities_g_cm3.value[i]);
+    if (!props.ok()) {
+      Warn(d.rib_mass_parts.loc, "part '" + names[i] + "': " + props.warning +
+                                     "; the rib's mass falls back to rib_mass_kg, rib_cg_mm and rib_inertia_kgmm2");
+      origin.fallback_warning = props.warning;
+      return origin;
+    }
+    const Eigen::Isometry3d X_MH = part->X_BM.inverse();
+    mass += props.mass_kg;
+    moment += props.mass_kg * (part->X_BM * props.p_MCm_mm);
+    inertia += InertiaAboutAxis(props, X_MH.translation(), X_MH.linear() * Eigen::Vector3d::UnitZ());
+  }
+  const Eigen::Vector3d p_HCm = moment / mass;
+  body->mass_kg = mass;
+  body->cg_distance_mm = p_HCm.head<2>().norm();
+  body->cg_angle_deg = std::atan2(p_HCm.y(), p_HCm.x()) / kDeg;
+  body->inertia_kgmm2 = inertia;
+  origin.from_meshes = true;
+  return origin;
 }
 
 void AntennaAnimation::SimulateReleaseScene() {
@@ -73,12 +123,12 @@ void AntennaAnimation::SimulateReleaseScene() {
   layout_.azimuth0_rad = scene_.layout.azimuth0_deg.value * kDeg;
   ReleaseFixture& f = fixture_;
   f.ribs.assign(static_cast<std::size_t>(layout_.ribs), ReleaseRib{});
+  RibBody body;
+  rib_mass_origin_ = ReleaseRibBody(&body);
   for (int k = 0; k < layout_.ribs; ++k) {
     ReleaseRib& rib = f.ribs[static_cast<std::size_t>(k)];
     rib.azimuth_deg = scene_.layout.azimuth0_deg.value + 360.0 * k / layout_.ribs;
-    rib.body.mass_kg = d.rib_mass_kg.value;
-    rib.body.cg_distance_mm = d.rib_cg_mm.value;
-    rib.body.inertia_kgmm2 = d.rib_inertia_kgmm2.value;
+    rib.body = body;
     rib.spring.wire_diameter_mm = d.spring_wire_mm.value;
     rib.spring.mean_coil_diameter_mm = d.spring_coil_mm.value;
     rib.spring.turns = d.spring_turns.value;
@@ -188,7 +238,7 @@ void AntennaAnimation::BindParts() {
     const std::optional<RingBody> ring_body = RingBodyFromName(desc.body.value);
     part.on_release = desc.body.value == "release_bay" || desc.body.value == "release_rib";
     part.turns_with_rib = desc.body.value == "release_rib";
-    if (part.on_release && !release_) {
+    if (part.on_release && scene_.mechanism.type.value != "torsion_spring") {
       throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs mechanism type torsion_spring");
     }
     if (!body && !ring_body && !part.on_release) {

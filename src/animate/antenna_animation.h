@@ -41,6 +41,13 @@ struct BoundPart {
 // A key, a fill and a rim light placed relative to the camera, so every view reads its shapes.
 std::vector<DirectionalLight> StudioLights(const Camera& camera);
 
+// Where the torsion-spring rib's mass properties came from: its meshes ([release] rib_mass_parts)
+// or the scene's numbers; an open mesh falls back to the numbers, with the warning kept here.
+struct RibMassOrigin {
+  bool from_meshes = false;
+  std::string fallback_warning;  // empty unless a named mesh could not give mass properties
+};
+
 class AntennaAnimation {
  public:
   // Binds the scene's parts (reading each mesh file once) and checks that the linkage closes over
@@ -67,6 +74,7 @@ class AntennaAnimation {
   // the torsion-spring release, simulated once over [0, t_end] (mechanism type "torsion_spring")
   const std::optional<ReleaseResult>& release() const { return release_; }
   const ReleaseFixture& release_fixture() const { return fixture_; }
+  const RibMassOrigin& rib_mass_origin() const { return rib_mass_origin_; }
   // each rib's elevation at time t, deg, interpolated between the simulation's samples
   std::vector<double> ReleaseAnglesAt(double t_s) const;
 
@@ -85,6 +93,10 @@ class AntennaAnimation {
   // builds the release fixture from [release] and [layout] and simulates it; throws InputError at
   // the [release] line when the simulation refuses the design
   void SimulateReleaseScene();
+  // the rib's mass, centre of mass and inertia about its hinge: from the meshes [release]
+  // rib_mass_parts names at their densities, or from its numbers. Throws InputError for a name
+  // that is no part on release_rib; warns (core/warning.h) and falls back for an open mesh.
+  RibMassOrigin ReleaseRibBody(RibBody* body) const;
   void SetUpSixBar();
   void SetUpRing();
   void BindParts();
@@ -100,6 +112,7 @@ class AntennaAnimation {
   std::optional<SevenBarParams> ring_;
   ReleaseFixture fixture_;
   std::optional<ReleaseResult> release_;
+  RibMassOrigin rib_mass_origin_;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
 };

@@ -185,6 +185,21 @@ void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animatio
   std::printf("  spring: C = %s, %s active turns, k = %s N mm/rad (%s N mm/deg)\n",
               Fixed(spring.spring_index, 3).c_str(), Fixed(spring.active_turns, 4).c_str(),
               Fixed(spring.rate_Nmm_rad, 2).c_str(), Fixed(spring.rate_Nmm_rad * kDeg, 3).c_str());
+  const RibBody& rib = fixture.ribs.front().body;
+  std::string origin = "from [release]'s numbers";
+  if (animation.rib_mass_origin().from_meshes) {
+    origin = "from the meshes of";
+    for (std::size_t i = 0; i < scene.release.rib_mass_parts.value.size(); ++i) {
+      origin += std::string(i == 0 ? " " : ", ") + "'" + scene.release.rib_mass_parts.value[i] + "' at " +
+                Fixed(scene.release.rib_densities_g_cm3.value[i], 2) + " g/cm^3";
+    }
+  } else if (!animation.rib_mass_origin().fallback_warning.empty()) {
+    origin = "from [release]'s numbers: a mesh could not give them (see the warning)";
+  }
+  std::printf("  rib: m = %s g, centre of mass %s mm from the hinge at %s deg off the rib line, "
+              "I = %s kg mm^2 about the hinge, %s\n",
+              Fixed(rib.mass_kg * 1000, 1).c_str(), Fixed(rib.cg_distance_mm, 1).c_str(),
+              Fixed(rib.cg_angle_deg, 2).c_str(), Fixed(rib.inertia_kgmm2, 1).c_str(), origin.c_str());
   int latched = 0;
   double last_latch = 0;
   for (const ReleaseEvent& e : release.events) {

@@ -633,7 +633,7 @@ TriangleMesh TeflonBush(const ThesisPartDimensions& d) {
 // body release_bay, frame H: the rib bracket, a clevis on the plate (or hub drum) at y =
 // -release_hinge_height_mm: a foot, two cheeks straddling rib and spring, the hinge pin, the
 // spring's mandrel, the stop pin the fixed arm bears on, and a stub for the spar (§5 item 2)
-TriangleMesh ReleaseBracket(const ThesisPartDimensions& d) {
+TriangleMesh ReleaseBracket(const ThesisPartDimensions& d, bool spar_stub) {
   const double floor_y = -d.release_hinge_height_mm;
   MeshBuilder b;
   b.AddBox({-30, floor_y, kBracketCheekZ0}, {30, floor_y + 10, kBracketCheek2Z1}, kIdentity);
@@ -653,9 +653,11 @@ TriangleMesh ReleaseBracket(const ThesisPartDimensions& d) {
                                (d.spring_wire_diameter_mm / 2 + stop_r) * ccw_side;
   b.AddCylinder(stop, stop_r, path.back().z() - 3, kBracketCheek2Z0 + 0.5, kPinSegments, kIdentity);
   // the spar's stub off the outer cheek
-  b.AddBox({-10, floor_y + 18, kBracketCheekZ0 - 20}, {10, floor_y + 38, kBracketCheekZ0 + 0.5},
-           kIdentity);
-  return b.Build("release_bracket");
+  if (spar_stub) {
+    b.AddBox({-10, floor_y + 18, kBracketCheekZ0 - 20}, {10, floor_y + 38, kBracketCheekZ0 + 0.5},
+             kIdentity);
+  }
+  return b.Build(spar_stub ? "release_bracket" : "antenna48_bracket");
 }
 
 // body hub, frame W: the two-rib fixture's stainless base plate (§5.3), top face at z = 0, the
@@ -703,15 +705,27 @@ TriangleMesh FixturePulley(const ThesisPartDimensions& d) {
   return mesh.Build("fixture_pulley");
 }
 
-// body hub, frame W: the 48-rib antenna's hub drum (§5.6), radius 55, its top at z = 0 where the
-// brackets stand, with a bore for the feed's cable
-TriangleMesh ReleaseHub() {
+// body hub, frame W: the 48-rib antenna's hub drum (§5.6), its top at z = 0 where the brackets
+// stand at the hinge radius (their feet reach 30 mm either side), with a bore for the feed's cable
+TriangleMesh ReleaseHub(const ThesisPartDimensions& d) {
   Outline drum;
-  drum.outer = CircleRing({0, 0}, 55, 96);
+  drum.outer = CircleRing({0, 0}, d.release_hinge_radius_mm + 40, 192);
   drum.holes = {Reversed(CircleRing({0, 0}, 15, 32))};
   MeshBuilder b;
   b.AddPrism(drum, -40, 0, kIdentity);
   return b.Build("release_hub");
+}
+
+// body hub, frame W: the 48-rib antenna's central pulley (§5.6, the fixture's pulley of §5.3 for
+// 48 ropes): a column on the axis and a rounded collar whose crown is the ideal pulley of
+// docs/torsion-spring.md §4, pulley_above_hinge_mm above the hinges, that every rope passes over
+TriangleMesh ReleaseCentralPulley(const ThesisPartDimensions& d) {
+  const double z_c = d.release_hinge_height_mm + d.pulley_above_hinge_mm;
+  PartMesh mesh;
+  AddLathe({{16, 0}, {34, 0}, {34, 8}, {20, 8}, {20, z_c - 14}, {26, z_c - 8}, {27, z_c - 2},
+            {24, z_c + 4}, {18, z_c + 7}, {16, z_c + 7}},
+           48, kIdentity, &mesh);
+  return mesh.Build("release_central_pulley");
 }
 
 // The paraboloid's vertex height in W: the ch. 5 upper edge, through the point
@@ -724,7 +738,7 @@ double ReleaseVertexZ(const ThesisPartDimensions& d) {
 
 // body hub, frame W: the feed (Fig. 5.9), a conical horn 120 mm across with its mouth facing the
 // dish in the focal plane z = vertex + f, a waveguide flange above its throat, and four struts
-// from the hub drum's top to the flange
+// from the hub drum's top, 150 mm out (clear of the central pulley), to the flange
 TriangleMesh FeedHorn(const ThesisPartDimensions& d) {
   const double z_f = ReleaseVertexZ(d) + d.focal_length_mm;
   const double z_t = z_f + 150, z_w = z_t + 25;
@@ -735,7 +749,7 @@ TriangleMesh FeedHorn(const ThesisPartDimensions& d) {
   for (int k = 0; k < 4; ++k) {
     const double a = Rad(45 + 90 * k);
     const Eigen::Vector3d e_r(std::cos(a), std::sin(a), 0);
-    const Eigen::Vector3d foot = 25 * e_r - 5 * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d foot = 150 * e_r - 5 * Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d top = 27 * e_r + (z_t + 10) * Eigen::Vector3d::UnitZ();
     b.AddCylinder({0, 0}, 4, 0, (top - foot).norm(), 16, AlongSegment(foot, top));
   }
@@ -788,11 +802,22 @@ std::vector<GeneratedPart> BuildThesisParts(const ThesisPartDimensions& dims) {
   parts.push_back({"release_honeycomb_rib", "release_rib", ReleaseHoneycombRib(dims)});
   parts.push_back({"torsion_spring", "release_bay", TorsionSpring(dims)});
   parts.push_back({"teflon_bush", "release_rib", TeflonBush(dims)});
-  parts.push_back({"release_bracket", "release_bay", ReleaseBracket(dims)});
+  parts.push_back({"release_bracket", "release_bay", ReleaseBracket(dims, true)});
   parts.push_back({"fixture_base_plate", "hub", FixtureBasePlate(dims)});
   parts.push_back({"fixture_pulley", "hub", FixturePulley(dims)});
-  parts.push_back({"release_hub", "hub", ReleaseHub()});
-  parts.push_back({"feed_horn", "hub", FeedHorn(dims)});
+  // the 48-rib antenna (§5.6): the same rib about its own hinge radius, its hub, pulley and feed
+  ThesisPartDimensions d48 = dims;
+  d48.release_hinge_radius_mm = dims.release48_hinge_radius_mm;
+  TriangleMesh al_rib = ReleaseAlRib(d48), honeycomb_rib = ReleaseHoneycombRib(d48);
+  al_rib.name = "antenna48_al_rib";
+  honeycomb_rib.name = "antenna48_honeycomb_rib";
+  parts.push_back({"antenna48_al_rib", "release_rib", al_rib});
+  parts.push_back({"antenna48_honeycomb_rib", "release_rib", honeycomb_rib});
+  // side by side, 48 bays leave no room for the fixture's spar stub
+  parts.push_back({"antenna48_bracket", "release_bay", ReleaseBracket(d48, false)});
+  parts.push_back({"release_hub", "hub", ReleaseHub(d48)});
+  parts.push_back({"release_central_pulley", "hub", ReleaseCentralPulley(d48)});
+  parts.push_back({"feed_horn", "hub", FeedHorn(d48)});
   return parts;
 }
 

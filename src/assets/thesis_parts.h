@@ -44,6 +44,12 @@ struct ThesisPartDimensions {
   double release_hinge_radius_mm = 60;
   double release_hinge_height_mm = 80;
   int release_ribs = 48;              // the antenna of §5.6; the fixture of §5.1 has two
+  // the 48-rib antenna's hinges (§5.6): the bracket without the fixture's spar stub is 46 mm along
+  // the hinge axis at its pins and 42 mm at its feet, 30 mm inside the hinge; 48 of them side by
+  // side need 2 pi r / 48 >= 46 and 2 pi (r - 30) / 48 >= 42, so r >= 352 mm; we take 360
+  // (47.1 and 43.2 mm). Its ribs (antenna48_*) are the fixture's rib shape about this hinge
+  // radius, and its hub drum and feed are sized for it
+  double release48_hinge_radius_mm = 360;
   // the upper edge (on the paraboloid when deployed) passes this far above the hinge at the root
   double release_edge_above_hinge_mm = 16;
   // the aluminium rib link (§5 item 1): hinge to its splice with the honeycomb rib

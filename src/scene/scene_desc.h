@@ -108,6 +108,10 @@ struct ReleaseDesc {
   Param<double> hinge_radius_mm, hinge_height_mm;  // where the hinges sit (drawing and rope)
   Param<double> stowed_deg, deployed_deg;          // the rib's elevation above the radial line
   Param<double> rib_mass_kg, rib_cg_mm, rib_inertia_kgmm2;
+  // the rib's mass properties from its meshes instead: these [[part]]s (on body release_rib), each
+  // of this density; an open mesh falls back to the three numbers above, with a warning
+  Param<std::vector<std::string>> rib_mass_parts;
+  Param<std::vector<double>> rib_densities_g_cm3;
   Param<double> spring_wire_mm, spring_coil_mm, spring_turns, spring_arm_mm, spring_free_angle_deg;
   Param<double> spring_E_MPa;
   Param<double> damping_Nmm_s_rad, friction_Nmm;

@@ -177,6 +177,21 @@ class TableReader {
     return {values, Loc(*node)};
   }
 
+  // an array of non-empty strings (may be empty); absent: empty
+  Param<std::vector<std::string>> Strings(std::string_view key) const {
+    const toml::node* node = Find(key);
+    if (node == nullptr) return {{}, loc_};
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of strings");
+    std::vector<std::string> values;
+    for (const toml::node& element : *array) {
+      const std::optional<std::string> v = element.value<std::string>();
+      if (!v || v->empty()) Fail(Loc(element), Quoted(key) + " must be an array of non-empty strings");
+      values.push_back(*v);
+    }
+    return {values, Loc(*node)};
+  }
+
   Param<bool> Boolean(std::string_view key, bool fallback) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
@@ -556,7 +571,7 @@ class SceneParser {
 
   ReleaseDesc ParseRelease(const toml::table& root) const {
     const Names keys = {"hinge_radius_mm", "hinge_height_mm", "stowed_deg", "deployed_deg", "rib_mass_kg",
-                        "rib_cg_mm", "rib_inertia_kgmm2", "spring_wire_mm", "spring_coil_mm", "spring_turns",
+                        "rib_cg_mm", "rib_inertia_kgmm2", "rib_mass_parts", "rib_densities_g_cm3", "spring_wire_mm", "spring_coil_mm", "spring_turns",
                         "spring_arm_mm", "spring_free_angle_deg", "spring_E_MPa", "damping_Nmm_s_rad",
                         "friction_Nmm", "gravity", "rope_attach_mm", "pulley_height_mm", "rope_EA_N",
                         "rope_breaking_N", "rope_offsets_mm", "motor", "motor_speed_mm_s",
@@ -574,6 +589,19 @@ class SceneParser {
     d.rib_mass_kg = PositiveNumber(r, "rib_mass_kg", 0.214);
     d.rib_cg_mm = PositiveNumber(r, "rib_cg_mm", 120.4);
     d.rib_inertia_kgmm2 = PositiveNumber(r, "rib_inertia_kgmm2", 4136.3);
+    d.rib_mass_parts = r.Strings("rib_mass_parts");
+    d.rib_densities_g_cm3 = r.Numbers("rib_densities_g_cm3");
+    if (d.rib_densities_g_cm3.value.size() != d.rib_mass_parts.value.size()) {
+      Fail(d.rib_densities_g_cm3.value.empty() ? d.rib_mass_parts.loc : d.rib_densities_g_cm3.loc,
+           "'rib_densities_g_cm3' needs one density per name in 'rib_mass_parts' (" +
+               std::to_string(d.rib_mass_parts.value.size()) + "), got " +
+               std::to_string(d.rib_densities_g_cm3.value.size()));
+    }
+    for (double density : d.rib_densities_g_cm3.value) {
+      if (!(density > 0)) {
+        Fail(d.rib_densities_g_cm3.loc, "'rib_densities_g_cm3' must be positive, got " + FormatNumber(density));
+      }
+    }
     d.spring_wire_mm = PositiveNumber(r, "spring_wire_mm", 2.0);
     d.spring_coil_mm = PositiveNumber(r, "spring_coil_mm", 27.5);
     d.spring_turns = PositiveNumber(r, "spring_turns", 4.0);

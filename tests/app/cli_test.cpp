@@ -435,10 +435,43 @@ TEST(CliTest, TwoRibFixtureReleasesAndLatchesBothRibs) {
   EXPECT_NE(r.out.find(": 4 plots (PNG and SVG)"), std::string::npos) << r.out;
 }
 
+// The 48-rib antenna (Fig. 5.9): every rib latches at deployed and at rest, no rope pushes, and the
+// rib's mass comes from its two meshes.
+TEST(CliTest, FortyEightRibAntennaLatchesEveryRib) {
+  RunResult r = RunUnfurl("check scenes/antenna_48.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("48 of 48 ribs latched"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from the meshes of 'aluminium rib' at 2.70 g/cm^3, 'honeycomb rib' at 0.25 g/cm^3"),
+            std::string::npos) << r.out;
+  r = RunUnfurl("solve scenes/antenna_48.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(r.out);
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(std::count(line.begin(), line.end(), ','), 1 + 48 * 6) << line;
+  std::vector<double> last;
+  while (std::getline(csv, line)) {
+    std::vector<double> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(std::stod(cell));
+    ASSERT_EQ(cells.size(), 2u + 48 * 6);
+    for (std::size_t k = 0; k < 48; ++k) ASSERT_GE(cells[2 + 6 * k + 2], 0.0) << line;
+    last = cells;
+  }
+  ASSERT_FALSE(last.empty());
+  for (std::size_t k = 0; k < 48; ++k) {
+    EXPECT_EQ(last[2 + 6 * k], 0.0) << k;      // at the deployed angle
+    EXPECT_EQ(last[2 + 6 * k + 1], 0.0) << k;  // at rest
+    EXPECT_EQ(last[2 + 6 * k + 5], 1.0) << k;  // latched
+  }
+}
+
 TEST(CliTest, ReleaseMistakesAreNamed) {
   std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/two_rib_fixture.toml");
-  text.replace(text.find("../assets/"), 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
-  text.replace(text.find("../assets/"), 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at)) {
+    text.replace(at, 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  }
   const std::filesystem::path dir = ScratchDir("cli_release_errors");
   auto check = [&](const std::string& from, const std::string& to) {
     std::string variant = text;
@@ -457,6 +490,42 @@ TEST(CliTest, ReleaseMistakesAreNamed) {
   std::tie(err, where) = check("body = \"release_rib\"", "body = \"rocker\"");
   EXPECT_EQ(err, where + "8: error: body 'rocker' does not belong to a torsion_spring mechanism (it has hub, "
                          "release_bay, release_rib)\n");
+  // the rib's mass from its meshes: a name that is no rib part, densities that do not pair up
+  std::tie(err, where) = check("rib_mass_parts = [\"aluminium rib\"]", "rib_mass_parts = [\"alu rib\"]");
+  EXPECT_EQ(err, where + "18: error: 'rib_mass_parts': no part 'alu rib' on body release_rib (there are "
+                         "'aluminium rib', 'Teflon bush')\n");
+  std::tie(err, where) = check("rib_densities_g_cm3 = [2.7]", "rib_densities_g_cm3 = [2.7, 1.0]");
+  EXPECT_EQ(err, where + "23: error: 'rib_densities_g_cm3' needs one density per name in 'rib_mass_parts' (1), got 2\n");
+  std::tie(err, where) = check("rib_densities_g_cm3 = [2.7]", "rib_densities_g_cm3 = [-2.7]");
+  EXPECT_EQ(err, where + "23: error: 'rib_densities_g_cm3' must be positive, got -2.7\n");
+}
+
+// A rib mesh that is not closed cannot give a mass: the scene's numbers are used, with a warning
+// naming the line and the mesh, and `check` says where the mass came from.
+TEST(CliTest, OpenRibMeshFallsBackToTheScenesMass) {
+  const std::filesystem::path dir = ScratchDir("cli_release_open_mesh");
+  // one open sheet of two triangles
+  WriteText(dir / "sheet.obj", "v 0 -10 -5\nv 200 -10 -5\nv 200 10 -5\nv 0 10 -5\nf 1 2 3\nf 1 3 4\n");
+  std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/two_rib_fixture.toml");
+  for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at)) {
+    text.replace(at, 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  }
+  const std::string from = std::string(UNFURL_SOURCE_DIR) + "/assets/release_al_rib.glb";
+  text.replace(text.find(from), from.size(), (dir / "sheet.obj").string());
+  const std::string path = WriteText(dir / "s.toml", text);
+  RunResult r = RunUnfurl("check " + path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "rib_mass_parts")) + ":18: warning: part "
+                        "'aluminium rib': ", 0), 0u) << r.err;
+  EXPECT_NE(r.err.find("not closed"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("falls back to rib_mass_kg, rib_cg_mm and rib_inertia_kgmm2"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("rib: m = 214.0 g, centre of mass 120.4 mm"), std::string::npos) << r.out;
+  // and with the generated, closed mesh the mass is the mesh's
+  r = RunUnfurl("check scenes/two_rib_fixture.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("rib: m = 213.5 g, centre of mass 122.0 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("from the meshes of 'aluminium rib' at 2.70 g/cm^3"), std::string::npos) << r.out;
 }
 
 TEST(CliTest, DiffExitCodes) {

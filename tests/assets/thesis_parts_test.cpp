@@ -54,7 +54,10 @@ TEST(ThesisParts, BuildsTheListedPartsForTheirBodies) {
       {"torsion_spring", "release_bay"}, {"teflon_bush", "release_rib"},
       {"release_bracket", "release_bay"}, {"fixture_base_plate", "hub"},
       {"fixture_pulley", "hub"},        {"release_hub", "hub"},
-      {"feed_horn", "hub"}};
+      {"feed_horn", "hub"},
+      // the 48-rib antenna of §5.6
+      {"antenna48_al_rib", "release_rib"}, {"antenna48_honeycomb_rib", "release_rib"},
+      {"antenna48_bracket", "release_bay"}, {"release_central_pulley", "hub"}};
   std::map<std::string, std::string> got;
   for (const GeneratedPart& part : parts) got[part.file_stem] = part.body;
   EXPECT_EQ(got, expected);
@@ -352,6 +355,50 @@ TEST(ThesisParts, FixtureBasePlateIs700By300WithItsTopAtZero) {
   EXPECT_NEAR(box.max().y() - box.min().y(), 300.0, 1e-3);
   EXPECT_NEAR(box.max().z(), 0.0, 1e-6);
   EXPECT_NEAR(box.min().z(), -10.0, 1e-6);
+}
+
+// The 48-rib antenna's parts are sized for its hinge radius: the ribs reach the rim from there,
+// the hub drum carries the brackets' feet (30 mm either side of the hinge), and the feed's mouth
+// is in the focal plane of the paraboloid through the ribs' edges.
+TEST(ThesisParts, AntennaFortyEightFitsItsHingeRadius) {
+  const ThesisPartDimensions dims;
+  const std::vector<GeneratedPart> parts = BuildThesisParts(dims);
+  auto bounds = [&](const std::string& stem) {
+    for (const GeneratedPart& part : parts) {
+      if (part.file_stem == stem) return part.mesh.Bounds();
+    }
+    ADD_FAILURE() << "no part " << stem;
+    return Eigen::AlignedBox3f();
+  };
+  const double r0 = dims.release48_hinge_radius_mm;
+  EXPECT_NEAR(bounds("antenna48_honeycomb_rib").max().x(), dims.rim_radius_mm - r0, 1.0);
+  EXPECT_NEAR(bounds("release_honeycomb_rib").max().x(), dims.rim_radius_mm - dims.release_hinge_radius_mm, 1.0);
+  // the drum reaches past the brackets' outer feet
+  EXPECT_GE(bounds("release_hub").max().x(), r0 + 30);
+  EXPECT_NEAR(bounds("release_hub").max().z(), 0.0, 1e-4);
+  // 48 bays side by side: the bracket's width along the hinge axis fits its share of the circle
+  // at the hinge and at its feet' inner ends, where the bays are closest
+  const Eigen::AlignedBox3f bracket = bounds("antenna48_bracket");
+  EXPECT_LT(bracket.max().z() - bracket.min().z(), 2 * kPi * r0 / 48);
+  float foot_z_min = 1e9f, foot_z_max = -1e9f;
+  for (const GeneratedPart& part : parts) {
+    if (part.file_stem != "antenna48_bracket") continue;
+    for (const Eigen::Vector3f& p : part.mesh.positions_mm) {
+      if (p.x() < -29) foot_z_min = std::min(foot_z_min, p.z()), foot_z_max = std::max(foot_z_max, p.z());
+    }
+  }
+  EXPECT_LT(foot_z_max - foot_z_min, 2 * kPi * (r0 + bracket.min().x()) / 48);
+  EXPECT_LT(bracket.min().x(), -29.0f);
+  // the feed's mouth in the focal plane: vertex (the edge's paraboloid continued to the axis) + f
+  const double vertex_z = dims.release_hinge_height_mm + dims.release_edge_above_hinge_mm - r0 * r0 / (4 * dims.focal_length_mm);
+  for (const GeneratedPart& part : parts) {
+    if (part.file_stem != "feed_horn") continue;
+    double mouth_z = 1e9;  // the lowest point of the horn, above the struts' feet
+    for (const Eigen::Vector3f& p : part.mesh.positions_mm) {
+      if (p.head<2>().norm() > 50 && p.z() > 500) mouth_z = std::min(mouth_z, static_cast<double>(p.z()));
+    }
+    EXPECT_NEAR(mouth_z, vertex_z + dims.focal_length_mm, 1e-3);
+  }
 }
 
 }  // namespace
