@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "animate/materials.h"
+#include "animate/rope_mesh.h"
 #include "assets/mass_properties.h"
 #include "assets/mesh_io.h"
 #include "core/warning.h"
@@ -171,17 +172,29 @@ void AntennaAnimation::SimulateReleaseScene() {
   drive_.t_end_s = d.t_end_s.value;
 }
 
-std::vector<double> AntennaAnimation::ReleaseAnglesAt(double t_s) const {
+std::vector<RibSample> AntennaAnimation::ReleaseStateAt(double t_s) const {
   const std::vector<ReleaseSample>& samples = release_->samples;
   const double dt = fixture_.settings.sample_dt_s;
   const double index = std::clamp(t_s / dt, 0.0, static_cast<double>(samples.size() - 1));
   const std::size_t i0 = static_cast<std::size_t>(std::floor(index));
   const std::size_t i1 = std::min(i0 + 1, samples.size() - 1);
   const double w = index - static_cast<double>(i0);
-  std::vector<double> angles;
+  std::vector<RibSample> ribs;
   for (std::size_t k = 0; k < samples[i0].ribs.size(); ++k) {
-    angles.push_back((1.0 - w) * samples[i0].ribs[k].angle_deg + w * samples[i1].ribs[k].angle_deg);
+    const RibSample& a = samples[i0].ribs[k];
+    const RibSample& b = samples[i1].ribs[k];
+    RibSample rib = w < 0.5 ? a : b;
+    rib.angle_deg = (1.0 - w) * a.angle_deg + w * b.angle_deg;
+    rib.rope_free_mm = (1.0 - w) * a.rope_free_mm + w * b.rope_free_mm;
+    rib.rope_N = (1.0 - w) * a.rope_N + w * b.rope_N;
+    ribs.push_back(rib);
   }
+  return ribs;
+}
+
+std::vector<double> AntennaAnimation::ReleaseAnglesAt(double t_s) const {
+  std::vector<double> angles;
+  for (const RibSample& rib : ReleaseStateAt(t_s)) angles.push_back(rib.angle_deg);
   return angles;
 }
 
@@ -402,8 +415,28 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
 }
 
 DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) const {
-  const std::vector<double> angles_deg = ReleaseAnglesAt(t_s);
+  const std::vector<RibSample> ribs = ReleaseStateAt(t_s);
+  std::vector<double> angles_deg;
+  for (const RibSample& rib : ribs) angles_deg.push_back(rib.angle_deg);
   DrawList list;
+  // each rib's cotton rope (1.5 mm cord), from its eye on the rib to the top of the central
+  // pulley, in the rib's radial plane; hanging when slack
+  Material cotton;
+  cotton.base_color_linear = SrgbToLinear(Eigen::Vector3d(0.86, 0.81, 0.70));
+  cotton.roughness = 0.9f;
+  for (int k = 0; k < layout_.ribs; ++k) {
+    const Eigen::Isometry3d X_WH = BayFrame(layout_, k);
+    const double theta = angles_deg[static_cast<std::size_t>(k)] * kDeg;
+    const Eigen::Vector3d p_HA(fixture_.rope.attach_mm * std::cos(theta), fixture_.rope.attach_mm * std::sin(theta), 0);
+    const Eigen::Vector3d p_HP(-fixture_.rope.hinge_radius_mm, fixture_.rope.pulley_height_mm, 0);
+    DrawItem rope;
+    rope.frame_mesh = std::make_shared<const TriangleMesh>(
+        RopeMesh(X_WH * p_HA, X_WH * p_HP, ribs[static_cast<std::size_t>(k)].rope_free_mm,
+                 -Eigen::Vector3d::UnitZ(), 0.75));
+    rope.mesh = rope.frame_mesh.get();
+    rope.material = cotton;
+    list.items.push_back(rope);
+  }
   for (const BoundPart& part : parts_) {
     const int instances = part.on_release ? layout_.ribs : 1;
     for (int k = 0; k < instances; ++k) {

@@ -77,6 +77,9 @@ class AntennaAnimation {
   const RibMassOrigin& rib_mass_origin() const { return rib_mass_origin_; }
   // each rib's elevation at time t, deg, interpolated between the simulation's samples
   std::vector<double> ReleaseAnglesAt(double t_s) const;
+  // each rib's state at time t: angle, rope length and tension interpolated between the
+  // simulation's samples, the rest from the nearer sample
+  std::vector<RibSample> ReleaseStateAt(double t_s) const;
 
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <memory>
 #include <vector>
 
 #include "core/mesh.h"
@@ -18,7 +19,10 @@ struct Material {
 };
 
 struct DrawItem {
-  const TriangleMesh* mesh = nullptr;  // owned elsewhere, alive for the whole run
+  // owned elsewhere, alive for the whole run and never changed; or, for geometry made for this
+  // frame alone (a rope, the reflector's gores), the mesh `frame_mesh` holds
+  const TriangleMesh* mesh = nullptr;
+  std::shared_ptr<const TriangleMesh> frame_mesh;  // when set, mesh == frame_mesh.get()
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  // mesh frame M in world W, mm
   Material material;
 };

@@ -110,6 +110,7 @@ struct GpuMesh {
   GLuint ibo = 0;
   GLsizei index_count = 0;
   Eigen::AlignedBox3f bounds_M;  // empty for an empty mesh
+  bool frame_only = false;       // a DrawItem::frame_mesh: deleted when the frame is done
 };
 
 struct MeshUniforms {
@@ -162,13 +163,16 @@ struct Renderer::Impl {
   }
   void CreateFramebuffers();
   void CreatePrograms();
-  const GpuMesh& Upload(const TriangleMesh& m);
+  // the mesh's buffers, made on first sight; frame_only ones last until ReleaseFrameMeshes()
+  const GpuMesh& Upload(const TriangleMesh& m, bool frame_only);
   // Fits the key light's orthographic shadow map to the draw list's bounding sphere.
   // Returns false when there is nothing to shadow.
   bool ShadowTransform(const DrawList& list, const Eigen::Vector3d& l_W, Eigen::Matrix4d* T_SW,
                        double* texel_mm);
   void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
   void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
+  void Delete(GpuMesh& gpu);
+  void ReleaseFrameMeshes();
   void Release();
 };
 
@@ -274,7 +278,7 @@ void Renderer::Impl::CreatePrograms() {
   mu_.shadow_texel_mm = mesh_.Uniform("u_shadow_texel_mm");
 }
 
-const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m) {
+const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
   const auto found = meshes_.find(&m);
   if (found != meshes_.end()) return found->second;
 
@@ -296,6 +300,7 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m) {
   }
 
   GpuMesh gpu;
+  gpu.frame_only = frame_only;
   gpu.bounds_M = m.Bounds();
   gpu.index_count = static_cast<GLsizei>(m.indices.size());
   if (gpu.index_count > 0) {
@@ -490,12 +495,25 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   }
 }
 
-void Renderer::Impl::Release() {
-  for (auto& entry : meshes_) {
-    glDeleteVertexArrays(1, &entry.second.vao);
-    glDeleteBuffers(1, &entry.second.vbo);
-    glDeleteBuffers(1, &entry.second.ibo);
+void Renderer::Impl::Delete(GpuMesh& gpu) {
+  glDeleteVertexArrays(1, &gpu.vao);
+  glDeleteBuffers(1, &gpu.vbo);
+  glDeleteBuffers(1, &gpu.ibo);
+}
+
+void Renderer::Impl::ReleaseFrameMeshes() {
+  for (auto it = meshes_.begin(); it != meshes_.end();) {
+    if (it->second.frame_only) {
+      Delete(it->second);
+      it = meshes_.erase(it);
+    } else {
+      ++it;
+    }
   }
+}
+
+void Renderer::Impl::Release() {
+  for (auto& entry : meshes_) Delete(entry.second);
   meshes_.clear();
   background_ = ShaderProgram();
   mesh_ = ShaderProgram();
@@ -579,8 +597,13 @@ Image Renderer::Render(const DrawList& list) {
       throw InputError("light " + std::to_string(i) + ": direction_W must not be zero");
     }
   }
+  // this frame's own meshes go when it is done, however it ends
+  struct FrameMeshes {
+    Impl& im;
+    ~FrameMeshes() { im.ReleaseFrameMeshes(); }
+  } frame_meshes{im};
   for (const DrawItem& item : list.items) {
-    if (item.mesh != nullptr) im.Upload(*item.mesh);
+    if (item.mesh != nullptr) im.Upload(*item.mesh, item.frame_mesh != nullptr);
   }
 
   // the key light's shadow map first: it is sampled by the scene pass

@@ -26,7 +26,8 @@ class Renderer {
   Renderer& operator=(const Renderer&) = delete;
 
   // Draws one frame and reads it back, rows top to bottom. Meshes are keyed by address: a mesh
-  // must not change while the renderer lives. Deterministic for the same inputs.
+  // must not change while the renderer lives, unless the item holds it as its frame_mesh, which is
+  // uploaded for this frame alone. Deterministic for the same inputs.
   Image Render(const DrawList& list);
 
   // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6"

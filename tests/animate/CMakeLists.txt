@@ -1,1 +1,2 @@
 unfurl_test(antenna_animation_test antenna_animation_test.cpp unfurl_animate unfurl_scene)
+unfurl_test(rope_mesh_test rope_mesh_test.cpp unfurl_animate)

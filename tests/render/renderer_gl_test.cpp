@@ -179,6 +179,25 @@ TEST_F(RendererTest, RendersAreByteIdentical) {
   EXPECT_EQ(a.rgba, Render(list_).rgba);
 }
 
+// A frame's own mesh is drawn from its current contents every frame, not from a stale upload:
+// the same renderer draws a changed frame mesh where a fresh renderer draws it.
+TEST_F(RendererTest, FrameMeshesAreUploadedForTheirFrameOnly) {
+  Renderer renderer(RenderOptions{kW, kH, 4});
+  DrawList list = list_;
+  for (const float half : {100.0f, 40.0f, 160.0f}) {
+    auto mesh = std::make_shared<TriangleMesh>(Cube(half));
+    list.items[0].frame_mesh = mesh;
+    list.items[0].mesh = mesh.get();
+    const Image image = renderer.Render(list);
+    DrawList fixed = list_;
+    const TriangleMesh cube = Cube(half);
+    fixed.items[0].mesh = &cube;
+    EXPECT_EQ(image.rgba, Render(fixed).rgba) << half;
+  }
+  // and persistent meshes stay as they were uploaded alongside
+  EXPECT_EQ(renderer.Render(list_).rgba, Render(list_).rgba);
+}
+
 TEST_F(RendererTest, MultisamplingChangesOnlyEdges) {
   const Image single = Render(list_, 1);
   const Image multi = Render(list_, 4);
