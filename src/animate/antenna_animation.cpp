@@ -7,6 +7,7 @@
 
 #include "animate/materials.h"
 #include "animate/rope_mesh.h"
+#include "animate/spring_twist.h"
 #include "assets/mass_properties.h"
 #include "assets/mesh_io.h"
 #include "core/warning.h"
@@ -249,8 +250,10 @@ void AntennaAnimation::BindParts() {
     part.name = desc.name.value;
     const std::optional<BodyId> body = BodyFromName(desc.body.value);
     const std::optional<RingBody> ring_body = RingBodyFromName(desc.body.value);
-    part.on_release = desc.body.value == "release_bay" || desc.body.value == "release_rib";
+    part.on_release = desc.body.value == "release_bay" || desc.body.value == "release_rib" ||
+                      desc.body.value == "release_spring";
     part.turns_with_rib = desc.body.value == "release_rib";
+    part.wound_spring = desc.body.value == "release_spring";
     if (part.on_release && scene_.mechanism.type.value != "torsion_spring") {
       throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs mechanism type torsion_spring");
     }
@@ -439,10 +442,23 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
   }
   for (const BoundPart& part : parts_) {
     const int instances = part.on_release ? layout_.ribs : 1;
+    // the wound spring: one twisted mesh per distinct elevation (ribs in step share it)
+    std::map<double, std::shared_ptr<const TriangleMesh>> wound;
     for (int k = 0; k < instances; ++k) {
       DrawItem item;
       item.mesh = part.mesh;
       item.material = part.material;
+      if (part.wound_spring) {
+        const double angle = angles_deg[static_cast<std::size_t>(k)];
+        std::shared_ptr<const TriangleMesh>& mesh = wound[angle];
+        if (!mesh) {
+          // authored free: its rib arm at the spring's free angle; wound by the rib's elevation past it
+          const double wind = (angle - scene_.release.spring_free_angle_deg.value) * kDeg;
+          mesh = std::make_shared<const TriangleMesh>(TwistSpring(*part.mesh, scene_.release.spring_wire_mm.value, wind));
+        }
+        item.frame_mesh = mesh;
+        item.mesh = mesh.get();
+      }
       if (part.on_release) {
         // the hinge frame of rib k (x radial, y up, z the hinge axis), turned by its elevation
         Eigen::Isometry3d X_WH = BayFrame(layout_, k);

@@ -32,6 +32,7 @@ struct BoundPart {
   // rides on a torsion-spring rib's hinge frame: fixed ("release_bay") or turning with the rib
   bool on_release = false;
   bool turns_with_rib = false;
+  bool wound_spring = false;  // release_spring: the mesh twisted by the rib's wind-up each frame
   BodyId body = BodyId::kHub;
   const TriangleMesh* mesh = nullptr;
   Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();

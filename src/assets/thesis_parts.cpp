@@ -509,14 +509,24 @@ TriangleMesh ReleaseAlRib(const ThesisPartDimensions& d) {
   for (const Outline& web : webs) b.AddPrism(web, -web_half_t, web_half_t, kIdentity);
 
   // the spring pin under the rib arm's Teflon bush (radius 3, 33..43 mm along the arm), on the
-  // side the wound arm presses toward
+  // side the wound arm presses toward: clockwise of it, away from the coil's axis
   const double coil_r = d.spring_mean_diameter_mm / 2;
   const double pin_r = 3;
   const double a = SpringRibArmDeployedRad(d);
   const Eigen::Vector2d arm_dir(std::cos(a), std::sin(a));
-  const Eigen::Vector2d arm_left(-arm_dir.y(), arm_dir.x());  // the coil's side of the arm
-  const Eigen::Vector2d pin = coil_r * arm_left + 38 * arm_dir - (3 + pin_r) * arm_left;
+  const Eigen::Vector2d arm_right(arm_dir.y(), -arm_dir.x());  // the coil's side of the arm
+  const Eigen::Vector2d pin = coil_r * arm_right + 38 * arm_dir + (3 + pin_r) * arm_right;
   b.AddCylinder(pin, pin_r, half_t - 1, SpringZ0(d) + 3, kPinSegments, kIdentity);
+  // that is near the link's lower edge: a tab under the edge carries the pin. Its top runs 1 mm
+  // inside the link (solids that only touched would share faces), which counts 0.2 cm^3 twice
+  const double tab_x0 = pin.x() - 10, tab_x1 = pin.x() + 10;
+  const double tab_bottom = pin.y() - pin_r - 2.5;
+  if (pin.y() - pin_r < lower(pin.x()) + 1.0) {
+    Outline tab;
+    tab.outer = {{tab_x0, tab_bottom}, {tab_x1, tab_bottom}, {tab_x1, lower(tab_x1) + 1},
+                 {tab_x0, lower(tab_x0) + 1}};
+    b.AddPrism(tab, -half_t, half_t, kIdentity);
+  }
 
   // splice: a block as wide as the cheeks at the link's end, and the cheeks on the honeycomb's
   // faces (starting 1 mm inside the block, so no edge of one lies on an edge of the other)
@@ -579,25 +589,29 @@ TriangleMesh ReleaseHoneycombRib(const ThesisPartDimensions& d) {
 // The spring's wire centreline in H, free state: the rib arm's tip, the coil about z from
 // z = SpringZ0 rising by the pitch each turn, and the fixed arm's tip. Both arms are straight and
 // tangent to the coil, in the planes of its ends; the fixed arm points at kSpringFixedArmDeg and
-// the rib arm spring_free_arm_angle_deg counter-clockwise of it.
+// the rib arm spring_free_arm_angle_deg counter-clockwise of it. The coil runs clockwise (seen
+// from +z) from the rib arm to the fixed arm, so that the rib's load, which turns the rib arm
+// counter-clockwise, winds the coil up and closes it (docs/torsion-spring.md §2), as a torsion
+// spring should be loaded.
 std::vector<Eigen::Vector3d> SpringCentreline(const ThesisPartDimensions& d) {
   const double coil_r = d.spring_mean_diameter_mm / 2;
   const double turns = SpringBodyTurns(d);
   const double pitch = (d.spring_body_length_mm - d.spring_wire_diameter_mm) / turns;
   const double z0 = SpringZ0(d);
   const double rib_arm = Rad(kSpringFixedArmDeg + d.spring_free_arm_angle_deg);
-  // the rib arm leaves the coil's start backwards along the helix's tangent
-  const double phi0 = rib_arm + kPi / 2;
+  // the rib arm leaves the coil's start backwards along the helix's tangent, which at azimuth phi
+  // of a clockwise helix points at phi - 90 degrees
+  const double phi0 = rib_arm - kPi / 2;
   auto helix = [&](double phi) {
     return Eigen::Vector3d(coil_r * std::cos(phi), coil_r * std::sin(phi),
-                           z0 + pitch * (phi - phi0) / (2 * kPi));
+                           z0 + pitch * (phi0 - phi) / (2 * kPi));
   };
   std::vector<Eigen::Vector3d> path;
   path.push_back(helix(phi0) +
                  d.spring_arm_length_mm * Eigen::Vector3d(std::cos(rib_arm), std::sin(rib_arm), 0));
   const int steps = static_cast<int>(std::ceil(turns * kSpringPerTurn - 1e-9));
-  for (int i = 0; i <= steps; ++i) path.push_back(helix(phi0 + 2 * kPi * turns * i / steps));
-  const double fixed_arm = phi0 + 2 * kPi * turns + kPi / 2;
+  for (int i = 0; i <= steps; ++i) path.push_back(helix(phi0 - 2 * kPi * turns * i / steps));
+  const double fixed_arm = phi0 - 2 * kPi * turns - kPi / 2;
   path.push_back(path.back() + d.spring_arm_length_mm *
                                    Eigen::Vector3d(std::cos(fixed_arm), std::sin(fixed_arm), 0));
   return path;
@@ -621,7 +635,7 @@ TriangleMesh TeflonBush(const ThesisPartDimensions& d) {
   const Eigen::Vector3d dir(std::cos(a), std::sin(a), 0);
   // the arm's start on the coil, tangent there; the sleeve's axis along the arm
   const Eigen::Vector3d start =
-      coil_r * Eigen::Vector3d(std::cos(a + kPi / 2), std::sin(a + kPi / 2), 0) +
+      coil_r * Eigen::Vector3d(std::cos(a - kPi / 2), std::sin(a - kPi / 2), 0) +
       SpringZ0(d) * Eigen::Vector3d::UnitZ();
   PartMesh mesh;
   const double r_in = d.spring_wire_diameter_mm / 2 + 0.05;
@@ -766,9 +780,10 @@ double ReleaseRibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm) {
 }
 
 double SpringBodyTurns(const ThesisPartDimensions& dims) {
-  // tangential arms leave the coil's ends half a turn apart plus the body's fraction of a turn:
-  // their angle is 360 N + 180 (mod 360); the first N at or past nominal that gives the angle
-  const double fraction = (180 - dims.spring_free_arm_angle_deg) / 360;
+  // tangential arms leave a clockwise coil's ends with the fixed arm at the rib arm's direction
+  // - 180 - 360 N (mod 360); the first N at or past nominal that puts the rib arm the free arm
+  // angle counter-clockwise of the fixed arm: 360 N = free - 180 (mod 360)
+  const double fraction = std::fmod(dims.spring_free_arm_angle_deg - 180 + 720, 360.0) / 360;
   double turns = std::floor(dims.spring_turns) + fraction;
   if (turns < dims.spring_turns) turns += 1;
   return turns;

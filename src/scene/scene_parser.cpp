@@ -328,7 +328,7 @@ class SceneParser {
       const bool release_body = part.body.value.rfind("release_", 0) == 0;
       if (release_body != release && part.body.value != "hub") {
         Fail(part.body.loc, "body '" + part.body.value + "' does not belong to a " + scene.mechanism.type.value +
-                                " mechanism" + (release ? " (it has hub, release_bay, release_rib)" : ""));
+                                " mechanism" + (release ? " (it has hub, release_bay, release_rib, release_spring)" : ""));
       }
       if (part.body.value.rfind("ring_", 0) == 0 && !scene.ring.present) {
         Fail(part.body.loc, "body '" + part.body.value + "' belongs to the seven-bar ring: add a [ring] table");

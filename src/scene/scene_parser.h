@@ -22,7 +22,10 @@ inline constexpr std::array<std::string_view, 7> kSixBarBodyNames = {
 inline constexpr std::array<std::string_view, 5> kRingBodyNames = {
     "ring_cross_a", "ring_housing", "ring_stage", "ring_rod", "ring_cross_b"};
 // the torsion-spring release's (thesis ch. 5): per rib, fixed at the hinge and turning about it
-inline constexpr std::array<std::string_view, 2> kReleaseBodyNames = {"release_bay", "release_rib"};
+// The torsion-spring release's per-rib bodies: the fixed bay, the rib, and the spring wound
+// between them (its free-state mesh twisted by the rib's wind-up, animate/spring_twist.h).
+inline constexpr std::array<std::string_view, 3> kReleaseBodyNames = {"release_bay", "release_rib",
+                                                                      "release_spring"};
 
 // Reads and parses the scene file at `path` (relative to the working directory or absolute).
 // Part files are resolved against the scene file's folder. Does not check that mesh files exist.

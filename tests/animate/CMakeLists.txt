@@ -1,2 +1,3 @@
 unfurl_test(antenna_animation_test antenna_animation_test.cpp unfurl_animate unfurl_scene)
 unfurl_test(rope_mesh_test rope_mesh_test.cpp unfurl_animate)
+unfurl_test(spring_twist_test spring_twist_test.cpp unfurl_animate)

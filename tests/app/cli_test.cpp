@@ -489,7 +489,7 @@ TEST(CliTest, ReleaseMistakesAreNamed) {
       << err;
   std::tie(err, where) = check("body = \"release_rib\"", "body = \"rocker\"");
   EXPECT_EQ(err, where + "8: error: body 'rocker' does not belong to a torsion_spring mechanism (it has hub, "
-                         "release_bay, release_rib)\n");
+                         "release_bay, release_rib, release_spring)\n");
   // the rib's mass from its meshes: a name that is no rib part, densities that do not pair up
   std::tie(err, where) = check("rib_mass_parts = [\"aluminium rib\"]", "rib_mass_parts = [\"alu rib\"]");
   EXPECT_EQ(err, where + "18: error: 'rib_mass_parts': no part 'alu rib' on body release_rib (there are "
@@ -524,7 +524,7 @@ TEST(CliTest, OpenRibMeshFallsBackToTheScenesMass) {
   r = RunUnfurl("check scenes/two_rib_fixture.toml");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.err, "");
-  EXPECT_NE(r.out.find("rib: m = 213.5 g, centre of mass 122.0 mm"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("rib: m = 218.2 g, centre of mass 120.2 mm"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("from the meshes of 'aluminium rib' at 2.70 g/cm^3"), std::string::npos) << r.out;
 }
 

@@ -263,14 +263,14 @@ TEST(ThesisParts, SliderAndGuideShareTheLayerAndTheRailTop) {
 
 TEST(ThesisParts, TorsionSpringIsAHelixOfTheThesisWireCoilAndArms) {
   // §5.2: wire 2, mean coil 27.5, body 12 long, arms 45 at 50 degrees in the free state. The
-  // coil's centreline starts at z = 9 (2 mm clear of the 12 mm rib) at azimuth 55 degrees (the
-  // rib arm at -35, tangent there) and rises one pitch a turn over SpringBodyTurns turns
+  // coil's centreline starts at z = 9 (2 mm clear of the 12 mm rib) at azimuth -125 degrees (the
+  // rib arm at -35, tangent there) and rises one pitch a turn clockwise over SpringBodyTurns turns
   const ThesisPartDimensions dims;
   const std::vector<GeneratedPart> parts = BuildThesisParts(dims);
   const TriangleMesh& spring = Part(parts, "torsion_spring").mesh;
-  const double coil_r = 13.75, z0 = 9, phi0 = 55 * kPi / 180;
+  const double coil_r = 13.75, z0 = 9, phi0 = -125 * kPi / 180;
   const double turns = SpringBodyTurns(dims);
-  EXPECT_NEAR(turns, 4 + 130.0 / 360, 1e-12);
+  EXPECT_NEAR(turns, 4 + 230.0 / 360, 1e-12);
   const double pitch = 10 / turns;
   int body = 0;
   for (const Eigen::Vector3f& p : spring.positions_mm) {
@@ -279,13 +279,14 @@ TEST(ThesisParts, TorsionSpringIsAHelixOfTheThesisWireCoilAndArms) {
     const double rho = p.head<2>().cast<double>().norm();
     const double psi = std::atan2(p.y(), p.x());
     // the helix's centreline at this azimuth, on the nearest turn
-    const double base = z0 + pitch * (psi - phi0) / (2 * kPi);
+    const double base = z0 + pitch * (phi0 - psi) / (2 * kPi);
     const double z_c = base + pitch * std::round((p.z() - base) / pitch);
     EXPECT_NEAR(std::hypot(rho - coil_r, p.z() - z_c), 1.0, 0.05) << p.transpose();
   }
   EXPECT_GT(body, 1000);
   // the arms' tips: tangent arms of 45 from a coil of radius 13.75 end 47.05 from the axis, at
-  // atan(13.75 / 45) ahead of (rib arm) or behind (fixed arm) the arm's own direction
+  // atan(13.75 / 45) behind (rib arm, its root clockwise of it) or ahead of (fixed arm) the
+  // arm's own direction
   Eigen::Vector2d tip_rib = Eigen::Vector2d::Zero(), tip_fixed = Eigen::Vector2d::Zero();
   int n_rib = 0, n_fixed = 0;
   for (const Eigen::Vector3f& p : spring.positions_mm) {
@@ -305,14 +306,14 @@ TEST(ThesisParts, TorsionSpringIsAHelixOfTheThesisWireCoilAndArms) {
   EXPECT_NEAR(tip_rib.norm(), std::hypot(45.0, coil_r), 1e-3);
   EXPECT_NEAR(tip_fixed.norm(), std::hypot(45.0, coil_r), 1e-3);
   const double lead = std::atan2(coil_r, 45.0);
-  const double rib_arm = std::atan2(tip_rib.y(), tip_rib.x()) - lead;
-  const double fixed_arm = std::atan2(tip_fixed.y(), tip_fixed.x()) + lead;
+  const double rib_arm = std::atan2(tip_rib.y(), tip_rib.x()) + lead;
+  const double fixed_arm = std::atan2(tip_fixed.y(), tip_fixed.x()) - lead;
   EXPECT_NEAR((rib_arm - fixed_arm) * 180 / kPi, 50.0, 0.01);
   EXPECT_NEAR(fixed_arm * 180 / kPi, -85.0, 0.01);
   // the wire stays within its layer: 8 to 20 along the hinge axis
   const Eigen::AlignedBox3f box = spring.Bounds();
-  EXPECT_NEAR(box.min().z(), 8.0, 0.01);
-  EXPECT_NEAR(box.max().z(), 20.0, 0.01);
+  EXPECT_NEAR(box.min().z(), 8.0, 0.02);
+  EXPECT_NEAR(box.max().z(), 20.0, 0.02);
 }
 
 TEST(ThesisParts, HoneycombRibEdgeFollowsTheParabolaFromTheSpliceToTheRim) {

@@ -365,7 +365,7 @@ TEST(SceneParserErrorTest, BadBody) {
   EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"antenna\"\n"),
             "s.toml:4:8: error: unknown body 'antenna'; valid names: hub, bay, bell_crank, "
             "link_L2, slider, link_L4, rocker, ring_cross_a, ring_housing, ring_stage, ring_rod, "
-            "ring_cross_b, release_bay, release_rib");
+            "ring_cross_b, release_bay, release_rib, release_spring");
 }
 
 TEST(SceneParserErrorTest, BadMaterial) {
