@@ -6,9 +6,12 @@ const int kMaxLights = 8;
 
 in vec3 v_p_WV;
 in vec3 v_n_W;
+in vec3 v_color_linear;
 
 uniform vec3 u_p_WEye;
 uniform vec3 u_base_color_linear;
+uniform bool u_vertex_colors;  // the mesh's own per-vertex colours replace the base colour
+uniform float u_opacity;       // < 1: blended, premultiplied, over what is already drawn
 uniform float u_metallic;
 uniform float u_roughness;
 
@@ -106,7 +109,7 @@ void main() {
   vec3 v_W = normalize(u_p_WEye - v_p_WV);
   float n_dot_v = max(dot(n_W, v_W), 1e-4);
 
-  vec3 base = u_base_color_linear;
+  vec3 base = u_vertex_colors ? v_color_linear : u_base_color_linear;
   float metallic = Saturate(u_metallic);
   float roughness = clamp(u_roughness, 0.045, 1.0);
   float alpha = roughness * roughness;
@@ -139,5 +142,6 @@ void main() {
   color += diffuse_color * (1.0 - specular_weight) * HemisphereAmbient(n_W);
   color += specular_weight * SkyRadiance(r_W, roughness);
 
-  o_color = vec4(ToneMap(color), 1.0);
+  float opacity = Saturate(u_opacity);
+  o_color = vec4(ToneMap(color) * opacity, opacity);
 }

@@ -16,6 +16,8 @@ struct Material {
   Eigen::Vector3f base_color_linear{0.8f, 0.8f, 0.8f};
   float metallic = 0.0f;
   float roughness = 0.5f;
+  // below 1: drawn after everything opaque, blended over it and casting no shadow (the knit mesh)
+  float opacity = 1.0f;
 };
 
 struct DrawItem {

@@ -15,6 +15,9 @@ struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions_mm;  // p_MV, one per vertex
   std::vector<Eigen::Vector3f> normals;       // n_M, one per vertex, unit length
   std::vector<std::uint32_t> indices;         // three per triangle, counter-clockwise outside
+  // optional, one per vertex: a colour in linear light that replaces the material's base colour
+  // (the reflector coloured by its deviation); empty for none
+  std::vector<Eigen::Vector3f> colors_linear;
 
   std::size_t vertex_count() const { return positions_mm.size(); }
   std::size_t triangle_count() const { return indices.size() / 3; }

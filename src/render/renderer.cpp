@@ -111,6 +111,7 @@ struct GpuMesh {
   GLsizei index_count = 0;
   Eigen::AlignedBox3f bounds_M;  // empty for an empty mesh
   bool frame_only = false;       // a DrawItem::frame_mesh: deleted when the frame is done
+  bool vertex_colors = false;    // the buffer holds a colour per vertex
 };
 
 struct MeshUniforms {
@@ -118,6 +119,8 @@ struct MeshUniforms {
   GLint T_DW = -1;
   GLint p_WEye = -1;
   GLint base_color_linear = -1;
+  GLint vertex_colors = -1;
+  GLint opacity = -1;
   GLint metallic = -1;
   GLint roughness = -1;
   GLint light_count = -1;
@@ -264,6 +267,8 @@ void Renderer::Impl::CreatePrograms() {
   mu_.T_DW = mesh_.Uniform("u_T_DW");
   mu_.p_WEye = mesh_.Uniform("u_p_WEye");
   mu_.base_color_linear = mesh_.Uniform("u_base_color_linear");
+  mu_.vertex_colors = mesh_.Uniform("u_vertex_colors");
+  mu_.opacity = mesh_.Uniform("u_opacity");
   mu_.metallic = mesh_.Uniform("u_metallic");
   mu_.roughness = mesh_.Uniform("u_roughness");
   mu_.light_count = mesh_.Uniform("u_light_count");
@@ -288,6 +293,10 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
     throw InputError("mesh '" + m.name + "': " + std::to_string(m.normals.size()) +
                      " normals for " + std::to_string(n) + " positions");
   }
+  if (!m.colors_linear.empty() && m.colors_linear.size() != n) {
+    throw InputError("mesh '" + m.name + "': " + std::to_string(m.colors_linear.size()) +
+                     " colours for " + std::to_string(n) + " positions");
+  }
   if (m.indices.size() % 3 != 0) {
     throw InputError("mesh '" + m.name + "': " + std::to_string(m.indices.size()) +
                      " indices is not a whole number of triangles");
@@ -303,13 +312,17 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
   gpu.frame_only = frame_only;
   gpu.bounds_M = m.Bounds();
   gpu.index_count = static_cast<GLsizei>(m.indices.size());
+  gpu.vertex_colors = !m.colors_linear.empty();
   if (gpu.index_count > 0) {
-    // interleaved p_MV, n_M: six floats a vertex, every byte written
-    std::vector<GLfloat> vertices(n * 6);
+    // interleaved p_MV, n_M and, if the mesh has them, colours: six or nine floats a vertex,
+    // every byte written
+    const std::size_t stride = gpu.vertex_colors ? 9 : 6;
+    std::vector<GLfloat> vertices(n * stride);
     for (std::size_t v = 0; v < n; ++v) {
       for (int k = 0; k < 3; ++k) {
-        vertices[v * 6 + static_cast<std::size_t>(k)] = m.positions_mm[v][k];
-        vertices[v * 6 + 3 + static_cast<std::size_t>(k)] = m.normals[v][k];
+        vertices[v * stride + static_cast<std::size_t>(k)] = m.positions_mm[v][k];
+        vertices[v * stride + 3 + static_cast<std::size_t>(k)] = m.normals[v][k];
+        if (gpu.vertex_colors) vertices[v * stride + 6 + static_cast<std::size_t>(k)] = m.colors_linear[v][k];
       }
     }
     glGenVertexArrays(1, &gpu.vao);
@@ -323,8 +336,8 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
     glBufferStorage(GL_ELEMENT_ARRAY_BUFFER,
                     static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
                     m.indices.data(), 0);
-    glBindVertexBuffer(0, gpu.vbo, 0, 6 * sizeof(GLfloat));
-    for (GLuint attribute = 0; attribute < 2; ++attribute) {
+    glBindVertexBuffer(0, gpu.vbo, 0, static_cast<GLsizei>(stride * sizeof(GLfloat)));
+    for (GLuint attribute = 0; attribute < (gpu.vertex_colors ? 3u : 2u); ++attribute) {
       glEnableVertexAttribArray(attribute);
       glVertexAttribFormat(attribute, 3, GL_FLOAT, GL_FALSE, attribute * 3 * sizeof(GLfloat));
       glVertexAttribBinding(attribute, 0);
@@ -405,7 +418,7 @@ void Renderer::Impl::DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& 
   const std::array<GLfloat, 16> T_SW_f = ToFloat(T_SW);
   glUniformMatrix4fv(shadow_T_SW_, 1, GL_FALSE, T_SW_f.data());
   for (const DrawItem& item : list.items) {
-    if (item.mesh == nullptr) continue;
+    if (item.mesh == nullptr || item.material.opacity < 1.0f) continue;
     const GpuMesh& gpu = meshes_.at(item.mesh);
     if (gpu.index_count == 0) continue;
     const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
@@ -477,22 +490,35 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
 
-  // meshes in list order; both faces drawn, since parts may be open shells
+  // opaque meshes in list order, then the translucent ones blended over them without writing
+  // depth (one knit layer over another of the same material blends alike in either order);
+  // both faces drawn, since parts may be open shells
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
-  for (const DrawItem& item : list.items) {
-    if (item.mesh == nullptr) continue;
-    const GpuMesh& gpu = meshes_.at(item.mesh);
-    if (gpu.index_count == 0) continue;
-    const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
-    glUniformMatrix4fv(mu_.X_WM, 1, GL_FALSE, X_WM_f.data());
-    glUniform3fv(mu_.base_color_linear, 1, item.material.base_color_linear.data());
-    glUniform1f(mu_.metallic, item.material.metallic);
-    glUniform1f(mu_.roughness, item.material.roughness);
-    glBindVertexArray(gpu.vao);
-    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+  for (const bool translucent : {false, true}) {
+    if (translucent) {
+      glEnable(GL_BLEND);
+      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied by the shader
+      glDepthMask(GL_FALSE);
+    }
+    for (const DrawItem& item : list.items) {
+      if (item.mesh == nullptr || (item.material.opacity < 1.0f) != translucent) continue;
+      const GpuMesh& gpu = meshes_.at(item.mesh);
+      if (gpu.index_count == 0) continue;
+      const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
+      glUniformMatrix4fv(mu_.X_WM, 1, GL_FALSE, X_WM_f.data());
+      glUniform3fv(mu_.base_color_linear, 1, item.material.base_color_linear.data());
+      glUniform1i(mu_.vertex_colors, gpu.vertex_colors ? 1 : 0);
+      glUniform1f(mu_.opacity, translucent ? std::max(item.material.opacity, 0.0f) : 1.0f);
+      glUniform1f(mu_.metallic, item.material.metallic);
+      glUniform1f(mu_.roughness, item.material.roughness);
+      glBindVertexArray(gpu.vao);
+      glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+    }
   }
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
 }
 
 void Renderer::Impl::Delete(GpuMesh& gpu) {

@@ -198,6 +198,49 @@ TEST_F(RendererTest, FrameMeshesAreUploadedForTheirFrameOnly) {
   EXPECT_EQ(renderer.Render(list_).rgba, Render(list_).rgba);
 }
 
+// Per-vertex colours replace the material's base colour: a cube coloured red per vertex renders
+// red where a grey one renders grey, with the same lighting.
+TEST_F(RendererTest, VertexColoursReplaceTheBaseColour) {
+  TriangleMesh red = cube_;
+  red.colors_linear.assign(red.positions_mm.size(), Eigen::Vector3f(0.8f, 0.02f, 0.02f));
+  DrawList list = list_;
+  list.items[0].mesh = &red;
+  const Image coloured = Render(list);
+  const Image grey = Render(list_);
+  const std::uint8_t* c = coloured.Pixel(kW / 2, kH / 2);
+  const std::uint8_t* g = grey.Pixel(kW / 2, kH / 2);
+  EXPECT_GT(c[0], c[1] + 60);
+  EXPECT_LT(std::abs(int{g[0]} - int{g[1]}), 8);
+  // a colour count that does not match is refused, naming the mesh
+  red.colors_linear.pop_back();
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  try {
+    renderer.Render(list);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "error: mesh 'cube': 23 colours for 24 positions");
+  }
+}
+
+// A translucent item blends over what is behind it, premultiplied: half-opaque white over the
+// background lands between the two, and it casts no shadow on what is under it.
+TEST_F(RendererTest, TranslucentItemsBlendOverTheBackground) {
+  const Image empty = Render(DrawList{}, 1);
+  DrawList list = list_;
+  list.items[0].material.base_color_linear = Eigen::Vector3f(1, 1, 1);
+  const Image opaque = Render(list, 1);
+  list.items[0].material.opacity = 0.5f;
+  const Image half = Render(list, 1);
+  const std::uint8_t* bg = empty.Pixel(kW / 2, kH / 2);
+  const std::uint8_t* op = opaque.Pixel(kW / 2, kH / 2);
+  const std::uint8_t* h = half.Pixel(kW / 2, kH / 2);
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_GT(h[k], std::min(bg[k], op[k]) + 5) << k;
+    EXPECT_LT(h[k], std::max(bg[k], op[k]) - 5) << k;
+  }
+  EXPECT_EQ(h[3], 255);  // the frame stays opaque
+}
+
 TEST_F(RendererTest, MultisamplingChangesOnlyEdges) {
   const Image single = Render(list_, 1);
   const Image multi = Render(list_, 4);
