@@ -2,6 +2,7 @@
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(mechanism)
+add_subdirectory(reflector)
 add_subdirectory(assets)
 add_subdirectory(animate)
 add_subdirectory(render)

@@ -18,7 +18,7 @@ function(unfurl_test name source)
                        PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(stage core scene mechanism assets animate render image plot output app)
+foreach(stage core scene mechanism reflector assets animate render image plot output app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})
   endif()

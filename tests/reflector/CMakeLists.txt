@@ -1,0 +1,1 @@
+unfurl_test(gore_surface_test gore_surface_test.cpp unfurl_reflector)
