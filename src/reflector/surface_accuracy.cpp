@@ -85,7 +85,9 @@ struct UsedTriangle {
   double weight;               // its area or projected area
 };
 
+// value with `decimals` places; what rounds to zero prints without a minus sign
 std::string Fixed(double value, int decimals) {
+  if (std::abs(value) < 0.5 * std::pow(10.0, -decimals)) value = 0;
   char buffer[64];
   std::snprintf(buffer, sizeof(buffer), "%.*f", decimals, value);
   return buffer;
@@ -226,6 +228,7 @@ SurfaceAccuracyReport ReportSurfaceAccuracy(const TriangleMesh& mesh, const Para
   r.ruze_loss_design_dB = RuzeLossDb(r.measured.design_path_rms_mm, r.frequency_GHz);
   r.ruze_loss_best_fit_dB = RuzeLossDb(r.measured.best_fit_path_rms_mm, r.frequency_GHz);
   r.gain_dBi = r.ideal_gain_dBi - r.ruze_loss_best_fit_dB;
+  r.ruze_in_range = r.measured.best_fit_path_rms_mm <= r.wavelength_mm / 10;
   return r;
 }
 
@@ -248,7 +251,8 @@ std::string FormatSurfaceAccuracyReport(const SurfaceAccuracyReport& r) {
   s += "  gain at " + Fixed(r.frequency_GHz, 3) + " GHz (lambda " + Fixed(r.wavelength_mm, 3) +
        " mm, e_a " + Fixed(r.aperture_efficiency, 2) + "): ideal " + Fixed(r.ideal_gain_dBi, 2) +
        " dBi, Ruze loss " + Fixed(r.ruze_loss_best_fit_dB, 3) + " dB refocused (" +
-       Fixed(r.ruze_loss_design_dB, 3) + " dB at the design focus), " + Fixed(r.gain_dBi, 2) + " dBi\n";
+       Fixed(r.ruze_loss_design_dB, 3) + " dB at the design focus), " + Fixed(r.gain_dBi, 2) + " dBi" +
+       (r.ruze_in_range ? "" : " (eps > lambda / 10: past the small-error range of Ruze's equation)") + "\n";
   return s;
 }
 

@@ -73,6 +73,9 @@ struct SurfaceAccuracyReport {
   double ruze_loss_design_dB = 0;       // feed at the design focus: eps = design_path_rms
   double ruze_loss_best_fit_dB = 0;     // feed refocused: eps = best_fit_path_rms
   double gain_dBi = 0;                  // ideal - best-fit loss
+  // Ruze's exp(-(4 pi eps / lambda)^2) is the coherent gain of small random errors; past about
+  // eps = lambda / 10 (a 6.9 dB loss) it understates the gain, which no longer follows it
+  bool ruze_in_range = true;
 };
 
 // Measures and evaluates. Throws InputError as MeasureSurfaceAccuracy does, and for D <= 0,

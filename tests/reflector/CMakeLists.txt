@@ -1,1 +1,5 @@
 unfurl_test(gore_surface_test gore_surface_test.cpp unfurl_reflector)
+unfurl_test(surface_accuracy_test surface_accuracy_test.cpp unfurl_reflector)
+unfurl_test(flat_gore_accuracy_test flat_gore_accuracy_test.cpp unfurl_reflector)
+unfurl_test(ruze_test ruze_test.cpp unfurl_reflector)
+unfurl_test(triangle_quadrature_test triangle_quadrature_test.cpp unfurl_reflector)
