@@ -131,6 +131,25 @@ TEST(SurfaceAccuracyTest, FlatGoresMatchTheExactIntegralAndConvergeWithRibSampli
   }
 }
 
+TEST(SurfaceAccuracyTest, ButtonPitchFacetsAddTheirOwnTerms) {
+  // edge points h apart (the 150 mm buttons of thesis §5.5; 1130 mm of rib in 8 steps of
+  // 141.25 mm here): the facet q(rho) = (rho - rho_j)(rho_j+1 - rho) / (4 F) adds to the gore's G,
+  // E[G q] = sin^2 a E[rho^2] h^2 / (144 F^2) (twice, with E[rho^2] = (R^2 + r0^2) / 2) and
+  // E[q^2] = h^4 / (480 F^2); about the best fit only q's variance h^4 / (2880 F^2) is left
+  // (docs/surface-accuracy.md)
+  const double h = (kR - 70) / 8, r0 = 70;
+  for (int N : {8, 48}) {
+    const double sin2 = std::pow(std::sin(kTestPi / N), 2);
+    const FlatGoreAccuracy ideal = IdealFlatGoreAccuracy(kF, r0, kR, N, AreaWeighting::kAperture);
+    const SurfaceAccuracy m = MeasureSurfaceAccuracy(FlatGores(N, 150), {});
+    const double design2 = std::pow(ideal.design_rms_mm, 2) +
+                           sin2 * (kR * kR + r0 * r0) * h * h / (144 * kF * kF) + std::pow(h, 4) / (480 * kF * kF);
+    const double best_fit2 = std::pow(ideal.best_fit_rms_mm, 2) + std::pow(h, 4) / (2880 * kF * kF);
+    EXPECT_NEAR(m.design_rms_mm / std::sqrt(design2), 1.0, 2e-3) << N;
+    EXPECT_NEAR(m.best_fit_rms_mm / std::sqrt(best_fit2), 1.0, 2e-3) << N;
+  }
+}
+
 TEST(SurfaceAccuracyTest, FlatGoresPeakMidwayAcrossTheTipRow) {
   for (int N : {8, 48}) {
     const double a = kTestPi / N;
