@@ -63,7 +63,7 @@ void CheckRibs(const GoreSurfaceInput& in) {
     const std::string name = "rib " + std::to_string(i);
     if (rib.p_WE.size() < 2) {
       Fail(in.loc, name + " has " + std::to_string(rib.p_WE.size()) +
-                       " edge points; it needs at least 2");
+                       (rib.p_WE.size() == 1 ? " edge point" : " edge points") + "; it needs at least 2");
     }
     if (rib.p_WE.size() != rows) {
       Fail(in.loc, name + " has " + std::to_string(rib.p_WE.size()) + " edge points, rib 0 has " +

@@ -32,7 +32,7 @@ struct GoreSurfaceInput {
 struct GoreSurfaceOptions {
   // the largest distance of a gathered cross-section from its chord, at any closure: it sets the
   // pleat count, so that the folds of a stowed antenna stay within its envelope (our choice:
-  // 25 mm, a tenth of the 8-rib hub's stowed radius; docs/surface-accuracy.md)
+  // 25 mm, against the 134 mm from the axis to the stowed 8-rib tip row; docs/surface-accuracy.md)
   double max_pleat_amplitude_mm = 25;
   int segments_per_pleat = 6;          // even, >= 2: each pleat's crest is a vertex
   double rib_half_thickness_mm = 10;   // the ribs are 20 mm panels (assets/thesis_parts.h)

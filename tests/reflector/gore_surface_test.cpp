@@ -255,7 +255,7 @@ TEST(GoreSurfaceTest, BadInputIsAnInputErrorNamingTheRibAndPoint) {
   EXPECT_EQ(ErrorOf(in), "error: gore surface: rib 3 has 8 edge points, rib 0 has 9; every rib needs the same number");
   in = good;
   for (RibEdge& rib : in.ribs) rib.p_WE.resize(1), rib.p_WE_deployed.resize(1);
-  EXPECT_EQ(ErrorOf(in), "error: gore surface: rib 0 has 1 edge points; it needs at least 2");
+  EXPECT_EQ(ErrorOf(in), "error: gore surface: rib 0 has 1 edge point; it needs at least 2");
   in = good;
   in.ribs[2].p_WE_deployed.pop_back();
   EXPECT_EQ(ErrorOf(in), "error: gore surface: rib 2 has 8 deployed edge points for 9 edge points");
