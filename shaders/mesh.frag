@@ -12,6 +12,7 @@ uniform vec3 u_p_WEye;
 uniform vec3 u_base_color_linear;
 uniform bool u_vertex_colors;  // the mesh's own per-vertex colours replace the base colour
 uniform float u_opacity;       // < 1: blended, premultiplied, over what is already drawn
+uniform bool u_unlit;          // the base colour as it is: a false-colour map
 uniform float u_metallic;
 uniform float u_roughness;
 
@@ -143,5 +144,6 @@ void main() {
   color += specular_weight * SkyRadiance(r_W, roughness);
 
   float opacity = Saturate(u_opacity);
-  o_color = vec4(ToneMap(color) * opacity, opacity);
+  if (u_unlit) color = base;
+  o_color = vec4((u_unlit ? color : ToneMap(color)) * opacity, opacity);
 }

@@ -9,7 +9,8 @@ packages=(
   libassimp-dev assimp-utils # assimp: CAD mesh import and export; `assimp info` to inspect parts
   libosmesa6-dev libgl-dev   # OSMesa with llvmpipe: headless OpenGL 4.5 core, and the GL headers
   libpng-dev                 # libpng: PNG frames and figures
-  libcairo2-dev              # Cairo: plots (PNG and SVG)
+  libcairo2-dev              # Cairo: plots (PNG and SVG) and the overlays on rendered frames
+  fonts-dejavu-core          # DejaVu Sans: the one font plots and overlays are drawn in
   libtomlplusplus-dev        # toml++: scene files
   libgtest-dev               # GoogleTest: the test suite
   libbenchmark-dev           # Google Benchmark: build/mechanism_bench

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "animate/colormap.h"
 #include "animate/materials.h"
 #include "animate/rope_mesh.h"
 #include "animate/spring_twist.h"
@@ -69,6 +70,70 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
     SetUpSixBar();
     BindParts();
   }
+  SetUpReflector();
+}
+
+std::vector<Eigen::Isometry3d> AntennaAnimation::RibPosesAt(double t_s) const {
+  std::vector<Eigen::Isometry3d> poses;
+  if (release_) {
+    const std::vector<double> angles_deg = ReleaseAnglesAt(t_s);
+    for (int k = 0; k < layout_.ribs; ++k) {
+      Eigen::Isometry3d X_WH = BayFrame(layout_, k);
+      X_WH.rotate(Eigen::AngleAxisd(angles_deg[static_cast<std::size_t>(k)] * kDeg, Eigen::Vector3d::UnitZ()));
+      poses.push_back(X_WH);
+    }
+    return poses;
+  }
+  const std::vector<RibBodyPoses> ribs = PlaceSixBars(PoseAt(t_s), layout_);
+  for (const RibBodyPoses& rib : ribs) poses.push_back(rib[static_cast<int>(BodyId::kRocker)]);  // the rib rides on the rocker
+  return poses;
+}
+
+void AntennaAnimation::SetUpReflector() {
+  if (!scene_.reflector.present) return;
+  const std::optional<Material> material = BuiltinMaterial(scene_.reflector.material.value);
+  if (!material) {
+    throw InputError(scene_.reflector.material.loc, "unknown material '" + scene_.reflector.material.value + "'");
+  }
+  // deployed: the six-bar at the drive's end, each torsion-spring rib at its latch angle
+  std::vector<Eigen::Isometry3d> deployed;
+  if (release_) {
+    for (int k = 0; k < layout_.ribs; ++k) {
+      Eigen::Isometry3d X_WH = BayFrame(layout_, k);
+      X_WH.rotate(Eigen::AngleAxisd(scene_.release.deployed_deg.value * kDeg, Eigen::Vector3d::UnitZ()));
+      deployed.push_back(X_WH);
+    }
+  } else {
+    deployed = RibPosesAt(TimeAt(1.0));
+  }
+  reflector_.emplace(scene_.reflector, deployed);
+  color_by_deviation_ = scene_.reflector.color_by_deviation.value;
+}
+
+std::shared_ptr<const TriangleMesh> AntennaAnimation::ReflectorMeshAt(double t_s) const {
+  if (!reflector_) return nullptr;
+  auto mesh = std::make_shared<TriangleMesh>(reflector_->SurfaceAt(RibPosesAt(t_s)).mesh);
+  if (color_by_deviation_) {
+    const std::vector<double> dz = AxialDeviationPerVertex(*mesh, reflector_->design());
+    mesh->colors_linear.reserve(dz.size());
+    for (const double d : dz) mesh->colors_linear.push_back(DeviationColor(d / reflector_->deviation_range_mm()));
+  }
+  return mesh;
+}
+
+void AntennaAnimation::AddReflectorItem(double t_s, DrawList* list) const {
+  if (!reflector_) return;
+  DrawItem item;
+  item.frame_mesh = ReflectorMeshAt(t_s);
+  item.mesh = item.frame_mesh.get();
+  item.material = *BuiltinMaterial(scene_.reflector.material.value);
+  // coloured by deviation: opaque and unlit, so the colours read as the scale says
+  if (color_by_deviation_) {
+    item.material.opacity = 1.0f;
+    item.material.metallic = 0.0f;
+    item.material.unlit = true;
+  }
+  list->items.push_back(item);
 }
 
 RibMassOrigin AntennaAnimation::ReleaseRibBody(RibBody* body) const {
@@ -410,6 +475,7 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
       list.items.push_back(item);
     }
   }
+  AddReflectorItem(t_s, &list);
   list.camera = camera;
   list.lights = StudioLights(camera);
   list.background_top_linear = SrgbToLinear(scene_.render.background_top.value);
@@ -472,6 +538,7 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
       list.items.push_back(item);
     }
   }
+  AddReflectorItem(t_s, &list);
   list.camera = camera;
   list.lights = StudioLights(camera);
   list.background_top_linear = SrgbToLinear(scene_.render.background_top.value);
@@ -485,7 +552,10 @@ Eigen::AlignedBox3d AntennaAnimation::BoundsAt(double t_s) const {
   return box;
 }
 
-Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect) const {
+Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, double reserve_right) const {
+  // frame in the part of the picture left free, then turn the camera so that part is on the left
+  const double keep = 1.0 - std::clamp(reserve_right, 0.0, 0.5);
+  const double aspect = aspect_full * keep;
   // every vertex drawn at five instants of the deployment: the camera must hold all of them
   std::vector<Eigen::Vector3d> points;
   for (double fraction : {0.0, 0.25, 0.5, 0.75, 1.0}) {
@@ -532,6 +602,10 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect) const {
     }
     target += distance * (0.5 * (x_min + x_max) * right + 0.5 * (y_min + y_max) * up);
   }
+  // the free part's centre sits (1 - keep) / 2 of the full width left of the picture's centre:
+  // aim that far to the right of it
+  const double full_tan_x = std::tan(0.5 * view.fov_deg.value * kDeg) * aspect_full;
+  target += distance * (1.0 - keep) * full_tan_x * right;
   Camera camera;
   camera.p_WTarget = target;
   camera.p_WEye = target + distance * back;

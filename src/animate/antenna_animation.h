@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "animate/draw_list.h"
+#include "animate/reflector_binding.h"
 #include "mechanism/antenna_layout.h"
 #include "mechanism/drive.h"
 #include "mechanism/seven_bar_ring.h"
@@ -82,13 +83,26 @@ class AntennaAnimation {
   // simulation's samples, the rest from the nearer sample
   std::vector<RibSample> ReleaseStateAt(double t_s) const;
 
+  // each rib body's pose at time t, in azimuth order: the six-bar's rocker (which carries the
+  // rib), or the torsion-spring rib's turned hinge frame
+  std::vector<Eigen::Isometry3d> RibPosesAt(double t_s) const;
+  // the knit mesh between the ribs, when the scene has a [reflector] table
+  const std::optional<ReflectorBinding>& reflector() const { return reflector_; }
+  // the reflector's mesh at time t as drawn: coloured by its axial deviation when the scene (or
+  // SetColorByDeviation) asks; empty when there is no reflector
+  std::shared_ptr<const TriangleMesh> ReflectorMeshAt(double t_s) const;
+  bool color_by_deviation() const { return color_by_deviation_; }
+  void SetColorByDeviation(bool on) { color_by_deviation_ = on && reflector_.has_value(); }
+
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;
   // world bounds of everything drawn at time t, mm
   Eigen::AlignedBox3d BoundsAt(double t_s) const;
   // a camera for `view` that frames the antenna at stowed, half and deployed alike, so a sequence
   // keeps one steady camera while the antenna fills most of the picture
-  Camera FrameView(const ViewDesc& view, double aspect) const;
+  // With reserve_right > 0 that fraction of the picture's width, at its right, is left free
+  // (for a colour bar) and the antenna is framed in the rest.
+  Camera FrameView(const ViewDesc& view, double aspect, double reserve_right = 0.0) const;
 
  private:
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
@@ -102,6 +116,8 @@ class AntennaAnimation {
   // that is no part on release_rib; warns (core/warning.h) and falls back for an open mesh.
   RibMassOrigin ReleaseRibBody(RibBody* body) const;
   void SetUpSixBar();
+  void SetUpReflector();
+  void AddReflectorItem(double t_s, DrawList* list) const;
   void SetUpRing();
   void BindParts();
   DrawList ReleaseFrameAt(double t_s, const Camera& camera) const;
@@ -117,6 +133,8 @@ class AntennaAnimation {
   ReleaseFixture fixture_;
   std::optional<ReleaseResult> release_;
   RibMassOrigin rib_mass_origin_;
+  std::optional<ReflectorBinding> reflector_;
+  bool color_by_deviation_ = false;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
 };

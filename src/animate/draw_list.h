@@ -18,6 +18,8 @@ struct Material {
   float roughness = 0.5f;
   // below 1: drawn after everything opaque, blended over it and casting no shadow (the knit mesh)
   float opacity = 1.0f;
+  // drawn in its base (or vertex) colour as it is, without light: a false-colour map
+  bool unlit = false;
 };
 
 struct DrawItem {

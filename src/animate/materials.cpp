@@ -21,6 +21,9 @@ std::optional<Material> BuiltinMaterial(const std::string& name) {
       {"steel", {{0.56f, 0.57f, 0.58f}, 1.0f, 0.28f}},
       {"brass", {{0.91f, 0.70f, 0.35f}, 1.0f, 0.30f}},
       {"rubber", {{0.02f, 0.02f, 0.02f}, 0.0f, 0.90f}},
+      // gold-plated molybdenum knit (§5.5): gold's reflectance, rough from the wires' scatter,
+      // and see-through: about half the light passes the knit's open loops
+      {"gold_mesh", {{0.62f, 0.40f, 0.11f}, 0.7f, 0.45f, 0.70f}},
   };
   for (const Named& entry : kTable) {
     if (name == entry.name) return entry.material;

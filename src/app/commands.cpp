@@ -10,6 +10,9 @@
 #include <optional>
 
 #include "animate/antenna_animation.h"
+#include "animate/colormap.h"
+#include "plot/overlay.h"
+#include "reflector/surface_accuracy.h"
 #include "app/cli.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
@@ -103,15 +106,51 @@ std::string Fixed(double value, int digits) {
   return buffer;
 }
 
+// --deviation: the reflector coloured by its axial deviation (or the scene's color_by_deviation)
+void ApplyDeviationFlag(const ParsedArgs& parsed, const SceneDesc& scene, AntennaAnimation* animation) {
+  if (!parsed.Has("--deviation")) return;
+  if (!scene.reflector.present) {
+    throw InputError(SourceLoc{scene.path, 0, 0}, "--deviation colours the reflector, and the scene has no [reflector] table");
+  }
+  animation->SetColorByDeviation(true);
+}
+
+// the colour bar of the reflector coloured by its deviation: viridis from 0 to the scale's top
+ColorBar DeviationBar(const AntennaAnimation& animation) {
+  ColorBar bar;
+  bar.title = "axial deviation (mm)";
+  bar.lo = 0;
+  bar.hi = animation.reflector()->deviation_range_mm();
+  for (const auto& c : kViridisSrgb) bar.stops.push_back(Rgb{c[0], c[1], c[2]});
+  return bar;
+}
+
+// the share of the picture's width the colour bar takes, when there is one: the antenna is framed
+// in the rest
+double ColorBarReserve(const AntennaAnimation& animation, const RenderOptions& options) {
+  if (!animation.color_by_deviation()) return 0.0;
+  return std::min(0.5, ColorBarReservePx(DeviationBar(animation), options.height) / options.width);
+}
+
+// one frame as the renderer draws it, with the colour bar over it when the reflector is coloured
+Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera) {
+  Image image = renderer.Render(animation.FrameAt(t_s, camera));
+  if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
+  return image;
+}
+
 const char kRenderHelp[] =
     "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
+    "                     [--deviation]\n"
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
     "  figures/{stowed,half,deployed}_<view>.png\n"
     "  manifest.json                    every file written, with its size and SHA-256\n"
     "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
-    "[render] table; --view renders one of its views only.\n";
+    "[render] table; --view renders one of its views only. --deviation colours the reflector by\n"
+    "its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
+    "peak or [reflector] deviation_range_mm).\n";
 
 // the scene's [rope] as the rope-pulley module's layout, placed like the six-bars
 RopeLayout RopeLayoutOf(const SceneDesc& scene) {
@@ -175,6 +214,20 @@ RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, con
   return run;
 }
 
+// `check`'s lines on the reflector, when the scene has one: the deployed gores' axial deviation
+// from the design paraboloid and about the best fit, the flat-gore closed forms, Ruze and gain
+void PrintReflectorReport(const SceneDesc& scene, const AntennaAnimation& animation) {
+  if (!animation.reflector()) return;
+  const ReflectorBinding& reflector = *animation.reflector();
+  SurfaceAccuracyReportSettings settings;
+  settings.aperture_diameter_mm = 2 * scene.reflector.rim_radius_mm.value;
+  settings.ribs = scene.layout.ribs.value;
+  settings.frequency_GHz = scene.reflector.frequency_GHz.value;
+  settings.aperture_efficiency = scene.reflector.aperture_efficiency.value;
+  const SurfaceAccuracyReport report = ReportSurfaceAccuracy(reflector.deployed().mesh, reflector.design(), settings);
+  std::fputs(FormatSurfaceAccuracyReport(report).c_str(), stdout);
+}
+
 // `check` for a torsion-spring scene: the spring, the release's events and how it ends
 void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animation) {
   const ReleaseResult& release = *animation.release();
@@ -212,6 +265,7 @@ void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animatio
               Fixed(last_latch, 3).c_str(), Fixed(peak, 3).c_str());
   std::printf("  %zu events, %d steps (%d rejected)\n", release.events.size(), release.steps_accepted,
               release.steps_rejected);
+  PrintReflectorReport(scene, animation);
 }
 
 // the CSV to --csv FILE (atomically) or to standard output
@@ -282,7 +336,8 @@ int RunRender(const std::vector<std::string>& args) {
                                        {"--size", true, ""},
                                        {"--frames", true, ""},
                                        {"--view", true, ""},
-                                       {"--msaa", true, ""}},
+                                       {"--msaa", true, ""},
+                                       {"--deviation", false, ""}},
                                       "render");
   if (WantsHelp(parsed, kRenderHelp)) return 0;
 
@@ -292,7 +347,8 @@ int RunRender(const std::vector<std::string>& args) {
   const int frames = parsed.Has("--frames") ? ParseInt("--frames", parsed.Get("--frames"), 1, 100000)
                                             : scene.render.frames.value;
   const std::vector<ViewDesc> views = SelectViews(scene, parsed);
-  const AntennaAnimation animation(scene);
+  AntennaAnimation animation(scene);
+  ApplyDeviationFlag(parsed, scene, &animation);
   const std::string out_dir =
       parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string();
 
@@ -300,7 +356,7 @@ int RunRender(const std::vector<std::string>& args) {
   Renderer renderer(options);
   const double aspect = static_cast<double>(options.width) / options.height;
   for (const ViewDesc& view : views) {
-    const Camera camera = animation.FrameView(view, aspect);
+    const Camera camera = animation.FrameView(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
     // a figure whose instant is also a frame's (stowed is frame 0, deployed the last, half the
     // middle one of an odd count) reuses that frame's bytes instead of drawing it again
@@ -308,7 +364,7 @@ int RunRender(const std::vector<std::string>& args) {
     std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
     for (int i = 0; i < frames; ++i) {
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
-      const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
+      const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera);
       const std::vector<std::uint8_t> png = EncodePng(image);
       out.Write("frames/" + FrameName(name, i), png);
       for (std::size_t f = 0; f < std::size(figures); ++f) {
@@ -319,7 +375,7 @@ int RunRender(const std::vector<std::string>& args) {
     for (std::size_t f = 0; f < std::size(figures); ++f) {
       if (figure_png[f].empty()) {
         const double t = animation.TimeAt(figures[f].second);
-        figure_png[f] = EncodePng(renderer.Render(animation.FrameAt(t, camera)));
+        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, camera));
       }
       out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
     }
@@ -339,15 +395,18 @@ int RunRender(const std::vector<std::string>& args) {
 
 int RunStill(const std::vector<std::string>& args) {
   static const char kHelp[] =
-      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] -o FILE.png\n"
+      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] [--deviation]\n"
+      "                    -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
-      "1 deployed) from the scene's first view, or the one --view names.\n";
+      "1 deployed) from the scene's first view, or the one --view names. --deviation colours the\n"
+      "reflector by its axial deviation, with a colour bar.\n";
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--at", true, ""},
                                        {"--view", true, ""},
                                        {"--size", true, ""},
                                        {"--msaa", true, ""},
+                                       {"--deviation", false, ""},
                                        {"--output", true, "-o"}},
                                       "still");
   if (WantsHelp(parsed, kHelp)) return 0;
@@ -359,11 +418,12 @@ int RunStill(const std::vector<std::string>& args) {
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "still", false));
   const RenderOptions options = ReadRenderOptions(scene, parsed);
   const ViewDesc view = SelectViews(scene, parsed).front();
-  const AntennaAnimation animation(scene);
+  AntennaAnimation animation(scene);
+  ApplyDeviationFlag(parsed, scene, &animation);
   Renderer renderer(options);
-  const Camera camera =
-      animation.FrameView(view, static_cast<double>(options.width) / options.height);
-  const Image image = renderer.Render(animation.FrameAt(animation.TimeAt(fraction), camera));
+  const Camera camera = animation.FrameView(view, static_cast<double>(options.width) / options.height,
+                                            ColorBarReserve(animation, options));
+  const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera);
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
   WriteFileAtomically(path, EncodePng(image));
@@ -469,6 +529,7 @@ int RunCheck(const std::vector<std::string>& args) {
               Fixed(stowed.rocker_rad / kDeg, 2).c_str(), Fixed(deployed.rocker_rad / kDeg, 2).c_str(),
               Fixed(stowed.theta0_rad / kDeg, 2).c_str(), Fixed(deployed.theta0_rad / kDeg, 2).c_str(),
               Fixed(stowed.x_mm, 2).c_str(), Fixed(deployed.x_mm, 2).c_str());
+  PrintReflectorReport(scene, animation);
   return 0;
 }
 

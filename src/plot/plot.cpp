@@ -1,5 +1,6 @@
 // Draws a PlotSpec with Cairo onto an image surface (PNG) or an SVG surface, with one layout and one
-// drawing routine for both, and writes its data as CSV. The only file that includes Cairo.
+// drawing routine for both, and writes its data as CSV. With plot/cairo_text.cpp and plot/overlay.cpp,
+// the only files that include Cairo.
 #include "plot/plot.h"
 
 #include <cairo-svg.h>
@@ -11,6 +12,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "plot/cairo_text.h"
 
 namespace unfurl {
 
@@ -32,7 +34,6 @@ constexpr double kLegendSamplePx = 28;  // the length of the line drawn next to 
 constexpr double kLegendSampleGapPx = 8;
 constexpr double kMinPlotAreaPx = 32;
 constexpr int kMinSizePx = 64, kMaxSizePx = 8192;
-constexpr char kFontFamily[] = "DejaVu Sans";
 constexpr double kPi = 3.14159265358979323846;
 
 // greys of the frame
@@ -134,38 +135,6 @@ void Validate(const PlotSpec& spec) {
 void CheckCairo(const PlotSpec& spec, cairo_t* cr) {
   const cairo_status_t status = cairo_status(cr);
   if (status != CAIRO_STATUS_SUCCESS) CairoFail(spec, status);
-}
-
-// DejaVu Sans, grey anti-aliasing and no hinting: the same glyph metrics on every surface and machine,
-// whatever fontconfig is told, so that PNG and SVG share one layout
-void SetFont(cairo_t* cr, double size, bool bold) {
-  cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
-                         bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_NONE);
-  cairo_font_options_set_hint_metrics(options, CAIRO_HINT_METRICS_OFF);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
-}
-
-// the current font's line: ascent above the baseline, descent below
-struct FontLine {
-  double ascent = 0, descent = 0;
-  double height() const { return ascent + descent; }
-};
-
-FontLine LineOf(cairo_t* cr) {
-  cairo_font_extents_t e;
-  cairo_font_extents(cr, &e);
-  return {e.ascent, e.descent};
-}
-
-double TextWidth(cairo_t* cr, const std::string& text) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, text.c_str(), &e);
-  return e.x_advance;
 }
 
 void SetColour(cairo_t* cr, const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }

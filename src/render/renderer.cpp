@@ -121,6 +121,7 @@ struct MeshUniforms {
   GLint base_color_linear = -1;
   GLint vertex_colors = -1;
   GLint opacity = -1;
+  GLint unlit = -1;
   GLint metallic = -1;
   GLint roughness = -1;
   GLint light_count = -1;
@@ -269,6 +270,7 @@ void Renderer::Impl::CreatePrograms() {
   mu_.base_color_linear = mesh_.Uniform("u_base_color_linear");
   mu_.vertex_colors = mesh_.Uniform("u_vertex_colors");
   mu_.opacity = mesh_.Uniform("u_opacity");
+  mu_.unlit = mesh_.Uniform("u_unlit");
   mu_.metallic = mesh_.Uniform("u_metallic");
   mu_.roughness = mesh_.Uniform("u_roughness");
   mu_.light_count = mesh_.Uniform("u_light_count");
@@ -510,6 +512,7 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
       glUniformMatrix4fv(mu_.X_WM, 1, GL_FALSE, X_WM_f.data());
       glUniform3fv(mu_.base_color_linear, 1, item.material.base_color_linear.data());
       glUniform1i(mu_.vertex_colors, gpu.vertex_colors ? 1 : 0);
+      glUniform1i(mu_.unlit, item.material.unlit ? 1 : 0);
       glUniform1f(mu_.opacity, translucent ? std::max(item.material.opacity, 0.0f) : 1.0f);
       glUniform1f(mu_.metallic, item.material.metallic);
       glUniform1f(mu_.roughness, item.material.roughness);

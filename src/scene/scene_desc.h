@@ -124,6 +124,27 @@ struct ReleaseDesc {
   SourceLoc loc;
 };
 
+// [reflector]: the knit mesh between the ribs (issue: reflector surface, docs/surface-accuracy.md);
+// only when the table is given. Its design paraboloid z = r^2 / (4 F) about the axis (W's z) has
+// its vertex at vertex_height_mm; each rib carries the mesh along the curve where its radial plane
+// meets the paraboloid with the antenna deployed, from inner_radius_mm to rim_radius_mm.
+struct ReflectorDesc {
+  bool present = false;
+  Param<double> focal_length_mm;
+  Param<double> vertex_height_mm;
+  Param<double> inner_radius_mm;
+  Param<double> rim_radius_mm;
+  Param<double> edge_sample_mm;          // spacing of the attachment points along each rib
+  Param<double> max_pleat_amplitude_mm;  // how far the gathered folds may stand off their chord
+  Param<double> rib_half_thickness_mm;   // the folds keep clear of the ribs' panels
+  Param<std::string> material;           // a built-in material; "gold_mesh" by default
+  Param<double> frequency_GHz;           // for `check`'s Ruze loss and gain
+  Param<double> aperture_efficiency;
+  Param<bool> color_by_deviation;        // draw the mesh coloured by its axial deviation
+  Param<double> deviation_range_mm;      // the colour scale's top; 0: the deployed mesh's peak
+  SourceLoc loc;
+};
+
 // [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
 struct PartDesc {
   Param<std::string> name;
@@ -170,6 +191,7 @@ struct SceneDesc {
   RopeDesc rope;
   RingDesc ring;
   ReleaseDesc release;
+  ReflectorDesc reflector;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   RenderDesc render;

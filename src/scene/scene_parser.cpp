@@ -283,6 +283,14 @@ void RequireClosedRange(const Param<double>& p, std::string_view key, double lo,
 }
 
 // "unknown body 'rockr'; did you mean 'rocker'?" or, with nothing near, the whole list
+// fails at `p` unless it exceeds `bound`: "'<key>' must be <relation> <other> (<bound>), got <p>"
+void RequireAbove(const Param<double>& p, std::string_view key, std::string_view relation, std::string_view other,
+                  double bound) {
+  if (p.value > bound) return;
+  Fail(p.loc, "'" + std::string(key) + "' must be " + std::string(relation) + " " + std::string(other) + " (" +
+                  FormatNumber(bound) + "), got " + FormatNumber(p.value));
+}
+
 void RequireOneOf(const Param<std::string>& p, std::string_view what, const Names& names) {
   if (std::find(names.begin(), names.end(), p.value) != names.end()) return;
   std::string message = "unknown " + std::string(what) + " '" + p.value + "'";
@@ -320,6 +328,7 @@ class SceneParser {
     scene.rope = ParseRope(root);
     scene.ring = ParseRing(root);
     scene.release = ParseRelease(root);
+    scene.reflector = ParseReflector(root);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
@@ -340,7 +349,7 @@ class SceneParser {
  private:
   static inline const Names kSections = {"scene", "mechanism", "drive",   "layout", "load",
                                          "rope",  "ring",      "release", "render", "view",
-                                         "part",  "ring_perturbation"};
+                                         "part",  "ring_perturbation", "reflector"};
 
   static bool IsArrayOfTables(std::string_view name) {
     return name == "view" || name == "part" || name == "ring_perturbation";
@@ -466,11 +475,7 @@ class SceneParser {
     d.x_rate_mm_s = r.Number("x_rate_mm_s", 8.0);
     d.t_start_s = r.Number("t_start_s", 0.0);
     d.t_end_s = r.Number("t_end_s", 8.0);
-    if (!(d.t_end_s.value > d.t_start_s.value)) {
-      Fail(d.t_end_s.loc, "'t_end_s' must be greater than t_start_s (" +
-                              FormatNumber(d.t_start_s.value) + "), got " +
-                              FormatNumber(d.t_end_s.value));
-    }
+    RequireAbove(d.t_end_s, "t_end_s", "greater than", "t_start_s", d.t_start_s.value);
     d.sample_interval_s = PositiveNumber(r, "sample_interval_s", 0.05);
     if ((d.t_end_s.value - d.t_start_s.value) / d.sample_interval_s.value > 1e6) {
       Fail(d.sample_interval_s.loc, "'sample_interval_s' gives more than a million samples");
@@ -629,12 +634,48 @@ class SceneParser {
     d.t_release_s = r.Number("t_release_s", 0.0);
     d.t_end_s = PositiveNumber(r, "t_end_s", 30.0);
     d.sample_dt_s = PositiveNumber(r, "sample_dt_s", 0.01);
-    if (!(d.t_end_s.value > d.t_release_s.value)) {
-      Fail(d.t_end_s.loc, "'t_end_s' must be later than t_release_s (" + FormatNumber(d.t_release_s.value) +
-                              "), got " + FormatNumber(d.t_end_s.value));
-    }
+    RequireAbove(d.t_end_s, "t_end_s", "later than", "t_release_s", d.t_release_s.value);
     if (d.t_end_s.value / d.sample_dt_s.value > 1e6) {
       Fail(d.sample_dt_s.loc, "'sample_dt_s' gives more than a million samples");
+    }
+    return d;
+  }
+
+  ReflectorDesc ParseReflector(const toml::table& root) const {
+    TableReader r = Section(root, "reflector",
+                            {"focal_length_mm", "vertex_height_mm", "inner_radius_mm", "rim_radius_mm",
+                             "edge_sample_mm", "max_pleat_amplitude_mm", "rib_half_thickness_mm", "material",
+                             "frequency_GHz", "aperture_efficiency", "color_by_deviation",
+                             "deviation_range_mm"});
+    r.RejectUnknownKeys();
+    // defaults: the thesis's 2.4 m, f = 1.6 m reflector; docs/surface-accuracy.md
+    ReflectorDesc d;
+    d.present = root.get("reflector") != nullptr;
+    d.loc = r.loc();
+    d.focal_length_mm = PositiveNumber(r, "focal_length_mm", 1600.0);
+    d.vertex_height_mm = r.Number("vertex_height_mm", 0.0);
+    d.inner_radius_mm = PositiveNumber(r, "inner_radius_mm", 100.0);
+    d.rim_radius_mm = PositiveNumber(r, "rim_radius_mm", 1200.0);
+    RequireAbove(d.rim_radius_mm, "rim_radius_mm", "larger than", "inner_radius_mm", d.inner_radius_mm.value);
+    d.edge_sample_mm = PositiveNumber(r, "edge_sample_mm", 25.0);
+    if ((d.rim_radius_mm.value - d.inner_radius_mm.value) / d.edge_sample_mm.value > 10000) {
+      Fail(d.edge_sample_mm.loc, "'edge_sample_mm' gives more than 10000 points along a rib");
+    }
+    d.max_pleat_amplitude_mm = PositiveNumber(r, "max_pleat_amplitude_mm", 25.0);
+    d.rib_half_thickness_mm = PositiveNumber(r, "rib_half_thickness_mm", 10.0);
+    d.material = r.String("material", "gold_mesh");
+    RequireOneOf(d.material, "material", ToNames(kMaterialNames));
+    d.frequency_GHz = PositiveNumber(r, "frequency_GHz", 8.4);
+    d.aperture_efficiency = PositiveNumber(r, "aperture_efficiency", 0.55);
+    if (d.aperture_efficiency.value > 1.0) {
+      Fail(d.aperture_efficiency.loc, "'aperture_efficiency' must be in (0, 1], got " +
+                                          FormatNumber(d.aperture_efficiency.value));
+    }
+    d.color_by_deviation = r.Boolean("color_by_deviation", false);
+    d.deviation_range_mm = r.Number("deviation_range_mm", 0.0);
+    if (d.deviation_range_mm.value < 0) {
+      Fail(d.deviation_range_mm.loc, "'deviation_range_mm' must not be negative (0: the deployed peak), got " +
+                                         FormatNumber(d.deviation_range_mm.value));
     }
     return d;
   }

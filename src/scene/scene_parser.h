@@ -11,9 +11,9 @@
 namespace unfurl {
 
 // The built-in material names a [[part]] may use, in the order they are documented.
-inline constexpr std::array<std::string_view, 8> kMaterialNames = {
-    "aluminium", "anodised_grey", "anodised_blue", "anodised_red",
-    "honeycomb", "steel",         "brass",         "rubber"};
+inline constexpr std::array<std::string_view, 9> kMaterialNames = {
+    "aluminium", "anodised_grey", "anodised_blue", "anodised_red", "honeycomb",
+    "steel",     "brass",         "rubber",        "gold_mesh"};
 
 // The bodies a [[part]] may ride on: the six-bar's (thesis Fig. 3.2; "bay" is the per-rib fixed
 // frame), and the seven-bar ring's, one set a loop (docs/seven-bar.md; they need a [ring] table).

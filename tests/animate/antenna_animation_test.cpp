@@ -6,7 +6,9 @@
 
 #include <cmath>
 
+#include "animate/colormap.h"
 #include "animate/materials.h"
+#include "assets/thesis_parts.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
@@ -23,8 +25,8 @@ TEST(AntennaAnimationTest, EverySceneNameHasADownstreamMeaning) {
 TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {
   const AntennaAnimation animation(DefaultScene());
   const DrawList list = animation.FrameAt(0.0, Camera{});
-  // 2 hub parts once, 8 per-rib parts (the rib among them) eight times
-  EXPECT_EQ(list.items.size(), 2u + 8u * 8u);
+  // 2 hub parts once, 8 per-rib parts (the rib among them) eight times, and the reflector
+  EXPECT_EQ(list.items.size(), 2u + 8u * 8u + 1u);
   EXPECT_EQ(list.lights.size(), 3u);
 }
 
@@ -88,6 +90,97 @@ TEST(AntennaAnimationTest, UnknownMeshIsBlamedOnTheSceneLine) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(), "s.toml:42:8: error: /nonexistent/guide.glb: cannot open mesh file");
   }
+}
+
+// The reflector hangs on the ribs: deployed, every rib's attachment points lie on the design
+// paraboloid in its radial plane; at any instant they move with the rib's rocker.
+TEST(AntennaAnimationTest, ReflectorHangsOnTheRibs) {
+  const SceneDesc scene = DefaultScene();
+  const AntennaAnimation animation(scene);
+  ASSERT_TRUE(animation.reflector());
+  const ReflectorBinding& reflector = *animation.reflector();
+  const GoreSurface& deployed = reflector.deployed();
+  ASSERT_EQ(deployed.gores.size(), 8u);
+  const double f = scene.reflector.focal_length_mm.value, z0 = scene.reflector.vertex_height_mm.value;
+  for (const GoreInfo& gore : deployed.gores) {
+    for (int j = 0; j < gore.rows; ++j) {
+      const Eigen::Vector3d p =
+          deployed.mesh.positions_mm[gore.first_vertex + static_cast<std::uint32_t>(j * gore.columns)].cast<double>();
+      const double r = std::hypot(p.x(), p.y());
+      EXPECT_NEAR(p.z(), z0 + r * r / (4 * f), 1e-3);
+    }
+  }
+  // at half deployment the first column of each gore is where its rib's rocker has carried it
+  const double t = animation.TimeAt(0.5);
+  const std::vector<Eigen::Isometry3d> now = animation.RibPosesAt(t);
+  const std::vector<Eigen::Isometry3d> then = animation.RibPosesAt(animation.TimeAt(1.0));
+  const GoreSurface half = reflector.SurfaceAt(now);
+  for (const GoreInfo& gore : half.gores) {
+    const std::size_t k = static_cast<std::size_t>(gore.rib_a);
+    for (int j = 0; j < gore.rows; j += 7) {
+      const std::uint32_t v = gore.first_vertex + static_cast<std::uint32_t>(j * gore.columns);
+      const Eigen::Vector3d expected = now[k] * (then[k].inverse() * deployed.mesh.positions_mm[v].cast<double>());
+      EXPECT_LT((half.mesh.positions_mm[v].cast<double>() - expected).norm(), 1e-3);
+    }
+  }
+}
+
+// Gore vertices inside any rib's 20 mm panel (assets/thesis_parts.h: upper edge RibUpperEdgeY,
+// depth tapering 90 to 25 mm), taken in the frame of the rib part as drawn, at stowed, half and
+// deployed.
+int GoreVerticesInsideRibs(const SceneDesc& scene) {
+  const AntennaAnimation animation(scene);
+  const ThesisPartDimensions dims;
+  const double x_tip = dims.rim_radius_mm - (dims.p1_radius_mm - dims.C1_mm - dims.C2_mm);
+  int inside = 0;
+  for (const double fraction : {0.0, 0.5, 1.0}) {
+    const DrawList list = animation.FrameAt(animation.TimeAt(fraction), Camera{});
+    std::vector<Eigen::Isometry3d> X_MW;
+    const TriangleMesh* gores = nullptr;
+    for (const DrawItem& item : list.items) {
+      if (item.mesh->name == "rib") X_MW.push_back(item.X_WM.inverse());
+      if (item.mesh->name == "reflector_mesh") gores = item.mesh;
+    }
+    EXPECT_EQ(X_MW.size(), 8u);
+    if (gores == nullptr) return -1;
+    for (const Eigen::Vector3f& p_W : gores->positions_mm) {
+      for (const Eigen::Isometry3d& X : X_MW) {
+        const Eigen::Vector3d p = X * p_W.cast<double>();
+        if (p.x() < 40 || p.x() > x_tip || std::abs(p.z()) > dims.rib_thickness_mm / 2 - 0.5) continue;
+        const double depth = dims.rib_root_depth_mm + (dims.rib_tip_depth_mm - dims.rib_root_depth_mm) * p.x() / x_tip;
+        const double top = RibUpperEdgeY(dims, p.x());
+        if (p.y() < top - 0.5 && p.y() > top - depth + 0.5) ++inside;
+      }
+    }
+  }
+  return inside;
+}
+
+// The gores never pass through a rib; told the ribs are 2 mm thick, the folds do (the check can
+// fail).
+TEST(AntennaAnimationTest, GoresStayOutOfTheRibs) {
+  SceneDesc scene = DefaultScene();
+  EXPECT_EQ(GoreVerticesInsideRibs(scene), 0);
+  scene.reflector.rib_half_thickness_mm.value = 1.0;
+  EXPECT_GT(GoreVerticesInsideRibs(scene), 100);
+}
+
+// Coloured by its deviation, each vertex takes viridis at its axial deviation over the scale's
+// top: the deployed gores are darkest (0) on the ribs and yellow at the peak between their tips.
+TEST(AntennaAnimationTest, ReflectorColouredByDeviation) {
+  AntennaAnimation animation(DefaultScene());
+  EXPECT_TRUE(animation.ReflectorMeshAt(animation.TimeAt(1.0))->colors_linear.empty());
+  animation.SetColorByDeviation(true);
+  const std::shared_ptr<const TriangleMesh> mesh = animation.ReflectorMeshAt(animation.TimeAt(1.0));
+  ASSERT_EQ(mesh->colors_linear.size(), mesh->positions_mm.size());
+  const std::vector<double> dz = AxialDeviationPerVertex(*mesh, animation.reflector()->design());
+  const double range = animation.reflector()->deviation_range_mm();
+  EXPECT_NEAR(range, *std::max_element(dz.begin(), dz.end()), 1e-6);  // the deployed peak
+  for (std::size_t v = 0; v < dz.size(); v += 97) {
+    EXPECT_LT((mesh->colors_linear[v] - DeviationColor(dz[v] / range)).norm(), 1e-6);
+  }
+  EXPECT_LT((DeviationColor(0) - SrgbToLinear(Eigen::Vector3d(0.267, 0.005, 0.329))).norm(), 1e-6);
+  EXPECT_LT((DeviationColor(1) - SrgbToLinear(Eigen::Vector3d(0.993, 0.906, 0.144))).norm(), 1e-6);
 }
 
 }  // namespace

@@ -467,6 +467,32 @@ TEST(CliTest, FortyEightRibAntennaLatchesEveryRib) {
   }
 }
 
+// `check` measures the deployed reflector against the flat-gore closed form and names its gain.
+TEST(CliTest, CheckReportsTheReflectorsSurfaceAccuracy) {
+  RunResult r = RunUnfurl("check scenes/six_bar.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::size_t at = r.out.find("axial deviation from the design paraboloid: rms ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double rms = std::stod(r.out.substr(at + std::string("axial deviation from the design paraboloid: rms ").size()));
+  // eight flat gores of D = 2.4 m, F = 1.6 m: the exact 13.917 mm plus the 25 mm sampling's facets
+  EXPECT_NEAR(rms, 13.95, 0.05) << r.out;
+  EXPECT_NE(r.out.find("(flat gores, small-angle: 14.6299)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gain at 1.000 GHz"), std::string::npos) << r.out;
+  r = RunUnfurl("check scenes/antenna_48.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("N = 48"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("(flat gores, small-angle: 0.4064)"), std::string::npos) << r.out;
+}
+
+TEST(CliTest, DeviationNeedsAReflector) {
+  const RunResult r = RunUnfurl("still scenes/six_bar_linkage.toml --at 1 --deviation -o " +
+                                (ScratchDir("cli_deviation") / "a.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "scenes/six_bar_linkage.toml: error: --deviation colours the reflector, and the scene has no "
+                   "[reflector] table\n");
+  EXPECT_FALSE(std::filesystem::exists(ScratchDir("cli_deviation") / "a.png"));
+}
+
 TEST(CliTest, ReleaseMistakesAreNamed) {
   std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/two_rib_fixture.toml");
   for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at)) {

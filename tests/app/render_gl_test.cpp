@@ -200,6 +200,41 @@ TEST(ReleaseRenderTest, FixtureRibsSwingOpen) {
   EXPECT_GT(CoveredExtent(deployed).first, 0.6);  // and lie wide
 }
 
+// The knit mesh is drawn: gold-coloured pixels over the dish when deployed; with --deviation the
+// gores take the viridis colours (dark purple on the ribs) and the colour bar stands at the right.
+TEST(ReflectorRenderTest, GoresAreDrawnAndColouredByDeviation) {
+  const fs::path dir = ScratchDir("reflector_render");
+  RunResult r = RunUnfurl("still scenes/six_bar.toml --at 1 --size 320x180 -o " + (dir / "gold.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunUnfurl("still scenes/six_bar.toml --at 1 --size 320x180 --deviation -o " + (dir / "dev.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image gold = ReadPng((dir / "gold.png").string());
+  const Image dev = ReadPng((dir / "dev.png").string());
+  int golden = 0, purple = 0, bar_yellow = 0;
+  for (int y = 0; y < gold.height; ++y) {
+    for (int x = 0; x < gold.width; ++x) {
+      const std::uint8_t* g = gold.Pixel(x, y);
+      if (g[0] > g[2] + 40 && g[1] > g[2] + 20) ++golden;  // warm: red and green well over blue
+      const std::uint8_t* d = dev.Pixel(x, y);
+      if (x < dev.width / 2 && d[2] > d[1] + 40 && d[0] > d[1] + 20) ++purple;  // viridis's low end
+    }
+  }
+  // the bar's top is viridis yellow, in a column of the light panel behind it (the rim's peak is
+  // yellow too, but on the dish, not on the panel)
+  for (int x = dev.width / 2; x < dev.width; ++x) {
+    int panel = 0, yellow = 0;
+    for (int y = 0; y < dev.height; ++y) {
+      const std::uint8_t* d = dev.Pixel(x, y);
+      if (d[0] > 225 && d[1] > 225 && d[2] > 225) ++panel;
+      if (d[0] > 200 && d[1] > 180 && d[2] < 90) ++yellow;
+    }
+    if (panel > 20 && yellow > 0) ++bar_yellow;
+  }
+  EXPECT_GT(golden, gold.width * gold.height / 5);
+  EXPECT_GT(purple, 200);
+  EXPECT_GT(bar_yellow, 4);  // columns across the bar
+}
+
 // A machine that cannot give an OpenGL 4.5 core context is a failure of the machine: exit 3, the
 // reason on one line, and no output file. Mesa's version override makes llvmpipe refuse 4.5.
 TEST(MachineFailureTest, NoGlContextExitsThree) {

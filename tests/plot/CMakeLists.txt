@@ -1,2 +1,3 @@
 unfurl_test(nice_ticks_test nice_ticks_test.cpp unfurl_plot)
 unfurl_test(plot_test plot_test.cpp unfurl_plot unfurl_image)
+unfurl_test(overlay_test overlay_test.cpp unfurl_plot)

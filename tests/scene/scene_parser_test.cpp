@@ -241,6 +241,34 @@ TEST(SceneParserTest, RingIsPresentOnlyWhenGiven) {
   EXPECT_EQ(scene.ring.mobility.value, 1);
 }
 
+TEST(SceneParserTest, ReflectorIsPresentOnlyWhenGivenWithTheThesisDefaults) {
+  EXPECT_FALSE(ParseScene("", "s.toml").reflector.present);
+  const ReflectorDesc d = ParseScene("[reflector]\nvertex_height_mm = 271.234\n", "s.toml").reflector;
+  EXPECT_TRUE(d.present);
+  EXPECT_EQ(d.vertex_height_mm.value, 271.234);
+  EXPECT_EQ(d.focal_length_mm.value, 1600.0);
+  EXPECT_EQ(d.rim_radius_mm.value, 1200.0);
+  EXPECT_EQ(d.edge_sample_mm.value, 25.0);
+  EXPECT_EQ(d.material.value, "gold_mesh");
+  EXPECT_FALSE(d.color_by_deviation.value);
+}
+
+TEST(SceneParserErrorTest, ReflectorMistakesAreNamed) {
+  EXPECT_EQ(ErrorOf("[reflector]\ninner_radius_mm = 500\nrim_radius_mm = 400\n"),
+            "s.toml:3:17: error: 'rim_radius_mm' must be larger than inner_radius_mm (500), got 400");
+  EXPECT_EQ(ErrorOf("[reflector]\naperture_efficiency = 1.2\n"),
+            "s.toml:2:23: error: 'aperture_efficiency' must be in (0, 1], got 1.2");
+  EXPECT_EQ(ErrorOf("[reflector]\ndeviation_range_mm = -1\n"),
+            "s.toml:2:22: error: 'deviation_range_mm' must not be negative (0: the deployed peak), got -1");
+  EXPECT_EQ(ErrorOf("[reflector]\nfocal_length_mm = 0\n"),
+            "s.toml:2:19: error: 'focal_length_mm' must be positive, got 0");
+  EXPECT_EQ(ErrorOf("[reflector]\nedge_sample_mm = 0.01\n"),
+            "s.toml:2:18: error: 'edge_sample_mm' gives more than 10000 points along a rib");
+  EXPECT_EQ(ErrorOf("[reflector]\nfocal_lenght_mm = 1600\n"),
+            "s.toml:2:1: error: unknown key 'focal_lenght_mm' in [reflector]; did you mean 'focal_length_mm'?");
+  EXPECT_EQ(ErrorOf("[reflector]\nmaterial = \"gold\"\n").rfind("s.toml:2:12: error: unknown material 'gold'", 0), 0u);
+}
+
 TEST(SceneParserErrorTest, LoadKeysAreTyped) {
   EXPECT_EQ(ErrorOf("[load]\ngravity = 1\n"), "s.toml:2:11: error: 'gravity' must be true or false");
   EXPECT_EQ(ErrorOf("[load]\nrib_mass_kg = -0.4\n"),
@@ -276,10 +304,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, load, rope, ring, release, render, view, part, ring_perturbation");
+            "layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation");
+            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
@@ -375,7 +403,7 @@ TEST(SceneParserErrorTest, BadMaterial) {
   EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"hub\"\n"
                     "material = \"plastic\"\n"),
             "s.toml:5:12: error: unknown material 'plastic'; valid names: aluminium, "
-            "anodised_grey, anodised_blue, anodised_red, honeycomb, steel, brass, rubber");
+            "anodised_grey, anodised_blue, anodised_red, honeycomb, steel, brass, rubber, gold_mesh");
 }
 
 TEST(SceneParserErrorTest, MissingRequiredPartKey) {

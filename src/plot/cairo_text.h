@@ -1,0 +1,26 @@
+// Text with Cairo as plots and overlays draw it: DejaVu Sans, grey anti-aliasing, no hinting, so
+// that glyph metrics are the same on every surface and machine. Internal to the plot stage.
+#pragma once
+
+#include <cairo.h>
+
+#include <string>
+
+namespace unfurl {
+
+inline constexpr char kFontFamily[] = "DejaVu Sans";
+
+// selects the font at `size` (user units) on `cr`
+void SetFont(cairo_t* cr, double size, bool bold);
+
+// the current font's line: ascent above the baseline, descent below
+struct FontLine {
+  double ascent = 0, descent = 0;
+  double height() const { return ascent + descent; }
+};
+FontLine LineOf(cairo_t* cr);
+
+// the advance of `text` (UTF-8) in the current font
+double TextWidth(cairo_t* cr, const std::string& text);
+
+}  // namespace unfurl
