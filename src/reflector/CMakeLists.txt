@@ -5,5 +5,6 @@ add_library(unfurl_reflector STATIC
   gore_surface.cpp
   flat_gore_accuracy.cpp
   ruze.cpp
-  surface_accuracy.cpp)
+  surface_accuracy.cpp
+  bound_gore.cpp)
 target_link_libraries(unfurl_reflector PUBLIC unfurl_core Eigen3::Eigen)
