@@ -16,6 +16,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 // how many steps of the drive the constructor solves to prove the linkage closes throughout
 constexpr int kClosureSamples = 2000;
+// where the ring's guide starts past A and its rod ends short of B along the leg: the ring parts'
+// ends past the universal joints' 90-degree parts (assets/thesis_parts.cpp, kRingStageInset)
+constexpr double kRingStageInsetMm = 15.0;
 
 // X_BM = translate * Rz(c) * Ry(b) * Rx(a) for rotate_deg = (a, b, c)
 Eigen::Isometry3d MountTransform(const PartDesc& part) {
@@ -287,12 +290,12 @@ void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<Sev
       case RingBody::kRod: item.X_WM = loop.X_W_rod * part.X_BM; break;
       case RingBody::kCrossB: item.X_WM = loop.X_W_cross_b * part.X_BM; break;
       case RingBody::kStage: {
-        // the middle stages, evenly between the housing's (starting 6 mm from A) and the rod's
-        // (ending 6 mm short of B), so neighbours overlap however long the leg
-        const double travel = loop.leg_length_mm - 12.0 - stage_mm;
+        // the middle stages, evenly between the guide's (starting kRingStageInsetMm from A) and the
+        // rod's (ending kRingStageInsetMm short of B), so neighbours overlap however long the leg
+        const double travel = loop.leg_length_mm - 2.0 * kRingStageInsetMm - stage_mm;
         for (int j = 1; j + 1 < stages; ++j) {
           DrawItem stage = item;
-          stage.X_WM = Eigen::Translation3d((6.0 + travel * j / (stages - 1)) * loop.d_W) *
+          stage.X_WM = Eigen::Translation3d((kRingStageInsetMm + travel * j / (stages - 1)) * loop.d_W) *
                        loop.X_W_housing * part.X_BM;
           list->items.push_back(stage);
         }

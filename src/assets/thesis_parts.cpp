@@ -29,6 +29,7 @@ constexpr double kCouplerZ0 = 20, kCouplerZ1 = 28;
 constexpr double kCrankZ0 = 30, kCrankZ1 = 38;
 constexpr double kRodZ0 = 40, kRodZ1 = 48;
 constexpr double kSliderZ = 44;
+constexpr double kSliderZ0 = kRodZ0 - 6, kSliderZ1 = kRodZ1 + 6;  // the slider block's faces
 
 // the hub's column: slim enough that a rib's root (within kRibRootRadius of its hinge, 70 mm
 // from the axis) swings clear of it, and of the neighbouring bays' clevis cheeks
@@ -149,15 +150,17 @@ TriangleMesh LinearGuide(const ThesisPartDimensions& d) {
   return b.Build("linear_guide");
 }
 
-// body slider, origin p3: a block riding on the rail with a fork round the rod's end
+// body slider, origin p3: a block riding on the rail with a fork round the rod's end. Its
+// cheeks are 5 thick, so that the block ends 54 off the bay plane, clear of the fixed pulleys'
+// flanges (34 round centres 89.7 off the plane, docs/rope-pulley.md) when deployed.
 TriangleMesh Slider(const ThesisPartDimensions& d) {
   const double rail_top_y = -d.p1_height_mm + 14;
   MeshBuilder b;
-  b.AddBox({-25, rail_top_y, kRodZ0 - 10}, {25, -12, kRodZ1 + 10}, kIdentity);
+  b.AddBox({-25, rail_top_y, kSliderZ0}, {25, -12, kSliderZ1}, kIdentity);
   const Outline cheek = Tombstone({0, 0}, 11, -14, -11, 11);
-  b.AddPrism(cheek, kRodZ0 - 10, kRodZ0 - 1, kIdentity);
-  b.AddPrism(cheek, kRodZ1 + 1, kRodZ1 + 10, kIdentity);
-  AddPin({0, 0}, kRodZ0 - 11, kRodZ1 + 11, kIdentity, &b);
+  b.AddPrism(cheek, kSliderZ0, kRodZ0 - 1, kIdentity);
+  b.AddPrism(cheek, kRodZ1 + 1, kSliderZ1, kIdentity);
+  AddPin({0, 0}, kSliderZ0 - 1, kSliderZ1 + 1, kIdentity, &b);
   return b.Build("slider");
 }
 
@@ -189,10 +192,19 @@ TriangleMesh LinkL4(const ThesisPartDimensions& d) {
   return b.Build("link_L4");
 }
 
-// body rocker, origin p6: the four-bar's output link, with the pin it shares with the coupler at p5
+// the rocker's bolts through the rib's inserts (§3.4), along the rocker clear of its bosses
+constexpr std::array<double, 2> kRibBoltX = {45, 100};
+constexpr double kRibBoltRadius = 3, kRibBoltHoleRadius = 3.2;
+
+// body rocker, origin p6: the four-bar's output link, with the pin it shares with the coupler at
+// p5 and the holes of the bolts that hold the rib
 TriangleMesh Rocker(const ThesisPartDimensions& d) {
+  Outline rocker = StraightLink(d.L5_mm, 9, 12, 11);
+  for (const double x : kRibBoltX) {
+    rocker.holes.push_back(Reversed(CircleRing({x, 0}, kRibBoltHoleRadius, kPinSegments)));
+  }
   MeshBuilder b;
-  b.AddPrism(StraightLink(d.L5_mm, 9, 12, 11), kRockerZ0, kRockerZ1, kIdentity);
+  b.AddPrism(rocker, kRockerZ0, kRockerZ1, kIdentity);
   AddPin({d.L5_mm, 0}, kRockerZ0 + 0.5, kCouplerZ1 + 1, kIdentity, &b);
   return b.Build("rocker");
 }
@@ -248,44 +260,122 @@ TriangleMesh Rib(const ThesisPartDimensions& d) {
   return b.Build("rib");
 }
 
-// The seven-bar ring's parts (thesis §4.2: "90 degree parts", linear guide, slider, revolute pins),
-// in the frames of docs/seven-bar.md: x along the joint's first axis or the leg, y along n.
+// The seven-bar ring's parts (thesis §4.2: "90 degree parts", base for mounting the linear
+// guide, slider mounting part, revolute pins in aluminium 6061-T6; linear guide and slider in
+// stainless steel), in the frames of docs/seven-bar.md: a spider's x along its first axis (u1 or
+// u4) and y along n; the housing's and rod's x along the leg d (from A to B), y along n. Each U
+// joint is a spider whose trunnions turn in two 90-degree parts: one bonded to the rib, its ears
+// either side of the spider along u1, and one on the leg, its ears either side along n. Ears on
+// the rib stand |u1| 6.5..10.5 from the centre and reach 6 from the u1 axis, ears on the leg
+// |n| 6.5..10.5 and 4.5 from the n axis, so neither pair can meet the other at any angle.
 const Eigen::Isometry3d kZToX(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitY()));
 const Eigen::Isometry3d kZToY(Eigen::AngleAxisd(-kPi / 2, Eigen::Vector3d::UnitX()));
+// an outline drawn in a frame's (x, z) plane and extruded along its y: L's (x, y, z) is M's (x, -z, y)
+const Eigen::Isometry3d kXZPlane(Eigen::AngleAxisd(kPi / 2, Eigen::Vector3d::UnitX()));
 
-// body ring_cross_a or ring_cross_b: the universal joint's spider, its pins along x (u1 or u4)
-// and y (n), centred on the joint
+constexpr double kSpiderHalf = 4.5;       // the spider's cube
+constexpr double kTrunnionRadius = 2.5;   // its four revolute pins
+constexpr double kEarIn = 6.5, kEarOut = 10.5;
+// where the guide starts past A and the rod ends short of B along the leg (the telescope's
+// stages are spread between these; animate/antenna_animation.cpp draws them so)
+constexpr double kRingStageInset = 15;
+
+// ears either side of the joint along y, |y| from kEarIn to kEarOut, drawn in the (x, z) plane
+// of the joint's frame J (placed in M by X_MJ), each with the trunnion's hole at J's origin
+void AddEarPair(Outline ear, const Eigen::Isometry3d& X_MJ, MeshBuilder* builder) {
+  ear.holes.push_back(Reversed(CircleRing({0, 0}, kTrunnionRadius + 0.1, kPinSegments)));
+  builder->AddPrism(ear, -kEarOut, -kEarIn, X_MJ * kXZPlane);
+  builder->AddPrism(ear, kEarIn, kEarOut, X_MJ * kXZPlane);
+}
+
+// body ring_cross_a or ring_cross_b: the universal joint's spider (the revolute pins), a cube with
+// trunnions along x (u1 or u4), reaching 1 mm past the rib's ears, and along y (n), 1.5 mm past the
+// leg's
 TriangleMesh RingSpider() {
   MeshBuilder b;
-  b.AddBox({-6, -6, -6}, {6, 6, 6}, kIdentity);
-  b.AddCylinder({0, 0}, 3.5, -16, 16, 24, kZToX);
-  b.AddCylinder({0, 0}, 3.5, -13, 13, 24, kZToY);
+  b.AddBox(Eigen::Vector3d::Constant(-kSpiderHalf), Eigen::Vector3d::Constant(kSpiderHalf), kIdentity);
+  b.AddCylinder({0, 0}, kTrunnionRadius, -kEarOut - 1, kEarOut + 1, kPinSegments, kZToX);
+  b.AddCylinder({0, 0}, kTrunnionRadius, -kEarOut - 1.5, kEarOut + 1.5, kPinSegments, kZToY);
   return b.Build("ring_spider");
 }
 
-// body ring_housing: the slider's guide, from the spider at A along the leg
+// body rocker (the ring's rib frame, docs/seven-bar.md): the 90-degree part on the rib at loop
+// k's A, ring_mount_distance_mm along the rocker and ring_mount_offset_mm off the panel's -z face
+// side: a plate bonded to the face (0.5 mm into it) and two ears holding the u1 trunnions. Turned
+// 180 degrees about x it is the part at B on the +z face (the part is symmetric in y).
+TriangleMesh RingRibBracket(const ThesisPartDimensions& d) {
+  const double x_a = d.ring_mount_distance_mm, z_a = -d.ring_mount_offset_mm;
+  const double face = -d.rib_thickness_mm / 2;
+  MeshBuilder b;
+  b.AddBox({x_a - 12, -kEarOut - 0.5, face - 4.5}, {x_a + 12, kEarOut + 0.5, face + 0.5}, kIdentity);
+  // each ear round the trunnion at A, reaching into the plate
+  const Eigen::Isometry3d X_MA(Eigen::Translation3d(x_a, 0, z_a));
+  AddEarPair(Tombstone({0, 0}, 6, face - 4 - z_a, -8, 8), X_MA, &b);
+  return b.Build("ring_rib_bracket");
+}
+
+// body ring_housing or (turned 180 degrees about y) ring_rod: the 90-degree part on the leg, ears
+// round the spider's n trunnions joined by a base square to the leg
+TriangleMesh RingYoke() {
+  Outline ear;
+  Ring hull = CircleRing({0, 0}, 4.5, kTurn);
+  hull.emplace_back(10, -4.5);
+  hull.emplace_back(10, 4.5);
+  ear.outer = ConvexHull(hull);
+  MeshBuilder b;
+  AddEarPair(ear, kIdentity, &b);
+  b.AddBox({8.5, -kEarOut, -4.2}, {11.5, kEarOut, 4.2}, kIdentity);
+  return b.Build("ring_yoke");
+}
+
+// a square tube along x from x0 to x1: outer and inner half-widths
+void AddSquareTube(double outer_mm, double inner_mm, double x0_mm, double x1_mm, MeshBuilder* b) {
+  Outline tube;
+  tube.outer = RectangleRing({-outer_mm, -outer_mm}, {outer_mm, outer_mm});
+  tube.holes = {Reversed(RectangleRing({-inner_mm, -inner_mm}, {inner_mm, inner_mm}))};
+  b->AddPrism(tube, x0_mm, x1_mm, kZToX);
+}
+
+// body ring_housing: the base for mounting the linear guide, a plate on the yoke's base with a
+// collar round the guide
+TriangleMesh RingGuideBase() {
+  MeshBuilder b;
+  b.AddBox({11.3, -9.5, -9.5}, {15.5, 9.5, 9.5}, kIdentity);
+  AddSquareTube(9, 7.05, 15.3, 19, &b);
+  return b.Build("ring_guide_base");
+}
+
+// body ring_housing: the linear guide, a square tube from kRingStageInset past A along the leg
 TriangleMesh RingHousing(const ThesisPartDimensions& d) {
   MeshBuilder b;
-  b.AddBox({-4, -9, -7}, {4, 9, 7}, kIdentity);  // the yoke around the spider's n pin
-  b.AddBox({4, -7, -7}, {6 + d.ring_stage_length_mm, 7, 7}, kIdentity);
+  AddSquareTube(7, 5.7, kRingStageInset, kRingStageInset + d.ring_stage_length_mm, &b);
   return b.Build("ring_housing");
 }
 
-// the telescope's middle stages, drawn between housing and rod (they carry no joint of their own)
+// the telescope's middle stages, drawn between guide and rod (they carry no joint of their own)
 TriangleMesh RingStage(const ThesisPartDimensions& d) {
   MeshBuilder b;
-  b.AddBox({0, -5.5, -5.5}, {d.ring_stage_length_mm, 5.5, 5.5}, kIdentity);
+  AddSquareTube(5.5, 4.3, 0, d.ring_stage_length_mm, &b);
   return b.Build("ring_stage");
 }
 
-// body ring_rod: the slider's last stage, from the spider at B back along the leg
+// body ring_rod: the slider's last stage, from kRingStageInset short of B back along the leg
 TriangleMesh RingRod(const ThesisPartDimensions& d) {
   MeshBuilder b;
-  b.AddBox({-4, -9, -7}, {4, 9, 7}, kIdentity);
-  b.AddCylinder({0, 0}, 4, -6 - d.ring_stage_length_mm, -4, 24, kZToX);
+  b.AddCylinder({0, 0}, 4, -kRingStageInset - d.ring_stage_length_mm, -kRingStageInset + 1, 24, kZToX);
   return b.Build("ring_rod");
 }
 
+// body ring_rod: the slider mounting part, a plate between the rod and the yoke at B, bolted at
+// its corners outside the stages' section
+TriangleMesh RingSliderMount() {
+  MeshBuilder b;
+  b.AddBox({-15.5, -9.5, -9.5}, {-11.3, 9.5, 9.5}, kIdentity);
+  for (const double y : {-7.8, 7.8}) {
+    for (const double z : {-7.8, 7.8}) b.AddCylinder({-z, y}, 1.6, -16.5, -15.3, 12, kZToX);
+  }
+  return b.Build("ring_slider_mount");
+}
 
 // ---- chapter 5: the torsion-spring release (two-rib fixture, 48-rib antenna) ----
 //
@@ -352,7 +442,8 @@ class PartMesh {
 };
 
 // A solid of revolution about L's z axis: `profile` is a closed counter-clockwise polygon in the
-// (r, z) half-plane with r > 0 throughout. Flat along the profile, smooth round the axis.
+// (r, z) half-plane with r > 0, or r = 0 where it meets the axis (a solid: a pin, a button).
+// Flat along the profile, smooth round the axis.
 void AddLathe(const std::vector<Eigen::Vector2d>& profile_rz, int segments,
               const Eigen::Isometry3d& X_ML, PartMesh* mesh) {
   const Eigen::Matrix3d R_ML = X_ML.linear();
@@ -369,10 +460,16 @@ void AddLathe(const std::vector<Eigen::Vector2d>& profile_rz, int segments,
       return mesh->Vertex(X_ML * p_L, R_ML * n_L);
     };
     for (int j = 0; j < segments; ++j) {
-      const std::uint32_t a = vertex(q0, j), b = vertex(q1, j);
-      const std::uint32_t c = vertex(q1, j + 1), e = vertex(q0, j + 1);
-      mesh->Triangle(a, e, c);
-      mesh->Triangle(a, c, b);
+      if (q0.x() > 0 && q1.x() > 0) {
+        const std::uint32_t a = vertex(q0, j), b = vertex(q1, j);
+        const std::uint32_t c = vertex(q1, j + 1), e = vertex(q0, j + 1);
+        mesh->Triangle(a, e, c);
+        mesh->Triangle(a, c, b);
+      } else if (q0.x() > 0) {  // q1 on the axis: the quad is a triangle
+        mesh->Triangle(vertex(q0, j), vertex(q0, j + 1), vertex(q1, j + 1));
+      } else if (q1.x() > 0) {  // q0 on the axis
+        mesh->Triangle(vertex(q0, j), vertex(q1, j + 1), vertex(q1, j));
+      }
     }
   }
 }
@@ -723,25 +820,307 @@ double ReleaseVertexZ(const ThesisPartDimensions& d) {
 }
 
 // body hub, frame W: the feed (Fig. 5.9), a conical horn 120 mm across with its mouth facing the
-// dish in the focal plane z = vertex + f, a waveguide flange above its throat, and four struts
-// from the hub drum's top to the flange
+// dish in the focal plane z = vertex + f and a waveguide flange above its throat. Its supports
+// are a part of their own (feed_struts.glb, for the six-bar antenna's hub): the four struts this
+// part had ran inside the horn and through its wall at the throat.
 TriangleMesh FeedHorn(const ThesisPartDimensions& d) {
   const double z_f = ReleaseVertexZ(d) + d.focal_length_mm;
   const double z_t = z_f + 150, z_w = z_t + 25;
   PartMesh mesh;
   AddLathe({{57, z_f}, {60, z_f}, {24, z_t}, {30, z_t}, {30, z_w}, {16, z_w}, {16, z_t}}, 48,
            kIdentity, &mesh);
-  MeshBuilder b;
-  for (int k = 0; k < 4; ++k) {
-    const double a = Rad(45 + 90 * k);
-    const Eigen::Vector3d e_r(std::cos(a), std::sin(a), 0);
-    const Eigen::Vector3d foot = 25 * e_r - 5 * Eigen::Vector3d::UnitZ();
-    const Eigen::Vector3d top = 27 * e_r + (z_t + 10) * Eigen::Vector3d::UnitZ();
-    b.AddCylinder({0, 0}, 4, 0, (top - foot).norm(), 16, AlongSegment(foot, top));
-  }
-  mesh.Add(b.Build("feed_horn"));
   return mesh.Build("feed_horn");
 }
+
+// ---- parts added for the three antennas (issue 5): rib hardware, pulleys, latch, buttons, feed
+// support, spar. Sizes not given by the thesis are ours, named where they are chosen. ----
+
+// a hexagonal nut's outline about the origin: across the corners 2 * corner_r, with a bore
+Outline HexNut(double corner_r_mm, double bore_r_mm) {
+  Outline nut;
+  nut.outer = CircleRing({0, 0}, corner_r_mm, 6);
+  nut.holes = {Reversed(CircleRing({0, 0}, bore_r_mm, kPinSegments))};
+  return nut;
+}
+
+// A grooved wheel's profile in the (r, z) half-plane of its axle: bore, flanges `flange_r` at
+// z = +-half_width, and a V groove whose bottom, at z = 0, is the rope's pitch radius.
+std::vector<Eigen::Vector2d> GroovedWheel(double bore_r, double pitch_r, double flange_r,
+                                          double half_width) {
+  const double land = half_width - (flange_r - pitch_r) - 0.5;
+  return {{bore_r, -half_width}, {flange_r, -half_width}, {flange_r, -land - (flange_r - pitch_r)},
+          {pitch_r, 0},          {flange_r, land + (flange_r - pitch_r)}, {flange_r, half_width},
+          {bore_r, half_width}};
+}
+
+// body rocker, frame p6 (the rocker's): the inserts bonded into the rib's honeycomb panel where
+// the rocker bolts on (§3.4: "rib inserts are used for mounting the parabolic rib to the central
+// hub rib mount and the connecting link"; the hinge's insert is the boss of rib.glb). Each is a
+// bush through the panel with a flange proud of the -z face; the bolt passes its bore.
+TriangleMesh RibInserts(const ThesisPartDimensions& d) {
+  const double half_t = d.rib_thickness_mm / 2;
+  PartMesh mesh;
+  for (const double x : kRibBoltX) {
+    AddLathe({{kRibBoltHoleRadius, -half_t - 1.2}, {9, -half_t - 1.2}, {9, -half_t + 0.4},
+              {6, -half_t + 0.4}, {6, half_t - 0.5}, {kRibBoltHoleRadius, half_t - 0.5}},
+             kPinSegments, Eigen::Isometry3d(Eigen::Translation3d(x, 0, 0)), &mesh);
+  }
+  return mesh.Build("rib_inserts");
+}
+
+// body rocker, frame p6: the M6 bolts that hold the rib to the rocker through its inserts, pan
+// heads on the rocker's +z face (under the coupler's layer at z = 20) and nuts on the inserts'
+// flanges
+TriangleMesh RibBolts(const ThesisPartDimensions& d) {
+  const double flange_z = -d.rib_thickness_mm / 2 - 1.2;
+  PartMesh mesh;
+  MeshBuilder b;
+  for (const double x : kRibBoltX) {
+    const Eigen::Isometry3d X_MB(Eigen::Translation3d(x, 0, 0));
+    AddLathe({{0, kRockerZ1}, {5, kRockerZ1}, {5, kRockerZ1 + 1.2}, {3.8, kRockerZ1 + 1.8},
+              {0, kRockerZ1 + 1.8}},
+             kPinSegments, X_MB, &mesh);
+    b.AddCylinder({x, 0}, kRibBoltRadius, flange_z - 4, kRockerZ1 + 0.2, kPinSegments, kIdentity);
+    b.AddPrism(HexNut(5.5, kRibBoltRadius + 0.05), flange_z - 3.4, flange_z, X_MB);
+  }
+  mesh.Add(b.Build("rib_bolts"));
+  return mesh.Build("rib_bolts");
+}
+
+// body hub, frame W: the rib mounts' bearings (§3.4: "rib mount which has bearing on its hole"),
+// a flanged bearing in each cheek of each hinge clevis of hub.glb, round the hinge pin
+TriangleMesh RibMountBearings(const ThesisPartDimensions& d, double azimuth0_rad) {
+  const double r6 = d.p1_radius_mm - d.C1_mm - d.C2_mm;
+  const double h6 = d.p1_height_mm + d.C4_mm;
+  const double cheek_out = d.rib_thickness_mm / 2 + 6;  // hub.glb's -z cheek: -16 .. -11
+  PartMesh mesh;
+  for (int k = 0; k < d.ribs; ++k) {
+    const Eigen::Isometry3d X_WH = RadialFrame(azimuth0_rad + 2 * kPi * k / d.ribs, r6, h6);
+    AddLathe({{kPinRadius, -cheek_out - 2}, {9, -cheek_out - 2}, {9, -cheek_out + 0.2},
+              {kPinRadius, -cheek_out + 0.2}},
+             kPinSegments, X_WH, &mesh);
+    AddLathe({{kPinRadius, kRockerZ1 + 5.8}, {9, kRockerZ1 + 5.8}, {9, kRockerZ1 + 8},
+              {kPinRadius, kRockerZ1 + 8}},
+             kPinSegments, X_WH, &mesh);
+  }
+  return mesh.Build("rib_mount");
+}
+
+// The aluminium mesh-mounting buttons of §5.5 (Figs 5.7-5.8) at `centres` (x, y) of a rib panel
+// `thickness_mm` thick about z = 0: a shank through the panel and a head 7 in radius, 3 proud of
+// each face, over which the mesh's stitched cloth is buttoned.
+TriangleMesh MeshButtons(const std::vector<Eigen::Vector2d>& centres, double thickness_mm,
+                         const std::string& name) {
+  const double h = thickness_mm / 2;
+  PartMesh mesh;
+  for (const Eigen::Vector2d& c : centres) {
+    AddLathe({{0, -h - 3}, {6.4, -h - 3}, {7, -h - 2.4}, {7, -h + 0.5}, {4, -h + 0.5},
+              {4, h - 0.5}, {7, h - 0.5}, {7, h + 2.4}, {6.4, h + 3}, {0, h + 3}},
+             kPinSegments, Eigen::Isometry3d(Eigen::Translation3d(c.x(), c.y(), 0)), &mesh);
+  }
+  return mesh.Build(name);
+}
+
+// the buttons' centres: 8 below the upper edge, every mesh_button_pitch_mm from x_first while a
+// head stays 2 inside the tip
+template <typename Edge>
+std::vector<Eigen::Vector2d> ButtonCentres(const ThesisPartDimensions& d, double x_first,
+                                           double x_tip, Edge upper_edge_y) {
+  std::vector<Eigen::Vector2d> centres;
+  for (double x = x_first; x < x_tip - 2 * 6; x += d.mesh_button_pitch_mm) {
+    centres.emplace_back(x, upper_edge_y(x) - 8);
+  }
+  return centres;
+}
+
+// body rib (the rib's frame, mounted on the rocker as rib.glb): the six-bar rib's mesh buttons,
+// from 200 along the rib (past the rocker's end and its pin at 150) to the rim
+TriangleMesh SixBarMeshButtons(const ThesisPartDimensions& d) {
+  const double x_tip = d.rim_radius_mm - (d.p1_radius_mm - d.C1_mm - d.C2_mm);
+  return MeshButtons(ButtonCentres(d, 200, x_tip, [&](double x) { return RibUpperEdgeY(d, x); }),
+                     d.rib_thickness_mm, "mesh_buttons");
+}
+
+// body release_rib, frame H: the ch. 5 honeycomb rib's mesh buttons, at the places the honeycomb
+// rib's own buttons stand (50 past the splice, then every pitch), each enclosing one
+TriangleMesh ReleaseMeshButtons(const ThesisPartDimensions& d) {
+  const double x_tip = d.rim_radius_mm - d.release_hinge_radius_mm;
+  return MeshButtons(ButtonCentres(d, d.release_al_rib_length_mm + 50, x_tip,
+                                   [&](double x) { return ReleaseRibUpperEdgeY(d, x); }),
+                     d.rib_thickness_mm, "release_mesh_buttons");
+}
+
+// the slider pulley's axle on the slider (frame p3): on the radial line (bay z = 0) at the rope's
+// height, along bay y
+double RopeY(const ThesisPartDimensions& d) { return d.rope_height_mm - d.p1_height_mm; }
+
+// body slider, origin p3: the slider pulley (§3.4; docs/rope-pulley.md's S_k) with its axle on
+// the radial line below the slider pin (slider_pulley_offset_mm 0), its groove at the rope's
+// plane, on an arm from the slider block's -z face that runs above the plate under the wheel
+TriangleMesh SliderPulley(const ThesisPartDimensions& d) {
+  const double y_r = RopeY(d);
+  const double arm_y0 = -d.p1_height_mm + 14;  // on the rail's top, as the block
+  const double r_p = d.slider_pulley_radius_mm;
+  MeshBuilder b;
+  Outline arm;
+  arm.outer = ConvexHull([&] {
+    Ring points = CircleRing({0, 0}, 14, kTurn);
+    points.emplace_back(-14, kSliderZ0 + 1);
+    points.emplace_back(14, kSliderZ0 + 1);
+    return points;
+  }());
+  // the arm in the slider's (x, z) plane, 4 thick
+  b.AddPrism(arm, -(arm_y0 + 4), -arm_y0, kXZPlane);
+  const Eigen::Isometry3d X_MA = Eigen::Translation3d(0, y_r, 0) * kZToY;  // the axle, along y
+  b.AddCylinder({0, 0}, 2.5, arm_y0 + 1 - y_r, 7.5, kPinSegments, X_MA);
+  b.AddCylinder({0, 0}, 5, arm_y0 + 3.8 - y_r, -5.8, kPinSegments, X_MA);  // spacer
+  b.AddCylinder({0, 0}, 4.5, 6.2, 8.2, kPinSegments, X_MA);                 // head
+  PartMesh mesh;
+  mesh.Add(b.Build("slider_pulley"));
+  AddLathe(GroovedWheel(2.6, r_p, r_p + 3, 6), 48, X_MA, &mesh);
+  return mesh.Build("slider_pulley");
+}
+
+// body hub, frame W: the fixed pulleys F_k of the rope-pulley base (docs/rope-pulley.md) at
+// rope_fixed_radius_mm halfway between the bays, each turning on a stud in a pulley mount on the
+// plate ("pulley which is mounted on the central hub using pulley mount", §3.4). F_0, between
+// ribs 0 and 1, is the motor's drum (`drum`: that station alone, else the others), with flanges
+// 18 apart to store the 825 mm of rope it winds (4.4 turns). Flanges reach 4 past the pitch
+// radius: the deployed slider blocks of the bays either side stop 35.66 from a pulley's centre.
+TriangleMesh FixedPulleys(const ThesisPartDimensions& d, double azimuth0_rad, bool drum) {
+  const double z_r = d.rope_height_mm;
+  const double r_p = d.fixed_pulley_radius_mm;
+  const double half_width = drum ? 11 : 6;
+  PartMesh mesh;
+  MeshBuilder b;
+  for (int k = drum ? 0 : 1; k < (drum ? 1 : d.ribs); ++k) {
+    const double a = azimuth0_rad + 2 * kPi * (k + 0.5) / d.ribs;
+    const Eigen::Vector2d c = d.rope_fixed_radius_mm * Eigen::Vector2d(std::cos(a), std::sin(a));
+    const Eigen::Isometry3d X_WP(Eigen::Translation3d(c.x(), c.y(), z_r));
+    if (drum) {
+      AddLathe({{4.2, -half_width}, {r_p + 4, -half_width}, {r_p + 4, -half_width + 2},
+                {r_p, -half_width + 2}, {r_p, half_width - 2}, {r_p + 4, half_width - 2},
+                {r_p + 4, half_width}, {4.2, half_width}},
+               48, X_WP, &mesh);
+    } else {
+      AddLathe(GroovedWheel(4.2, r_p, r_p + 4, half_width), 32, X_WP, &mesh);
+    }
+    b.AddCylinder(c, 11, -0.5, z_r - half_width - 0.2, kPinSegments, kIdentity);  // the mount
+    b.AddCylinder(c, 4, z_r - half_width - 1, z_r + half_width + 2.5, 12, kIdentity);
+    b.AddCylinder(c, 6.5, z_r + half_width + 0.2, z_r + half_width + 2.5, 12, kIdentity);
+  }
+  const std::string name = drum ? "rope_drum" : "fixed_pulleys";
+  mesh.Add(b.Build(name));
+  return mesh.Build(name);
+}
+
+// the latch pin's axis in the bay frame: 25 above the plate, 8 off the bay plane toward +z, on
+// the -z side of the slider block, between the slider pulley's arm and the crank mount's foot
+double LatchAxisY(const ThesisPartDimensions& d) { return 25 - d.p1_height_mm; }
+constexpr double kLatchAxisZ = 8;
+// the pin's tip, this far outward of the slider pin p3 when the slider is latched
+constexpr double kLatchTipPastP3 = 23;
+// the pin's mount: its upright from bay x -20 to -12, where the nut bears
+constexpr double kLatchUprightX0 = -20, kLatchUprightX1 = -12;
+
+Eigen::Isometry3d LatchAxis(const ThesisPartDimensions& d) {
+  return Eigen::Translation3d(0, LatchAxisY(d), kLatchAxisZ) * kZToX;
+}
+
+// body bay, origin p1: the latch pin mount on the base plate (§3.4.1, Fig. 3.7; aluminium
+// 6061): a foot and an upright whose bore takes the pin's thread, outward of the latched slider
+TriangleMesh LatchMount(const ThesisPartDimensions& d) {
+  const double plate_y = -d.p1_height_mm;
+  const double y = LatchAxisY(d);
+  MeshBuilder b;
+  b.AddBox({-28, plate_y, kLatchAxisZ - 9}, {-6, plate_y + 5, kLatchAxisZ + 9}, kIdentity);
+  // the upright in the (-z, y) plane of kZToX, a tombstone round the bore
+  Outline upright = Tombstone({-kLatchAxisZ, y}, 9, plate_y + 4, -kLatchAxisZ - 9, -kLatchAxisZ + 9);
+  upright.holes = {Reversed(CircleRing({-kLatchAxisZ, y}, 4.3, kPinSegments))};
+  b.AddPrism(upright, kLatchUprightX0, kLatchUprightX1, kZToX);
+  return b.Build("latch_mount");
+}
+
+// body bay, origin p1: the brass latch pin (§3.4.1): a taper at the slider end, 8 long from 4 to 10
+// across, a collar that bears on the mount, and an M8 thread through the mount for its nut
+TriangleMesh LatchPin(const ThesisPartDimensions& d) {
+  const double tip = LatchedSliderX(d) + kLatchTipPastP3;
+  PartMesh mesh;
+  AddLathe({{0, tip}, {2, tip}, {5, tip + 8}, {5, kLatchUprightX0 - 2}, {7, kLatchUprightX0 - 2},
+            {7, kLatchUprightX0}, {4, kLatchUprightX0}, {4, kLatchUprightX1 + 9}, {0, kLatchUprightX1 + 9}},
+           kPinSegments, LatchAxis(d), &mesh);
+  return mesh.Build("latch_pin");
+}
+
+// body bay, origin p1: the latch pin's nut on the mount's far face (§3.4.1)
+TriangleMesh LatchNut(const ThesisPartDimensions& d) {
+  MeshBuilder b;
+  b.AddPrism(HexNut(7.5, 4.05), kLatchUprightX1, kLatchUprightX1 + 6.5, LatchAxis(d));
+  return b.Build("latch_nut");
+}
+
+// body slider, origin p3: the provision on the slider that the pin's taper fits when the slider
+// reaches its latched place (§3.4.1; aluminium 6061): a cup with a conical seat 0.2 wider than
+// the taper, on a plate from the slider block's -z face
+TriangleMesh LatchCatch(const ThesisPartDimensions& d) {
+  const double tip = kLatchTipPastP3;  // where the pin's tip stands when latched
+  const double seat_out = 30;
+  const double y = LatchAxisY(d);
+  PartMesh mesh;
+  AddLathe({{0, 18}, {9, 18}, {9, seat_out}, {2.2 + 3 * (seat_out - tip) / 8, seat_out},
+            {2.2, tip}, {2.2, tip - 0.5}, {0, tip - 0.5}},
+           kPinSegments, Eigen::Translation3d(0, y, kLatchAxisZ) * kZToX, &mesh);
+  MeshBuilder b;
+  b.AddBox({18.5, y - 8, kLatchAxisZ - 6}, {22, y + 8, kSliderZ0 + 1}, kIdentity);
+  mesh.Add(b.Build("latch_catch"));
+  return mesh.Build("latch_catch");
+}
+
+// body hub, frame W: the six-bar antenna's feed support, four aluminium struts from the hub
+// column's cap (lugs at radius 34, halfway between bays) to a ring clamped round the feed horn's
+// mouth at the six-bar's focus. The horn is feed_horn.glb, whose mouth stands at ReleaseVertexZ + f:
+// a scene lifts it by SixBarFocusZ - (ReleaseVertexZ + f). The struts lean out to pass the
+// horn's mouth (radius 60), their axes within radius 66, inside the stowed ribs' upper edges.
+TriangleMesh FeedStruts(const ThesisPartDimensions& d, double azimuth0_rad) {
+  const double z_f = SixBarFocusZ(d);
+  const double cap_top = d.p1_height_mm + d.C4_mm + 38;  // hub.glb's cap
+  // the horn's outside runs from radius 60 at the mouth to 24 at 150 above it (FeedHorn)
+  auto horn_r = [&](double z) { return 60 - 36 * (z - z_f) / 150; };
+  PartMesh mesh;
+  AddLathe({{horn_r(z_f + 3) - 0.05, z_f + 3}, {72, z_f + 3}, {72, z_f + 11},
+            {horn_r(z_f + 11) - 0.05, z_f + 11}},
+           96, kIdentity, &mesh);
+  MeshBuilder b;
+  for (int k = 0; k < 4; ++k) {
+    const double a = azimuth0_rad + kPi / d.ribs + kPi / 2 * k;
+    const Eigen::Vector3d e_r(std::cos(a), std::sin(a), 0);
+    const Eigen::Vector3d foot = 34 * e_r + (cap_top + 3) * Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d top = 66 * e_r + (z_f + 7) * Eigen::Vector3d::UnitZ();
+    b.AddCylinder((34 * e_r).head<2>(), 7, cap_top - 0.5, cap_top + 6, 32, kIdentity);
+    b.AddCylinder({0, 0}, 5, 0, (top - foot).norm(), 16, AlongSegment(foot, top));
+  }
+  mesh.Add(b.Build("feed_struts"));
+  return mesh.Build("feed_struts");
+}
+
+// body release_bay, frame H: the spar of the two-rib fixture (§5 item 2: "provision for mounting
+// the spar at central hub"; the thesis gives no drawing). Our reading: a square aluminium tube,
+// 24 across, sleeved over the bracket's spar stub and running along the hinge axis (-z, toward
+// the neighbouring rib's side) spar_length_mm, where a post and foot tie it to the plate.
+TriangleMesh Spar(const ThesisPartDimensions& d) {
+  const double floor_y = -d.release_hinge_height_mm;
+  const double y_c = floor_y + 28;  // the stub's centre (ReleaseBracket)
+  const double z0 = -28, z1 = z0 - d.spar_length_mm;
+  MeshBuilder b;
+  Outline tube;
+  tube.outer = RectangleRing({-12, y_c - 12}, {12, y_c + 12});
+  tube.holes = {Reversed(RectangleRing({-10.2, y_c - 10.2}, {10.2, y_c + 10.2}))};
+  b.AddPrism(tube, z1, z0, kIdentity);
+  b.AddBox({-10, floor_y + 2, z1 + 1}, {10, y_c - 11, z1 + 21}, kIdentity);
+  b.AddBox({-18, floor_y, z1 - 7}, {18, floor_y + 5, z1 + 29}, kIdentity);
+  return b.Build("spar");
+}
+
 
 }  // namespace
 
@@ -758,6 +1137,18 @@ double SpringBodyTurns(const ThesisPartDimensions& dims) {
   double turns = std::floor(dims.spring_turns) + fraction;
   if (turns < dims.spring_turns) turns += 1;
   return turns;
+}
+
+double SixBarFocusZ(const ThesisPartDimensions& dims) {
+  const double r0 = dims.p1_radius_mm - dims.C1_mm - dims.C2_mm;
+  return dims.p1_height_mm + dims.C4_mm + RibUpperEdgeY(dims, 0) - r0 * r0 / (4 * dims.focal_length_mm) +
+         dims.focal_length_mm;
+}
+
+double LatchedSliderX(const ThesisPartDimensions& dims) {
+  const double theta1 = Rad(dims.latch_theta1_deg);
+  const double sin_theta2 = dims.L0_mm * std::sin(theta1) / dims.L2_mm;
+  return -(dims.L0_mm * std::cos(theta1) + dims.L2_mm * std::sqrt(1 - sin_theta2 * sin_theta2));
 }
 
 double RibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm) {
@@ -793,6 +1184,25 @@ std::vector<GeneratedPart> BuildThesisParts(const ThesisPartDimensions& dims) {
   parts.push_back({"fixture_pulley", "hub", FixturePulley(dims)});
   parts.push_back({"release_hub", "hub", ReleaseHub()});
   parts.push_back({"feed_horn", "hub", FeedHorn(dims)});
+  // parts added for the three antennas (issue 5)
+  parts.push_back({"rib_inserts", "rocker", RibInserts(dims)});
+  parts.push_back({"rib_bolts", "rocker", RibBolts(dims)});
+  parts.push_back({"rib_mount", "hub", RibMountBearings(dims, azimuth0_rad)});
+  parts.push_back({"mesh_buttons", "rib", SixBarMeshButtons(dims)});
+  parts.push_back({"slider_pulley", "slider", SliderPulley(dims)});
+  parts.push_back({"fixed_pulleys", "hub", FixedPulleys(dims, azimuth0_rad, false)});
+  parts.push_back({"rope_drum", "hub", FixedPulleys(dims, azimuth0_rad, true)});
+  parts.push_back({"latch_mount", "bay", LatchMount(dims)});
+  parts.push_back({"latch_pin", "bay", LatchPin(dims)});
+  parts.push_back({"latch_nut", "bay", LatchNut(dims)});
+  parts.push_back({"latch_catch", "slider", LatchCatch(dims)});
+  parts.push_back({"feed_struts", "hub", FeedStruts(dims, azimuth0_rad)});
+  parts.push_back({"ring_rib_bracket", "rocker", RingRibBracket(dims)});
+  parts.push_back({"ring_yoke", "ring_housing", RingYoke()});
+  parts.push_back({"ring_guide_base", "ring_housing", RingGuideBase()});
+  parts.push_back({"ring_slider_mount", "ring_rod", RingSliderMount()});
+  parts.push_back({"release_mesh_buttons", "release_rib", ReleaseMeshButtons(dims)});
+  parts.push_back({"spar", "release_bay", Spar(dims)});
   return parts;
 }
 

@@ -1,5 +1,5 @@
-// Parametric CAD parts of the thesis's eight-rib six-bar prototype (ch. 3) and its torsion-spring
-// release (ch. 5: two-rib fixture, 48-rib antenna), built from its
+// Parametric CAD parts of the thesis's eight-rib six-bar prototype (ch. 3), its seven-bar ring
+// (ch. 4) and its torsion-spring release (ch. 5: two-rib fixture, 48-rib antenna), built from its
 // dimensions, each in the frame of the body it rides on (see docs/frames.md).
 #pragma once
 
@@ -29,8 +29,9 @@ struct ThesisPartDimensions {
   double focal_length_mm = 1600;
   double rim_radius_mm = 1200;
   double rib_thickness_mm = 20;
-  // the seven-bar ring's telescopic slider (thesis §4.2, docs/seven-bar.md): each stage's length
-  double ring_stage_length_mm = 80;
+  // the seven-bar ring's telescopic slider (thesis §4.2, docs/seven-bar.md): each stage's length,
+  // short enough that the telescope folds between the joints' parts when the ribs are stowed
+  double ring_stage_length_mm = 40;
   // the rib's upper edge passes this far above its hinge p6 at the root, so the hinge sits
   // inside the panel; its depth tapers linearly from the root to the tip
   double rib_edge_above_hinge_mm = 22;
@@ -66,12 +67,30 @@ struct ThesisPartDimensions {
   double fixture_plate_thickness_mm = 10;
   // the ideal pulley on the axis this far above the hinges (docs/torsion-spring.md §4)
   double pulley_above_hinge_mm = 250;
+
+  // the six-bar's rope-pulley base (thesis §3.4, App. A.2; docs/rope-pulley.md and the [rope]
+  // table of scenes/six_bar.toml): fixed pulleys (one of them the motor's drum) at this radius
+  // halfway between the bays, pitch radii, and the rope's plane above the plate's top
+  double rope_fixed_radius_mm = 234.3;
+  double fixed_pulley_radius_mm = 30;
+  double slider_pulley_radius_mm = 10;
+  double rope_height_mm = 25;
+  // the latch (§3.4.1) holds the slider where the drive ends: theta1 = 9 deg/s * 8 s (App. A.3)
+  double latch_theta1_deg = 72;
+  // the seven-bar ring's universal joints (docs/seven-bar.md, the [ring] table of
+  // scenes/seven_bar.toml) on the rib, in the rocker's frame: along it and off the panel's
+  // mid-plane, far enough that the joint's 90-degree parts clear the 20 mm panel
+  double ring_mount_distance_mm = 400;
+  double ring_mount_offset_mm = 25;
+  // the spar of the two-rib fixture (§5 item 2): a tube from each bracket's spar stub
+  double spar_length_mm = 90;
 };
 
 // One generated part: `file_stem` names its file in assets/ (e.g. "bell_crank" -> bell_crank.glb).
 struct GeneratedPart {
   std::string file_stem;
-  // the body it is authored for: hub, bay, bell_crank, link_L2, slider, link_L4, rocker, rib, or
+  // the body it is authored for: hub, bay, bell_crank, link_L2, slider, link_L4, rocker, rib (the
+  // rib's own frame, mounted on the rocker as the scenes mount rib.glb), or
   // the seven-bar ring's ring_cross_a (and _b), ring_housing, ring_stage, ring_rod; for the
   // ch. 5 torsion-spring release release_rib (turning about the rib hinge, frame H),
   // release_bay (fixed, one per rib, frame H unrotated) and hub (frame W)
@@ -89,6 +108,14 @@ double RibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm);
 // z = r^2 / (4 f) through a point release_edge_above_hinge_mm above the hinge at hinge radius
 // r0 = release_hinge_radius_mm (the formula of RibUpperEdgeY at that hinge).
 double ReleaseRibUpperEdgeY(const ThesisPartDimensions& dims, double x_mm);
+
+// The six-bar's focus in W, mm: the paraboloid of RibUpperEdgeY continued to the axis, plus f.
+double SixBarFocusZ(const ThesisPartDimensions& dims);
+
+// The slider pin p3's deployed bay x, mm (negative, inside p1): the slider-crank at
+// latch_theta1_deg, x = -(L0 cos theta1 + L2 cos theta2), L2 sin theta2 = L0 sin theta1 (thesis
+// eq. 3.1 in the bay frame, docs/frames.md).
+double LatchedSliderX(const ThesisPartDimensions& dims);
 
 // The ch. 5 torsion spring's body turns: the nominal turns wound on to the nearest turn count at
 // which tangential arms stand spring_free_arm_angle_deg apart (4 + 130/360 by default).

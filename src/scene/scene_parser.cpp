@@ -529,8 +529,8 @@ class SceneParser {
                                        FormatNumber(ring.stroke_max_mm.value));
     }
     ring.mobility = r.Integer("mobility", 1, 0, 1000000);
-    ring.telescope_stages = r.Integer("telescope_stages", 5, 2, 20);
-    ring.stage_length_mm = PositiveNumber(r, "stage_length_mm", 80.0);
+    ring.telescope_stages = r.Integer("telescope_stages", 8, 2, 20);
+    ring.stage_length_mm = PositiveNumber(r, "stage_length_mm", 40.0);
     const Names keys = {"joint", "kind", "direction", "amount"};
     for (const toml::table* table : ArrayOfTables(root, "ring_perturbation")) {
       TableReader t(path_, table, "[[ring_perturbation]]", LocOf(path_, table->source()), keys);

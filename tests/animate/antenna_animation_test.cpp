@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "animate/materials.h"
+#include "assets/thesis_parts.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
@@ -23,8 +24,9 @@ TEST(AntennaAnimationTest, EverySceneNameHasADownstreamMeaning) {
 TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {
   const AntennaAnimation animation(DefaultScene());
   const DrawList list = animation.FrameAt(0.0, Camera{});
-  // 2 hub parts once, 8 per-rib parts (the rib among them) eight times
-  EXPECT_EQ(list.items.size(), 2u + 8u * 8u);
+  // 7 hub parts once (plate, hub, rib-mount bearings, fixed pulleys, drum, feed horn and struts),
+  // 16 per-rib parts (the rib among them) eight times
+  EXPECT_EQ(list.items.size(), 7u + 16u * 8u);
   EXPECT_EQ(list.lights.size(), 3u);
 }
 
@@ -35,7 +37,7 @@ TEST(AntennaAnimationTest, DeployedRibFollowsTheParaboloid) {
   const DrawList list = animation.FrameAt(animation.TimeAt(1.0), Camera{});
   const DrawItem* rib = nullptr;
   for (const DrawItem& item : list.items) {
-    if (item.mesh->name.find("rib") != std::string::npos) rib = &item;
+    if (item.mesh->name == "rib") rib = &item;
   }
   ASSERT_NE(rib, nullptr);
   // the highest world z at each radius band is the rib's upper edge
@@ -54,14 +56,56 @@ TEST(AntennaAnimationTest, DeployedRibFollowsTheParaboloid) {
   }
 }
 
+// the ribs' bounds at a deployment fraction (the feed above them is not a rib)
+Eigen::AlignedBox3d RibBounds(const AntennaAnimation& animation, double fraction) {
+  Eigen::AlignedBox3d box;
+  for (const DrawItem& item : animation.FrameAt(animation.TimeAt(fraction), Camera{}).items) {
+    if (item.mesh->name != "rib") continue;
+    for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) box.extend(item.X_WM * p_M.cast<double>());
+  }
+  return box;
+}
+
 TEST(AntennaAnimationTest, StowedRibsStandNearlyAxial) {
   const AntennaAnimation animation(DefaultScene());
-  const Eigen::AlignedBox3d stowed = animation.BoundsAt(animation.TimeAt(0.0));
-  const Eigen::AlignedBox3d deployed = animation.BoundsAt(animation.TimeAt(1.0));
+  const Eigen::AlignedBox3d stowed = RibBounds(animation, 0.0);
+  const Eigen::AlignedBox3d deployed = RibBounds(animation, 1.0);
   EXPECT_GT(stowed.sizes().z(), 1000.0);   // ribs up
   EXPECT_LT(stowed.sizes().x(), 1000.0);   // inside a metre
   EXPECT_GT(deployed.sizes().x(), 2200.0); // the 2.4 m aperture
   EXPECT_LT(deployed.sizes().z(), 700.0);
+}
+
+// The scene's mounts put the parts where the generator meant them: the feed horn's mouth at the
+// ribs' focus, and, deployed, each latch pin's tip 0.5 short of the floor of its slider's seat.
+TEST(AntennaAnimationTest, FeedIsAtTheFocusAndTheLatchesSeatWhenDeployed) {
+  const AntennaAnimation animation(DefaultScene());
+  const DrawList list = animation.FrameAt(animation.TimeAt(1.0), Camera{});
+  // per rib, in draw order: the tip of each pin (its lowest bay x) and the floor of each seat
+  std::vector<Eigen::Vector3d> tips, floors;
+  double mouth = 1e9;
+  for (const DrawItem& item : list.items) {
+    if (item.mesh->name == "feed_horn") {
+      for (const Eigen::Vector3f& p : item.mesh->positions_mm) mouth = std::min(mouth, (item.X_WM * p.cast<double>()).z());
+    }
+    if (item.mesh->name != "latch_pin" && item.mesh->name != "latch_catch") continue;
+    // on the pin's axis (bay y -25, z 8): the pin's innermost point, the seat's outermost (its
+    // floor; the cup's back is further in)
+    const bool pin = item.mesh->name == "latch_pin";
+    Eigen::Vector3f best = Eigen::Vector3f::Zero();
+    bool found = false;
+    for (const Eigen::Vector3f& p : item.mesh->positions_mm) {
+      if (std::hypot(p.y() + 25, p.z() - 8) > 1e-3) continue;
+      if (!found || (pin ? p.x() < best.x() : p.x() > best.x())) best = p;
+      found = true;
+    }
+    ASSERT_TRUE(found) << item.mesh->name;
+    (pin ? tips : floors).push_back(item.X_WM * best.cast<double>());
+  }
+  EXPECT_NEAR(mouth, SixBarFocusZ(ThesisPartDimensions{}), 1e-3);
+  ASSERT_EQ(tips.size(), 8u);
+  ASSERT_EQ(floors.size(), 8u);
+  for (std::size_t k = 0; k < tips.size(); ++k) EXPECT_NEAR((tips[k] - floors[k]).norm(), 0.5, 1e-3) << k;
 }
 
 TEST(AntennaAnimationTest, CameraLooksFromTheViewsDirectionAtTheAntenna) {

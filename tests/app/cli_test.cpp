@@ -226,10 +226,10 @@ TEST(CliTest, SevenBarSolveWritesEveryRibAndSlider) {
   EXPECT_NE(header.find(",ring_rib0_deg,ring_rib1_deg,"), std::string::npos) << header;
   EXPECT_NE(header.find(",ring_slider7_mm,ring_slider7_mm_s,ring_out_of_step_deg"), std::string::npos) << header;
   EXPECT_EQ(r.out.find("nan"), std::string::npos);
-  // the stowed rib stands 180 - 103.317 = 76.683 deg above the radial line; with the joints 12 mm
-  // off the panels the leg is 2 [(70 + 400 cos 76.683) sin 22.5 - 12 cos 22.5] = 101.921 mm
+  // the stowed rib stands 180 - 103.317 = 76.683 deg above the radial line; with the joints 25 mm
+  // off the panels' mid-planes the leg is 2 [(70 + 400 cos 76.683) sin 22.5 - 25 cos 22.5] = 77.900 mm
   EXPECT_NE(r.out.find(",76.682868,76.682868,"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find(",101.920633,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(",77.899765,"), std::string::npos) << r.out;
 }
 
 TEST(CliTest, TiltedAxisPutsRibsOutOfStep) {

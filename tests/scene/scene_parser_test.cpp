@@ -52,7 +52,7 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
   ASSERT_EQ(scene.views.size(), 1u);
   EXPECT_EQ(scene.views[0].name.value, "iso");
   EXPECT_EQ(scene.views[0].fov_deg.value, 30.0);
-  ASSERT_EQ(scene.parts.size(), 10u);
+  ASSERT_EQ(scene.parts.size(), 23u);
   EXPECT_EQ(scene.parts[0].name.value, "base plate");
   // the first [[part]] header's line, found in the file rather than written here
   std::ifstream in(path);
@@ -62,7 +62,7 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
     if (text == "[[part]]") first_part_line = line;
   }
   EXPECT_EQ(scene.parts[0].loc.line, first_part_line);
-  const PartDesc& rib = scene.parts.back();
+  const PartDesc& rib = scene.parts[9];
   EXPECT_EQ(rib.body.value, "rocker");
   EXPECT_EQ(rib.material.value, "honeycomb");
   EXPECT_EQ(rib.file.value, "../assets/rib.glb");
