@@ -115,7 +115,7 @@ void AntennaAnimation::SetUpReflector() {
 
 std::shared_ptr<const TriangleMesh> AntennaAnimation::ReflectorMeshAt(double t_s) const {
   if (!reflector_) return nullptr;
-  auto mesh = std::make_shared<TriangleMesh>(reflector_->SurfaceAt(RibPosesAt(t_s)).mesh);
+  auto mesh = std::make_shared<TriangleMesh>(reflector_->DrawnMeshAt(RibPosesAt(t_s)));
   if (color_by_deviation_) {
     const std::vector<double> dz = AxialDeviationPerVertex(*mesh, reflector_->design());
     mesh->colors_linear.reserve(dz.size());

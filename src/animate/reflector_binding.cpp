@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "assets/mesh_io.h"
 #include "core/error.h"
+#include "core/warning.h"
 
 namespace unfurl {
 
@@ -44,10 +46,21 @@ ReflectorBinding::ReflectorBinding(const ReflectorDesc& desc, const std::vector<
     p_W_deployed_.push_back(p_W);
   }
   deployed_ = SurfaceAt(X_WR_deployed);
+  if (!desc.gore_resolved_path.empty()) {
+    const TriangleMesh gore = ImportMesh(desc.gore_resolved_path, desc.gore_file.loc);
+    bound_ = BindGoreMesh(gore, deployed_, desc.gore_index.value, desc.gore_file.loc);
+    if (bound_->outside > 0) {
+      Warn(desc.gore_file.loc, std::to_string(bound_->outside) + " of the gore mesh's " +
+                                   std::to_string(gore.vertex_count()) + " vertices lie beyond gore " +
+                                   std::to_string(desc.gore_index.value) + " (between its ribs' attachment lines and "
+                                   "from inner_radius_mm to rim_radius_mm); they are drawn on its edge");
+    }
+  }
+  deployed_drawn_ = DrawnMeshAt(X_WR_deployed);
   deviation_range_mm_ = desc.deviation_range_mm.value;
   if (!(deviation_range_mm_ > 0)) {
     double peak = 0;
-    for (const double dz : AxialDeviationPerVertex(deployed_.mesh, design_)) peak = std::max(peak, std::abs(dz));
+    for (const double dz : AxialDeviationPerVertex(deployed_drawn_, design_)) peak = std::max(peak, std::abs(dz));
     deviation_range_mm_ = peak > 0 ? peak : 1.0;
   }
 }
@@ -64,6 +77,12 @@ GoreSurface ReflectorBinding::SurfaceAt(const std::vector<Eigen::Isometry3d>& X_
     input.ribs.push_back(std::move(edge));
   }
   return BuildGoreSurface(input, options_);
+}
+
+TriangleMesh ReflectorBinding::DrawnMeshAt(const std::vector<Eigen::Isometry3d>& X_WR) const {
+  GoreSurface surface = SurfaceAt(X_WR);
+  if (!bound_) return std::move(surface.mesh);
+  return DeformBoundGore(*bound_, surface);
 }
 
 }  // namespace unfurl

@@ -224,7 +224,12 @@ void PrintReflectorReport(const SceneDesc& scene, const AntennaAnimation& animat
   settings.ribs = scene.layout.ribs.value;
   settings.frequency_GHz = scene.reflector.frequency_GHz.value;
   settings.aperture_efficiency = scene.reflector.aperture_efficiency.value;
-  const SurfaceAccuracyReport report = ReportSurfaceAccuracy(reflector.deployed().mesh, reflector.design(), settings);
+  const SurfaceAccuracyReport report = ReportSurfaceAccuracy(reflector.deployed_drawn(), reflector.design(), settings);
+  if (reflector.bound_gore()) {
+    std::printf("  reflector: the gore of %s on every gore, %zu vertices, at most %s mm off the gores' surface\n",
+                scene.reflector.gore_file.value.c_str(), reflector.bound_gore()->mesh.vertex_count(),
+                Fixed(reflector.bound_gore()->max_offset_mm, 3).c_str());
+  }
   std::fputs(FormatSurfaceAccuracyReport(report).c_str(), stdout);
 }
 

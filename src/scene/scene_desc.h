@@ -140,6 +140,11 @@ struct ReflectorDesc {
   Param<std::string> material;           // a built-in material; "gold_mesh" by default
   Param<double> frequency_GHz;           // for `check`'s Ruze loss and gain
   Param<double> aperture_efficiency;
+  // instead of the generated gores, the user's own: one deployed gore (mm, in W) between rib
+  // gore_index and the next, bound to the gore grid and deformed with it on every gore
+  Param<std::string> gore_file;
+  std::string gore_resolved_path;  // filled by the parser; empty when no gore_file
+  Param<int> gore_index;
   Param<bool> color_by_deviation;        // draw the mesh coloured by its axial deviation
   Param<double> deviation_range_mm;      // the colour scale's top; 0: the deployed mesh's peak
   SourceLoc loc;

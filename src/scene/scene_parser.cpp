@@ -283,6 +283,12 @@ void RequireClosedRange(const Param<double>& p, std::string_view key, double lo,
 }
 
 // "unknown body 'rockr'; did you mean 'rocker'?" or, with nothing near, the whole list
+// a file named in the scene, resolved against the scene's folder unless absolute (lexically only)
+std::string ResolveAgainst(const std::string& dir, const std::string& path) {
+  const std::filesystem::path file(path);
+  return file.is_absolute() ? path : (std::filesystem::path(dir) / file).lexically_normal().string();
+}
+
 // fails at `p` unless it exceeds `bound`: "'<key>' must be <relation> <other> (<bound>), got <p>"
 void RequireAbove(const Param<double>& p, std::string_view key, std::string_view relation, std::string_view other,
                   double bound) {
@@ -328,7 +334,7 @@ class SceneParser {
     scene.rope = ParseRope(root);
     scene.ring = ParseRing(root);
     scene.release = ParseRelease(root);
-    scene.reflector = ParseReflector(root);
+    scene.reflector = ParseReflector(root, scene.dir);
     scene.render = ParseRender(root);
     scene.views = ParseViews(root);
     scene.parts = ParseParts(root, scene.dir);
@@ -641,12 +647,12 @@ class SceneParser {
     return d;
   }
 
-  ReflectorDesc ParseReflector(const toml::table& root) const {
+  ReflectorDesc ParseReflector(const toml::table& root, const std::string& dir) const {
     TableReader r = Section(root, "reflector",
                             {"focal_length_mm", "vertex_height_mm", "inner_radius_mm", "rim_radius_mm",
                              "edge_sample_mm", "max_pleat_amplitude_mm", "rib_half_thickness_mm", "material",
-                             "frequency_GHz", "aperture_efficiency", "color_by_deviation",
-                             "deviation_range_mm"});
+                             "frequency_GHz", "aperture_efficiency", "gore_file", "gore_index",
+                             "color_by_deviation", "deviation_range_mm"});
     r.RejectUnknownKeys();
     // defaults: the thesis's 2.4 m, f = 1.6 m reflector; docs/surface-accuracy.md
     ReflectorDesc d;
@@ -671,6 +677,9 @@ class SceneParser {
       Fail(d.aperture_efficiency.loc, "'aperture_efficiency' must be in (0, 1], got " +
                                           FormatNumber(d.aperture_efficiency.value));
     }
+    d.gore_file = r.String("gore_file", "");
+    if (!d.gore_file.value.empty()) d.gore_resolved_path = ResolveAgainst(dir, d.gore_file.value);
+    d.gore_index = r.Integer("gore_index", 0, 0, 10000);
     d.color_by_deviation = r.Boolean("color_by_deviation", false);
     d.deviation_range_mm = r.Number("deviation_range_mm", 0.0);
     if (d.deviation_range_mm.value < 0) {
@@ -747,10 +756,7 @@ class SceneParser {
       p.name = r.RequiredString("name");
       p.file = r.RequiredString("file");
       // lexically only: whether the file exists is the assets stage's business
-      const std::filesystem::path file(p.file.value);
-      p.resolved_path = file.is_absolute()
-                            ? p.file.value
-                            : (std::filesystem::path(dir) / file).lexically_normal().string();
+      p.resolved_path = ResolveAgainst(dir, p.file.value);
       p.body = r.RequiredString("body");
       Names bodies = ToNames(kSixBarBodyNames);
       bodies.insert(bodies.end(), kRingBodyNames.begin(), kRingBodyNames.end());

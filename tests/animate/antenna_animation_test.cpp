@@ -5,9 +5,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "animate/colormap.h"
 #include "animate/materials.h"
+#include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
 #include "scene/scene_parser.h"
 
@@ -224,6 +227,71 @@ TEST(AntennaAnimationTest, ReflectorColouredByDeviation) {
   }
   EXPECT_LT((DeviationColor(0) - SrgbToLinear(Eigen::Vector3d(0.267, 0.005, 0.329))).norm(), 1e-6);
   EXPECT_LT((DeviationColor(1) - SrgbToLinear(Eigen::Vector3d(0.993, 0.906, 0.144))).norm(), 1e-6);
+}
+
+// A user's own gore (one deployed gore from CAD, here every 5th row and column of the generated
+// gore 0 lifted 2 mm off it, written as .glb) is bound to the gore grid: deployed it is drawn as
+// given on gore 0 and turned 45 degrees on to each next gore; at stowed each of its vertices is
+// where its grid vertex has gone, 2 mm off the pleated surface along its normal.
+TEST(AntennaAnimationTest, UsersGoreIsBoundToTheGoresAndDeformedWithThem) {
+  SceneDesc scene = DefaultScene();
+  const AntennaAnimation generated(scene);
+  const GoreSurface& deployed = generated.reflector()->deployed();
+  const GoreInfo& g0 = deployed.gores[0];
+  TriangleMesh gore;
+  gore.name = "cad_gore";
+  std::vector<std::pair<int, int>> grid;  // the (row, column) each user vertex was taken from
+  for (int j = 0; j < g0.rows; j += 5) {
+    for (int m = 0; m < g0.columns; m += 5) {
+      const std::uint32_t v = g0.first_vertex + static_cast<std::uint32_t>(j * g0.columns + m);
+      gore.positions_mm.push_back(deployed.mesh.positions_mm[v] + 2.0f * deployed.mesh.normals[v]);
+      gore.normals.push_back(deployed.mesh.normals[v]);
+      grid.emplace_back(j, m);
+    }
+  }
+  const int cols = (g0.columns + 4) / 5, rows = (g0.rows + 4) / 5;
+  for (int j = 0; j + 1 < rows; ++j) {
+    for (int m = 0; m + 1 < cols; ++m) {
+      const std::uint32_t a = static_cast<std::uint32_t>(j * cols + m);
+      gore.indices.insert(gore.indices.end(), {a, a + 1, a + 1 + static_cast<std::uint32_t>(cols), a,
+                                               a + 1 + static_cast<std::uint32_t>(cols), a + static_cast<std::uint32_t>(cols)});
+    }
+  }
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_scratch" / "users_gore";
+  std::filesystem::create_directories(dir);
+  const std::vector<std::uint8_t> glb = ExportGlb(gore);
+  std::ofstream((dir / "gore.glb").string(), std::ios::binary)
+      .write(reinterpret_cast<const char*>(glb.data()), static_cast<std::streamsize>(glb.size()));
+  scene.reflector.gore_file.value = "gore.glb";
+  scene.reflector.gore_resolved_path = (dir / "gore.glb").string();
+  const AntennaAnimation animation(scene);
+  ASSERT_TRUE(animation.reflector()->bound_gore());
+  EXPECT_EQ(animation.reflector()->bound_gore()->outside, 0);
+  EXPECT_NEAR(animation.reflector()->bound_gore()->max_offset_mm, 2.0, 1e-3);
+
+  const TriangleMesh& drawn = animation.reflector()->deployed_drawn();
+  const std::size_t n = gore.positions_mm.size();
+  ASSERT_EQ(drawn.positions_mm.size(), 8 * n);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const Eigen::AngleAxisd turn(static_cast<double>(k) * M_PI / 4, Eigen::Vector3d::UnitZ());
+    for (std::size_t v = 0; v < n; ++v) {
+      const Eigen::Vector3d expected = turn * gore.positions_mm[v].cast<double>();
+      // to 0.05 mm: the 2 mm lift projects back along the patch's interpolated normal, not the vertex's
+      ASSERT_LT((drawn.positions_mm[k * n + v].cast<double>() - expected).norm(), 0.05) << k << " " << v;
+    }
+  }
+  // stowed: each vertex rides with its grid vertex, 2 mm along that vertex's normal
+  const std::vector<Eigen::Isometry3d> stowed = animation.RibPosesAt(animation.TimeAt(0.0));
+  const GoreSurface now = animation.reflector()->SurfaceAt(stowed);
+  const TriangleMesh moved = animation.reflector()->DrawnMeshAt(stowed);
+  for (std::size_t k = 0; k < 8; ++k) {
+    const GoreInfo& g = now.gores[k];
+    for (std::size_t v = 0; v < n; ++v) {
+      const std::uint32_t w = g.first_vertex + static_cast<std::uint32_t>(grid[v].first * g.columns + grid[v].second);
+      const Eigen::Vector3f expected = now.mesh.positions_mm[w] + 2.0f * now.mesh.normals[w];
+      ASSERT_LT((moved.positions_mm[k * n + v] - expected).norm(), 0.05) << k << " " << v;
+    }
+  }
 }
 
 }  // namespace

@@ -484,6 +484,30 @@ TEST(CliTest, CheckReportsTheReflectorsSurfaceAccuracy) {
   EXPECT_NE(r.out.find("(flat gores, small-angle: 0.4064)"), std::string::npos) << r.out;
 }
 
+// A gore file that cannot be read, or a gore that is not in the ring, is named at its line.
+TEST(CliTest, ReflectorGoreFileMistakesAreNamed) {
+  std::string text = ReadText(std::string(UNFURL_SOURCE_DIR) + "/scenes/six_bar.toml");
+  for (std::size_t at = text.find("../assets/"); at != std::string::npos; at = text.find("../assets/", at)) {
+    text.replace(at, 10, std::string(UNFURL_SOURCE_DIR) + "/assets/");
+  }
+  const std::filesystem::path dir = ScratchDir("cli_gore_file");
+  const std::string from = "edge_sample_mm = 25.0\n";
+  std::string missing = text;
+  missing.replace(missing.find(from), from.size(), from + "gore_file = \"nowhere.glb\"\n");
+  std::string path = WriteText(dir / "missing.toml", missing);
+  RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(missing, "gore_file")) + ":13: error: " +
+                       (dir / "nowhere.glb").string() + ": cannot open mesh file\n");
+  std::string index = text;
+  index.replace(index.find(from), from.size(),
+                from + "gore_file = \"" + std::string(UNFURL_SOURCE_DIR) + "/assets/rib.glb\"\ngore_index = 8\n");
+  path = WriteText(dir / "index.toml", index);
+  r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":" + std::to_string(LineOf(index, "gore_file")) + ":13: error: gore 8 is not one of the 8 gores\n");
+}
+
 TEST(CliTest, DeviationNeedsAReflector) {
   const RunResult r = RunUnfurl("still scenes/six_bar_linkage.toml --at 1 --deviation -o " +
                                 (ScratchDir("cli_deviation") / "a.png").string());
