@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "animate/materials.h"
-#include "assets/mesh_io.h"
+#include "assets/mesh_cache.h"
 
 namespace unfurl {
 
@@ -180,7 +180,9 @@ void AntennaAnimation::SetUpRing() {
 }
 
 void AntennaAnimation::BindParts() {
-  // bind each part; each file is read once however many parts name it
+  // bind each part; each file is parsed once however many parts name it, and each (file, node,
+  // units, crease) flattened once
+  MeshCache files;
   for (const PartDesc& desc : scene_.parts) {
     BoundPart part;
     part.name = desc.name.value;
@@ -200,8 +202,10 @@ void AntennaAnimation::BindParts() {
     part.on_ring = ring_body.has_value();
     if (ring_body) part.ring_body = *ring_body;
     if (body) part.body = *body;
-    std::unique_ptr<TriangleMesh>& mesh = meshes_[desc.resolved_path];
-    if (!mesh) mesh = std::make_unique<TriangleMesh>(ImportMesh(desc.resolved_path, desc.file.loc));
+    const MeshRequest request{desc.resolved_path, desc.file.loc,
+                              {desc.node.value, desc.node.loc, desc.mm_per_unit, desc.crease_deg.value}};
+    std::unique_ptr<TriangleMesh>& mesh = meshes_[request.Key()];
+    if (!mesh) mesh = std::make_unique<TriangleMesh>(files.Build(request));
     part.mesh = mesh.get();
     part.X_BM = MountTransform(desc);
     const std::optional<Material> material = BuiltinMaterial(desc.material.value);

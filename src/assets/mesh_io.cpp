@@ -1,25 +1,35 @@
-// Mesh import (any format assimp reads, flattened into one mesh) and binary glTF export.
-// The only file of unfurl that includes assimp.
+// Mesh import (any format assimp reads: a whole file or one node's subtree, flattened into one
+// mesh) and binary glTF export. The only file of unfurl that includes assimp.
 #include "assets/mesh_io.h"
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
-#include <assimp/config.h>
 #include <assimp/material.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <memory>
+#include <limits>
+#include <new>
+#include <string_view>
 #include <system_error>
+#include <utility>
+
+#include "assets/mesh_normals.h"
+#include "assets/mesh_precheck.h"
+#include "core/suggest.h"
+#include "core/warning.h"
 
 namespace unfurl {
 namespace {
 
-// CAD faces meeting at more than this angle keep their own normals when a file has none
-constexpr float kImportCreaseDeg = 30.0f;
+// how many of a file's node names a "no node named" message lists
+constexpr std::size_t kListedNodes = 20;
 
 Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   Eigen::Matrix4d e;
@@ -28,80 +38,275 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   return e;
 }
 
-// appends the triangles of every mesh under `node`, in the root's frame
-void AppendNode(const aiScene& scene, const aiNode& node, const Eigen::Matrix4d& T_RP,
-                TriangleMesh* out) {
-  const Eigen::Matrix4d T_RN = T_RP * ToEigen(node.mTransformation);
-  const Eigen::Matrix3d A = T_RN.topLeftCorner<3, 3>();
-  const Eigen::Vector3d t = T_RN.topRightCorner<3, 1>();
-  // normals transform by the inverse transpose; a mirroring transform flips the winding
-  const Eigen::Matrix3d N = A.inverse().transpose();
-  const bool flip = A.determinant() < 0;
+// assimp's text on one line
+std::string OneLine(std::string text) {
+  for (char& c : text) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text.empty() ? "unknown error" : text;
+}
 
-  for (unsigned m = 0; m < node.mNumMeshes; ++m) {
-    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[m]];
-    if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh.mNumVertices == 0) continue;
-    const std::uint32_t base = static_cast<std::uint32_t>(out->positions_mm.size());
-    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      const aiVector3D& p = mesh.mVertices[v];
-      const Eigen::Vector3d p_R = A * Eigen::Vector3d(p.x, p.y, p.z) + t;
-      out->positions_mm.push_back(p_R.cast<float>());
-      Eigen::Vector3d n_R = Eigen::Vector3d::UnitZ();
-      if (mesh.mNormals != nullptr) {
-        const aiVector3D& n = mesh.mNormals[v];
-        const Eigen::Vector3d n_N(n.x, n.y, n.z);
-        n_R = N * n_N;
-        const double length = n_R.norm();
-        n_R = length > 0 && std::isfinite(length) ? Eigen::Vector3d(n_R / length)
-                                                  : Eigen::Vector3d::UnitZ();
-      }
-      out->normals.push_back(n_R.cast<float>());
-    }
-    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-      const aiFace& face = mesh.mFaces[f];
-      if (face.mNumIndices != 3) continue;
-      out->indices.push_back(base + face.mIndices[0]);
-      out->indices.push_back(base + face.mIndices[flip ? 2 : 1]);
-      out->indices.push_back(base + face.mIndices[flip ? 1 : 2]);
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+// the nodes of the tree under `node`, depth first in the file's order
+void CollectNodes(const aiNode& node, std::vector<const aiNode*>* out) {
+  std::vector<const aiNode*> stack = {&node};
+  while (!stack.empty()) {
+    const aiNode* n = stack.back();
+    stack.pop_back();
+    out->push_back(n);
+    for (unsigned c = n->mNumChildren; c-- > 0;) {
+      if (n->mChildren[c] != nullptr) stack.push_back(n->mChildren[c]);
     }
   }
-  for (unsigned c = 0; c < node.mNumChildren; ++c) {
-    AppendNode(scene, *node.mChildren[c], T_RN, out);
+}
+
+std::string FormatPoint(const aiVector3D& p) {
+  char text[128];
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", static_cast<double>(p.x), static_cast<double>(p.y),
+                static_cast<double>(p.z));
+  return text;
+}
+
+std::string MeshLabel(const aiMesh& mesh, unsigned index) {
+  return mesh.mName.length > 0 ? "'" + std::string(mesh.mName.C_Str()) + "'" : std::to_string(index);
+}
+
+// whether a mesh's own normals can be drawn: present, finite and not zero
+bool UsableNormals(const aiMesh& mesh) {
+  if (mesh.mNormals == nullptr) return false;
+  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+    const aiVector3D& n = mesh.mNormals[v];
+    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return false;
+    if (n.x == 0 && n.y == 0 && n.z == 0) return false;
   }
+  return true;
+}
+
+// whether any mesh of the scene has a face
+bool HasFaces(const aiScene& scene) {
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    if (scene.mMeshes[m] != nullptr && scene.mMeshes[m]->mNumFaces > 0) return true;
+  }
+  return false;
 }
 
 }  // namespace
 
-TriangleMesh ImportMesh(const std::string& path, const SourceLoc& blame) {
+struct MeshFile::Impl {
+  std::string path;
+  Assimp::Importer importer;
+  const aiScene* scene = nullptr;  // owned by the importer
+  bool facet_normals = false;      // STL: normals one per facet, so they are generated instead
+};
+
+MeshFile::MeshFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+MeshFile::~MeshFile() = default;
+
+const std::string& MeshFile::path() const { return impl_->path; }
+
+std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLoc& blame,
+                                         std::uint64_t memory_bytes) {
   // a file we cannot read is our message, not assimp's
   std::error_code ec;
   const bool regular = std::filesystem::is_regular_file(path, ec);
   if (!regular || !std::ifstream(path, std::ios::binary).good()) {
     throw InputError(blame, path + ": cannot open mesh file");
   }
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(blame, path + ": cannot open mesh file");
+  if (bytes == 0) throw InputError(blame, path + ": mesh file is empty");
+  // refuse what assimp would allocate beyond the file or the machine before it does
+  PrecheckMeshFile(path, bytes, memory_bytes != 0 ? memory_bytes : AvailableMemoryBytes(), blame);
 
-  Assimp::Importer importer;
-  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, kImportCreaseDeg);
-  // points and lines are skipped below rather than removed by assimp, which would fail a file
-  // that has only those with its own message instead of ours
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_GenSmoothNormals | aiProcess_SortByPType;
-  const aiScene* scene = importer.ReadFile(path, flags);
-  if (scene == nullptr) {
-    const std::string text = importer.GetErrorString();
-    throw InputError(blame, path + ": mesh import failed: " + (text.empty() ? "unknown error" : text));
+  auto impl = std::make_unique<Impl>();
+  impl->path = path;
+  impl->facet_normals = LowerExtension(path) == ".stl";
+  // read as the file is, then validated (indices in range, counts consistent) before any step
+  // uses it; no smoothing, joining or clean-up here: normals depend on the part's crease, so they
+  // are made per extraction; points and lines are skipped at extraction rather than removed by
+  // assimp, which would fail a file that has only those with its own message instead of ours
+  const unsigned steps = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType;
+  try {
+    impl->scene = impl->importer.ReadFile(path, 0);
+    // a file of vertices and no faces fails assimp's validation with a message about its internals
+    if (impl->scene != nullptr && !HasFaces(*impl->scene)) {
+      throw InputError(blame, path + (impl->scene->mNumMeshes == 0 ? ": file holds no mesh" : ": file holds no triangles"));
+    }
+    if (impl->scene != nullptr) impl->scene = impl->importer.ApplyPostProcessing(steps);
+  } catch (const std::bad_alloc&) {
+    throw SystemError(path, "out of memory reading the mesh");
+  }
+  if (impl->scene == nullptr) {
+    throw InputError(blame, path + ": mesh import failed: " + OneLine(impl->importer.GetErrorString()));
+  }
+  return std::unique_ptr<MeshFile>(new MeshFile(std::move(impl)));
+}
+
+std::vector<std::string> MeshFile::NodeNames() const {
+  std::vector<std::string> names;
+  if (impl_->scene->mRootNode == nullptr) return names;
+  std::vector<const aiNode*> nodes;
+  CollectNodes(*impl_->scene->mRootNode, &nodes);
+  for (const aiNode* node : nodes) {
+    if (node->mName.length > 0) names.emplace_back(node->mName.C_Str());
+  }
+  return names;
+}
+
+TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& blame) const {
+  const aiScene& scene = *impl_->scene;
+  const std::string& path = impl_->path;
+  const std::string subject = selection.node.empty() ? path : path + ": node '" + selection.node + "'";
+  if (scene.mRootNode == nullptr) throw InputError(blame, path + ": file holds no mesh");
+
+  // the subtree taken: the whole file in its root's frame, or one node in its own
+  const aiNode* top = scene.mRootNode;
+  Eigen::Matrix4d T_MT = ToEigen(top->mTransformation);
+  if (!selection.node.empty()) {
+    std::vector<const aiNode*> nodes;
+    CollectNodes(*scene.mRootNode, &nodes);
+    std::vector<const aiNode*> named;
+    for (const aiNode* node : nodes) {
+      if (selection.node == node->mName.C_Str()) named.push_back(node);
+    }
+    if (named.empty()) {
+      std::vector<std::string> names;
+      for (const std::string& name : NodeNames()) {
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+      }
+      const std::vector<std::string_view> candidates(names.begin(), names.end());
+      std::string listed;
+      for (std::size_t i = 0; i < names.size() && i < kListedNodes; ++i) {
+        listed += (i == 0 ? "" : ", ") + names[i];
+      }
+      if (names.size() > kListedNodes) listed += " and " + std::to_string(names.size() - kListedNodes) + " more";
+      throw InputError(selection.node_loc, path + ": no node named '" + selection.node + "'" +
+                                               DidYouMean(selection.node, candidates) +
+                                               (names.empty() ? " (the file's nodes have no names)"
+                                                              : " (the file's nodes: " + listed + ")"));
+    }
+    if (named.size() > 1) {
+      throw InputError(selection.node_loc, path + ": " + std::to_string(named.size()) + " nodes are named '" +
+                                               selection.node + "'; 'node' must pick one");
+    }
+    top = named.front();
+    T_MT = Eigen::Matrix4d::Identity();
   }
 
-  TriangleMesh mesh;
-  if (scene->mRootNode != nullptr) {
-    AppendNode(*scene, *scene->mRootNode, Eigen::Matrix4d::Identity(), &mesh);
+  TriangleMesh out;
+  std::size_t meshes = 0;
+  std::size_t triangles = 0;
+  std::size_t dropped = 0;
+  // depth first, each node's pose in M carried down with it
+  std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack = {{top, T_MT}};
+  while (!stack.empty()) {
+    const aiNode& node = *stack.back().first;
+    const Eigen::Matrix4d T_MN = stack.back().second;
+    stack.pop_back();
+    for (unsigned c = node.mNumChildren; c-- > 0;) {
+      if (node.mChildren[c] != nullptr) {
+        stack.emplace_back(node.mChildren[c], T_MN * ToEigen(node.mChildren[c]->mTransformation));
+      }
+    }
+    const Eigen::Matrix3d A = T_MN.topLeftCorner<3, 3>();
+    const Eigen::Vector3d t = T_MN.topRightCorner<3, 1>();
+    // normals transform by the inverse transpose; a mirroring transform flips the winding
+    const Eigen::Matrix3d N = A.inverse().transpose();
+    const bool flip = A.determinant() < 0;
+
+    for (unsigned m = 0; m < node.mNumMeshes; ++m) {
+      const unsigned index = node.mMeshes[m];
+      if (index >= scene.mNumMeshes || scene.mMeshes[index] == nullptr) {
+        throw InputError(blame, path + ": node '" + node.mName.C_Str() + "' uses mesh " + std::to_string(index) +
+                                    ", but the file has " + std::to_string(scene.mNumMeshes) + " meshes");
+      }
+      const aiMesh& mesh = *scene.mMeshes[index];
+      ++meshes;
+      if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh.mNumVertices == 0) continue;
+
+      // the mesh in M, millimetres, as this node places it
+      TriangleMesh piece;
+      piece.positions_mm.reserve(mesh.mNumVertices);
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+        const aiVector3D& p = mesh.mVertices[v];
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+          throw InputError(blame, path + ": mesh " + MeshLabel(mesh, index) + " vertex " + std::to_string(v) +
+                                      " is not finite " + FormatPoint(p));
+        }
+        const Eigen::Vector3d p_M = selection.mm_per_unit * (A * Eigen::Vector3d(p.x, p.y, p.z) + t);
+        piece.positions_mm.push_back(p_M.cast<float>());
+      }
+      const bool own_normals = !impl_->facet_normals && UsableNormals(mesh);
+      if (own_normals) {
+        piece.normals.reserve(mesh.mNumVertices);
+        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+          const aiVector3D& n = mesh.mNormals[v];
+          const Eigen::Vector3d n_M = N * Eigen::Vector3d(n.x, n.y, n.z);
+          const double length = n_M.norm();
+          piece.normals.push_back(length > 0 && std::isfinite(length) ? Eigen::Vector3f((n_M / length).cast<float>())
+                                                                     : Eigen::Vector3f::UnitZ());
+        }
+      }
+      for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+        const aiFace& face = mesh.mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        for (unsigned k = 0; k < 3; ++k) {
+          if (face.mIndices[k] >= mesh.mNumVertices) {
+            throw InputError(blame, path + ": mesh " + MeshLabel(mesh, index) + " face " + std::to_string(f) +
+                                        " uses vertex " + std::to_string(face.mIndices[k]) + ", but the mesh has " +
+                                        std::to_string(mesh.mNumVertices) + " vertices");
+          }
+        }
+        piece.indices.push_back(face.mIndices[0]);
+        piece.indices.push_back(face.mIndices[flip ? 2 : 1]);
+        piece.indices.push_back(face.mIndices[flip ? 1 : 2]);
+      }
+      triangles += piece.triangle_count();
+      dropped += DropDegenerateTriangles(&piece);
+      if (!own_normals) piece = WithCreasedNormals(piece, selection.crease_deg);
+
+      // appended after what the other meshes gave
+      if (out.vertex_count() + piece.vertex_count() > std::numeric_limits<std::uint32_t>::max()) {
+        throw InputError(blame, subject + ": more than 2^32 vertices");
+      }
+      const std::uint32_t base = static_cast<std::uint32_t>(out.vertex_count());
+      out.positions_mm.insert(out.positions_mm.end(), piece.positions_mm.begin(), piece.positions_mm.end());
+      out.normals.insert(out.normals.end(), piece.normals.begin(), piece.normals.end());
+      for (std::uint32_t i : piece.indices) out.indices.push_back(base + i);
+    }
   }
-  if (mesh.indices.empty()) throw InputError(blame, path + ": file holds no triangles");
-  for (unsigned m = 0; m < scene->mNumMeshes && mesh.name.empty(); ++m) {
-    mesh.name = scene->mMeshes[m]->mName.C_Str();
+
+  if (meshes == 0) {
+    if (selection.node.empty()) throw InputError(blame, path + ": file holds no mesh");
+    throw InputError(selection.node_loc, subject + " holds no mesh");
   }
-  if (mesh.name.empty()) mesh.name = std::filesystem::path(path).stem().string();
-  return mesh;
+  if (out.indices.empty()) {
+    const std::string what = selection.node.empty() ? path + ": file" : subject;
+    throw InputError(blame, what + " holds no triangles" +
+                                (dropped > 0 ? " (all " + std::to_string(dropped) + " are degenerate)" : ""));
+  }
+  if (dropped > 0) {
+    Warn(blame, subject + ": dropped " + std::to_string(dropped) + " degenerate triangle" +
+                    (dropped == 1 ? "" : "s") + " (zero area or a repeated vertex) of " + std::to_string(triangles));
+  }
+
+  // named after the node taken, else the file's first named mesh, else the file
+  out.name = selection.node;
+  for (unsigned m = 0; m < scene.mNumMeshes && out.name.empty(); ++m) {
+    out.name = scene.mMeshes[m]->mName.C_Str();
+  }
+  if (out.name.empty()) out.name = std::filesystem::path(path).stem().string();
+  return out;
+}
+
+TriangleMesh ImportMesh(const std::string& path, const SourceLoc& blame, const MeshSelection& selection) {
+  return MeshFile::Read(path, blame)->Extract(selection, blame);
 }
 
 std::vector<std::uint8_t> ExportGlb(const TriangleMesh& mesh) {

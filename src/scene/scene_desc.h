@@ -120,11 +120,16 @@ struct ReleaseDesc {
   SourceLoc loc;
 };
 
-// [[part]]: one mesh file riding on one body. Per-rib bodies make one instance per rib.
+// [[part]]: one mesh file (or one node of it) riding on one body. Per-rib bodies make one instance
+// per rib.
 struct PartDesc {
   Param<std::string> name;
   Param<std::string> file;      // as written; resolved against the scene file's folder
   std::string resolved_path;    // filled by the parser
+  Param<std::string> node;      // a node of the file: only its subtree, in its frame; "" the whole file
+  Param<std::string> units{"mm", {}};  // the file's length unit: "mm", "cm", "m" or "in"
+  double mm_per_unit = 1.0;            // filled by the parser from units
+  Param<double> crease_deg{30.0, {}};  // for the normals generated where the file has none, and STL's
   Param<std::string> body;      // hub, bay, bell_crank, link_L2, slider, link_L4, rocker
   Param<std::string> material;  // a built-in material name (animate/materials.h)
   Param<Eigen::Vector3d> color; // optional override, sRGB 0..1; has_color says if given

@@ -668,7 +668,11 @@ class SceneParser {
   }
 
   std::vector<PartDesc> ParseParts(const toml::table& root, const std::string& dir) const {
-    const Names keys = {"name", "file", "body", "material", "color", "translate_mm", "rotate_deg"};
+    const Names keys = {"name", "file", "node", "units", "crease_deg", "body",
+                        "material", "color", "translate_mm", "rotate_deg"};
+    // a file's length unit and its millimetres
+    static const std::pair<std::string_view, double> kUnits[] = {
+        {"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}, {"in", 25.4}};
     std::vector<PartDesc> parts;
     for (const toml::table* table : ArrayOfTables(root, "part")) {
       TableReader r(path_, table, "[[part]]", LocOf(path_, table->source()), keys);
@@ -682,6 +686,17 @@ class SceneParser {
       p.resolved_path = file.is_absolute()
                             ? p.file.value
                             : (std::filesystem::path(dir) / file).lexically_normal().string();
+      p.node = r.String("node", "");
+      if (r.Has("node") && p.node.value.empty()) Fail(p.node.loc, "'node' must not be empty");
+      p.units = r.String("units", "mm");
+      Names units;
+      for (const auto& [unit, mm] : kUnits) {
+        units.push_back(unit);
+        if (p.units.value == unit) p.mm_per_unit = mm;
+      }
+      RequireOneOf(p.units, "unit", units);
+      p.crease_deg = r.Number("crease_deg", 30.0);
+      RequireClosedRange(p.crease_deg, "crease_deg", 0.0, 180.0);
       p.body = r.RequiredString("body");
       Names bodies = ToNames(kSixBarBodyNames);
       bodies.insert(bodies.end(), kRingBodyNames.begin(), kRingBodyNames.end());
