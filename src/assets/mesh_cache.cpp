@@ -8,10 +8,12 @@
 namespace unfurl {
 
 std::string MeshRequest::Key() const {
-  // %a: the exact double, so that 25.4 and 25.400000001 are different meshes
+  // the strings with their lengths, so no path and node run into another pair; %a: the exact
+  // doubles, so that 25.4 and 25.400000001 are different meshes
   char numbers[96];
-  std::snprintf(numbers, sizeof numbers, "%a\n%a", selection.mm_per_unit, selection.crease_deg);
-  return path + '\n' + selection.node + '\n' + numbers;
+  std::snprintf(numbers, sizeof numbers, "%a %a", selection.mm_per_unit, selection.crease_deg);
+  return std::to_string(path.size()) + ":" + path + std::to_string(selection.node.size()) + ":" +
+         selection.node + numbers;
 }
 
 TriangleMesh MeshCache::Build(const MeshRequest& request) {

@@ -4,7 +4,10 @@
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
+#include <assimp/commonMetaData.h>
+#include <assimp/config.h>
 #include <assimp/material.h>
+#include <assimp/metadata.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
@@ -103,6 +106,7 @@ struct MeshFile::Impl {
   Assimp::Importer importer;
   const aiScene* scene = nullptr;  // owned by the importer
   bool facet_normals = false;      // STL: normals one per facet, so they are generated instead
+  bool root_is_unit = false;       // COLLADA: the root's transform converts to metres: left out
 };
 
 MeshFile::MeshFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -132,6 +136,9 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   // are made per extraction; points and lines are skipped at extraction rather than removed by
   // assimp, which would fail a file that has only those with its own message instead of ours
   const unsigned steps = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType;
+  // coordinates as the file writes them, in the part's `units`: COLLADA's up axis would otherwise
+  // turn them y up (and its unit, below, into metres)
+  impl->importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   try {
     impl->scene = impl->importer.ReadFile(path, 0);
     // a file of vertices and no faces fails assimp's validation with a message about its internals
@@ -145,6 +152,11 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   if (impl->scene == nullptr) {
     throw InputError(blame, path + ": mesh import failed: " + OneLine(impl->importer.GetErrorString()));
   }
+  // assimp puts a COLLADA file's <unit> on the root node, which has no transform of its own
+  aiString format;
+  impl->root_is_unit = impl->scene->mMetaData != nullptr &&
+                       impl->scene->mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
+                       std::string(format.C_Str()).find("Collada") != std::string::npos;
   return std::unique_ptr<MeshFile>(new MeshFile(std::move(impl)));
 }
 
@@ -167,7 +179,7 @@ TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& 
 
   // the subtree taken: the whole file in its root's frame, or one node in its own
   const aiNode* top = scene.mRootNode;
-  Eigen::Matrix4d T_MT = ToEigen(top->mTransformation);
+  Eigen::Matrix4d T_MT = impl_->root_is_unit ? Eigen::Matrix4d::Identity() : ToEigen(top->mTransformation);
   if (!selection.node.empty()) {
     std::vector<const aiNode*> nodes;
     CollectNodes(*scene.mRootNode, &nodes);

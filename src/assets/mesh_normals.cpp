@@ -51,6 +51,14 @@ struct Group {
   std::uint32_t index = 0;           // the output vertex
 };
 
+// a face normal to 2^-24, so that the faces of a fan in one plane are known to agree
+using Direction = std::array<std::int64_t, 3>;
+
+Direction DirectionOf(const Eigen::Vector3d& n) {
+  const double kScale = 16777216.0;
+  return {std::llround(n.x() * kScale), std::llround(n.y() * kScale), std::llround(n.z() * kScale)};
+}
+
 }  // namespace
 
 std::size_t DropDegenerateTriangles(TriangleMesh* mesh) {
@@ -117,6 +125,9 @@ TriangleMesh WithCreasedNormals(const TriangleMesh& mesh, double crease_deg) {
   // average the same faces share one vertex
   const double cos_crease = crease_deg >= 180.0 ? -2.0 : std::cos(crease_deg * kPi / 180.0) - 1e-6;
   std::vector<std::vector<Group>> groups(points);
+  // the directions already met at each point and their group: a fan of many faces in one plane
+  // (a CAD cap) is then averaged once, not once a face
+  std::vector<std::vector<std::pair<Direction, std::size_t>>> met(points);
   TriangleMesh out;
   out.name = mesh.name;
   out.indices.reserve(mesh.indices.size());
@@ -124,11 +135,18 @@ TriangleMesh WithCreasedNormals(const TriangleMesh& mesh, double crease_deg) {
   for (std::size_t c = 0; c < mesh.indices.size(); ++c) {
     const std::size_t t = c / 3;
     const std::uint32_t point = weld[mesh.indices[c]];
+    std::vector<Group>& here = groups[point];
+    const Direction direction = DirectionOf(face_normal[t]);
+    const auto known = std::find_if(met[point].begin(), met[point].end(),
+                                    [&](const std::pair<Direction, std::size_t>& m) { return m.first == direction; });
+    if (known != met[point].end()) {
+      out.indices.push_back(here[known->second].index);
+      continue;
+    }
     slots.clear();
     for (std::uint32_t s = first[point]; s < first[point + 1]; ++s) {
       if (face_normal[t].dot(face_normal[corners[s] / 3]) >= cos_crease) slots.push_back(s - first[point]);
     }
-    std::vector<Group>& here = groups[point];
     auto found = std::find_if(here.begin(), here.end(), [&](const Group& g) { return g.slots == slots; });
     if (found == here.end()) {
       Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -144,6 +162,7 @@ TriangleMesh WithCreasedNormals(const TriangleMesh& mesh, double crease_deg) {
       out.positions_mm.push_back(mesh.positions_mm[mesh.indices[c]]);
       out.normals.push_back(n.cast<float>());
     }
+    met[point].emplace_back(direction, static_cast<std::size_t>(found - here.begin()));
     out.indices.push_back(found->index);
   }
   return out;

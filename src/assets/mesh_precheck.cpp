@@ -21,7 +21,7 @@ constexpr std::uint64_t kBytesPerTriangle = 320;
 constexpr std::uint64_t kBytesPerPlyElement = 160;
 // a file of another format needs at least a few times its size
 constexpr std::uint64_t kFileExpansion = 4;
-// a PLY header longer than this is left to assimp to judge
+// a PLY header must end within this many bytes
 constexpr std::size_t kHeadBytes = 1 << 20;
 
 constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
@@ -118,8 +118,8 @@ struct PlyElement {
   std::uint64_t properties = 0;
 };
 
-// the memory a PLY import needs, or a throw for a header whose elements the file cannot hold;
-// a header this cannot follow is left to assimp
+// the memory a PLY import needs, or a throw for a header that does not end or whose elements the
+// file cannot hold; a header this cannot follow otherwise is left to assimp
 std::uint64_t PlyNeeds(const std::string& path, const std::string& head, std::uint64_t file_bytes,
                        const SourceLoc& blame) {
   const std::uint64_t fallback = SaturatingMul(file_bytes, kFileExpansion);
@@ -129,6 +129,7 @@ std::uint64_t PlyNeeds(const std::string& path, const std::string& head, std::ui
   std::vector<PlyElement> elements;
   std::uint64_t header_bytes = 0;
   bool ended = false;
+  bool followed = true;  // every element and property line understood
   while (std::getline(in, line)) {
     if (in.eof()) break;  // a line cut off by the end of what was read
     header_bytes += line.size() + 1;
@@ -146,24 +147,26 @@ std::uint64_t PlyNeeds(const std::string& path, const std::string& head, std::ui
       PlyElement e;
       std::string count;
       words >> e.name >> count;
-      if (count.empty() || count.size() > 19 ||
-          !std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-        return fallback;
-      }
-      e.count = std::stoull(count);
+      const bool digits = !count.empty() && count.size() <= 19 &&
+                          std::all_of(count.begin(), count.end(), [](char c) { return c >= '0' && c <= '9'; });
+      followed = followed && digits;
+      e.count = digits ? std::stoull(count) : 0;
       elements.push_back(e);
     } else if (word == "property") {
-      if (elements.empty()) return fallback;
       std::string type;
       words >> type;
       if (type == "list") words >> type;  // a list holds at least its count
       const std::uint64_t bytes = PlyTypeBytes(type);
-      if (bytes == 0) return fallback;
-      elements.back().binary_row_bytes += bytes;
-      elements.back().properties += 1;
+      followed = followed && bytes != 0 && !elements.empty();
+      if (!elements.empty()) {
+        elements.back().binary_row_bytes += bytes;
+        elements.back().properties += 1;
+      }
     }
   }
-  if (!ended) return fallback;
+  // assimp's PLY reader never returns from a header without its end
+  if (!ended) throw InputError(blame, path + ": PLY header has no end_header line: truncated or corrupt");
+  if (!followed) return fallback;
   const bool binary = format == "binary_little_endian" || format == "binary_big_endian";
   if (!binary && format != "ascii") return fallback;
 

@@ -17,7 +17,8 @@ std::uint64_t AvailableMemoryBytes();
 // Checks the file at `path` (a regular file of `file_bytes` bytes, > 0) before it is imported.
 // Throws InputError at `blame`, naming `path`:
 //   "<path>: binary STL header declares N triangles (B bytes) but the file has F bytes: truncated or corrupt"
-//   "<path>: PLY header declares N 'vertex' elements (at least B bytes) but the file has F bytes after the header: truncated or corrupt"
+//   "<path>: PLY header declares N 'vertex', M 'face' elements (at least B bytes) but the file has F bytes after the header: truncated or corrupt"
+//   "<path>: PLY header has no end_header line: truncated or corrupt" (in its first MiB)
 //   "<path>: binary glTF header declares B bytes but the file has F bytes: truncated or corrupt"
 //   "<path>: reading this mesh needs about X of memory, more than the Y available"
 // where the memory needed is estimated from the declared counts (or the file size) and compared

@@ -1,1 +1,2 @@
 unfurl_test(antenna_animation_test antenna_animation_test.cpp unfurl_animate unfurl_scene)
+unfurl_test(bind_parts_test bind_parts_test.cpp unfurl_animate unfurl_scene)

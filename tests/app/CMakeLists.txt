@@ -3,3 +3,8 @@ unfurl_test(cli_test cli_test.cpp unfurl_image)
 unfurl_test(render_gl_test render_gl_test.cpp unfurl_image unfurl_output)
 add_dependencies(cli_test unfurl)
 add_dependencies(render_gl_test unfurl)
+# a user's own CAD files in a scene: every bad-file message, and a swapped rib drawn in place
+unfurl_test(import_cli_test import_cli_test.cpp unfurl_core)
+add_dependencies(import_cli_test unfurl)
+unfurl_test(import_gl_test import_gl_test.cpp unfurl_assets unfurl_image)
+add_dependencies(import_gl_test unfurl)
