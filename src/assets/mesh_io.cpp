@@ -41,12 +41,14 @@ Eigen::Matrix4d ToEigen(const aiMatrix4x4& m) {
   return e;
 }
 
-// assimp's text on one line
+// assimp's text on one line of readable length (a parse error quotes the file from where it failed)
 std::string OneLine(std::string text) {
+  constexpr std::size_t kMaxChars = 240;
   for (char& c : text) {
     if (c == '\n' || c == '\r' || c == '\t') c = ' ';
   }
   while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > kMaxChars) text = text.substr(0, kMaxChars) + "...";
   return text.empty() ? "unknown error" : text;
 }
 

@@ -15,10 +15,12 @@
 namespace unfurl {
 namespace {
 
-// what an import holds per triangle or element at its peak: assimp's arrays, then ours, with the
-// welding and normal generation's tables (measured on binary STL cylinders, rounded up)
-constexpr std::uint64_t kBytesPerTriangle = 320;
-constexpr std::uint64_t kBytesPerPlyElement = 160;
+// what an import holds per triangle or element at its peak beyond the file's bytes: assimp's arrays,
+// then ours, with the welding and normal generation's tables (peak resident memory of `unfurl check`
+// on an 800000-triangle cylinder, less the program's own: 430 bytes a binary STL triangle, 234 a
+// binary PLY element; rounded up)
+constexpr std::uint64_t kBytesPerTriangle = 448;
+constexpr std::uint64_t kBytesPerPlyElement = 240;
 // a file of another format needs at least a few times its size
 constexpr std::uint64_t kFileExpansion = 4;
 // a PLY header must end within this many bytes

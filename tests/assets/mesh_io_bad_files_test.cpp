@@ -5,6 +5,7 @@
 //   flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 //   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS=$flags"
 //   cmake --build build-asan --target mesh_io_bad_files_test import_cli_test
+//   export LSAN_OPTIONS=suppressions=$PWD/tests/assets/lsan_assimp.supp  # assimp's own leaks
 //   build-asan/mesh_io_bad_files_test && build-asan/import_cli_test
 #include "assets/mesh_io.h"
 
@@ -164,6 +165,15 @@ TEST(MeshIoBadFiles, CorruptFilesKeepAssimpsText) {
   EXPECT_EQ(ImportError(endless), kAt + endless + ": PLY header has no end_header line: truncated or corrupt");
   const std::string unreadable = Write("endless_unreadable.ply", "ply\nformat ascii 1.0\nelement vertex x\n");
   EXPECT_EQ(ImportError(unreadable), kAt + unreadable + ": PLY header has no end_header line: truncated or corrupt");
+  // a parse error that quotes the rest of the file is cut short
+  std::string long_text = "solid long\n  facet normal 0 0 1\n    outer loop\n      vertex 0 0 0\n      vertex x";
+  for (int i = 0; i < 100; ++i) long_text += " 1 2 3\n";
+  const std::string stl = Write("long_error.stl", long_text);
+  const std::string message = ImportError(stl);
+  const std::string prefix = kAt + stl + ": mesh import failed: ";
+  ExpectAssimpText(message, prefix);
+  EXPECT_EQ(message.size(), prefix.size() + 240 + 3) << message;
+  EXPECT_EQ(message.substr(message.size() - 3), "...");
   const std::string dae = Write("bad.dae", "<?xml version=\"1.0\"?><COLLADA><library_geometries><geometry>");
   ExpectAssimpText(ImportError(dae), kAt + dae + ": mesh import failed: ");
 }
@@ -263,10 +273,10 @@ TEST(MeshIoBadFiles, PlyHeaderClaimingBillionsOfVertices) {
 }
 
 TEST(MeshIoBadFiles, MeshTooLargeForTheMemory) {
-  // a whole, honest file, and less memory than reading it takes: 12 triangles need about 4 KiB
+  // a whole, honest file, and less memory than reading it takes: 684 bytes and 12 triangles of 448
   const std::string path = Write("cube.stl", testing::StlBinary(Cube(1.0f)));
   EXPECT_EQ(ImportError(path, "", 1000),
-            kAt + path + ": reading this mesh needs about 4.4 KiB of memory, more than the 1000 bytes available");
+            kAt + path + ": reading this mesh needs about 5.9 KiB of memory, more than the 1000 bytes available");
   EXPECT_EQ(ImportError(path, "", 1 << 20), "(no error)");
   EXPECT_GT(AvailableMemoryBytes(), 0u);
 }
