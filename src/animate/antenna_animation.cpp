@@ -442,6 +442,45 @@ void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<Sev
   }
 }
 
+// the ropes' cotton cord: off-white and matte
+Material CottonRope() {
+  Material cotton;
+  cotton.base_color_linear = SrgbToLinear(Eigen::Vector3d(0.86, 0.81, 0.70));
+  cotton.roughness = 0.9f;
+  return cotton;
+}
+
+RopeLayout RopeLayoutOf(const SceneDesc& scene) {
+  RopeLayout rope;
+  rope.ribs = scene.layout.ribs.value;
+  rope.azimuth0_rad = scene.layout.azimuth0_deg.value * kDeg;
+  rope.fixed_radius_mm = scene.rope.fixed_radius_mm.value;
+  rope.fixed_pulley_radius_mm = scene.rope.fixed_pulley_radius_mm.value;
+  rope.slider_pulley_radius_mm = scene.rope.slider_pulley_radius_mm.value;
+  rope.slider_pulley_offset_mm = scene.rope.slider_pulley_offset_mm.value;
+  rope.drum_radius_mm = scene.rope.drum_radius_mm.value;
+  return rope;
+}
+
+std::vector<Eigen::Vector3d> RopeLoopPath(const RopeState& state, double height_mm) {
+  std::vector<Eigen::Vector3d> path;
+  const std::size_t n = state.pulleys.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // on pulley i from where span i - 1 arrives to where span i leaves, in the pulley's sense
+    const RopePulley& pulley = state.pulleys[i];
+    const Eigen::Vector2d arrive = state.spans[(i + n - 1) % n].p_W_arrive_mm - pulley.p_WC_mm;
+    const double a0 = std::atan2(arrive.y(), arrive.x());
+    const double sweep = (pulley.sense == WrapSense::kCounterClockwise ? 1.0 : -1.0) * state.wrap_rad[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil(std::abs(sweep) / (10.0 * kDeg))));
+    for (int k = 0; k <= steps; ++k) {
+      const double a = a0 + sweep * k / steps;
+      const Eigen::Vector2d p = pulley.p_WC_mm + pulley.radius_mm * Eigen::Vector2d(std::cos(a), std::sin(a));
+      path.emplace_back(p.x(), p.y(), height_mm);
+    }
+  }
+  return path;
+}
+
 std::vector<DirectionalLight> StudioLights(const Camera& camera) {
   const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
   const Eigen::Vector3d right = camera.up_W.cross(back).normalized();
@@ -483,6 +522,18 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
       list.items.push_back(item);
     }
   }
+  // the rope round the slider and fixed pulleys and the drum (thesis App. A.2), when routed
+  if (scene_.rope.present) {
+    const RopeState rope = RopeAt(RopeLayoutOf(scene_), SliderPinRadius(pose, layout_.p1_radius_mm));
+    if (rope.ok()) {
+      DrawItem item;
+      item.frame_mesh = std::make_shared<const TriangleMesh>(
+          TubeMesh(RopeLoopPath(rope, RopeLayout{}.rope_height_mm), 1.0, Eigen::Vector3d::UnitZ(), true, "rope"));
+      item.mesh = item.frame_mesh.get();
+      item.material = CottonRope();
+      list.items.push_back(item);
+    }
+  }
   AddReflectorItem(t_s, &list);
   list.camera = camera;
   list.lights = StudioLights(camera);
@@ -498,9 +549,7 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
   DrawList list;
   // each rib's cotton rope (1.5 mm cord), from its eye on the rib to the top of the central
   // pulley, in the rib's radial plane; hanging when slack
-  Material cotton;
-  cotton.base_color_linear = SrgbToLinear(Eigen::Vector3d(0.86, 0.81, 0.70));
-  cotton.roughness = 0.9f;
+  const Material cotton = CottonRope();
   for (int k = 0; k < layout_.ribs; ++k) {
     const Eigen::Isometry3d X_WH = BayFrame(layout_, k);
     const double theta = angles_deg[static_cast<std::size_t>(k)] * kDeg;

@@ -13,6 +13,7 @@
 #include "animate/reflector_binding.h"
 #include "mechanism/antenna_layout.h"
 #include "mechanism/drive.h"
+#include "mechanism/rope_pulley.h"
 #include "mechanism/seven_bar_ring.h"
 #include "mechanism/torsion_release.h"
 #include "mechanism/six_bar.h"
@@ -39,6 +40,13 @@ struct BoundPart {
   Eigen::Isometry3d X_BM = Eigen::Isometry3d::Identity();
   Material material;
 };
+
+// The scene's [rope] as the rope-pulley module's layout, placed like the six-bars.
+RopeLayout RopeLayoutOf(const SceneDesc& scene);
+
+// The rope loop as drawn: around each pulley on its wrap and straight between, in the rope's plane
+// at `height_mm` above the base plate's top, world mm. The state must be ok().
+std::vector<Eigen::Vector3d> RopeLoopPath(const RopeState& state, double height_mm);
 
 // A key, a fill and a rim light placed relative to the camera, so every view reads its shapes.
 std::vector<DirectionalLight> StudioLights(const Camera& camera);

@@ -15,11 +15,13 @@ constexpr double kPi = 3.14159265358979323846;
 
 TriangleMesh RopeMesh(const Eigen::Vector3d& p_WA, const Eigen::Vector3d& p_WB, double free_length_mm,
                       const Eigen::Vector3d& sag_W, double radius_mm) {
-  TriangleMesh mesh;
-  mesh.name = "rope";
   const Eigen::Vector3d chord = p_WB - p_WA;
   const double span = chord.norm();
-  if (!(span > 1e-9)) return mesh;
+  if (!(span > 1e-9)) {
+    TriangleMesh empty;
+    empty.name = "rope";
+    return empty;
+  }
   const Eigen::Vector3d e = chord / span;
   // the sag's direction square to the chord; any square direction if sag_W is along it
   Eigen::Vector3d down = sag_W - sag_W.dot(e) * e;
@@ -37,22 +39,36 @@ TriangleMesh RopeMesh(const Eigen::Vector3d& p_WA, const Eigen::Vector3d& p_WB, 
     path.push_back(p_WA + u * chord + 4.0 * depth * u * (1.0 - u) * down);
   }
   // the rope lies in the plane of the chord and the sag: one side vector square to it
-  const Eigen::Vector3d side = e.cross(down).normalized();
-  for (std::size_t i = 0; i < path.size(); ++i) {
-    const Eigen::Vector3d along = (path[std::min(i + 1, path.size() - 1)] - path[i > 0 ? i - 1 : 0]).normalized();
+  return TubeMesh(path, radius_mm, e.cross(down).normalized(), false, "rope");
+}
+
+TriangleMesh TubeMesh(const std::vector<Eigen::Vector3d>& path, double radius_mm, const Eigen::Vector3d& side_W,
+                      bool closed, const std::string& name) {
+  TriangleMesh mesh;
+  mesh.name = name;
+  const std::size_t n = path.size();
+  if (n < 2) return mesh;
+  const Eigen::Vector3d side = side_W.normalized();
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t next = closed ? (i + 1) % n : std::min(i + 1, n - 1);
+    const std::size_t prev = closed ? (i + n - 1) % n : (i > 0 ? i - 1 : 0);
+    const Eigen::Vector3d along = (path[next] - path[prev]).normalized();
     const Eigen::Vector3d up = along.cross(side).normalized();
     for (int k = 0; k < kAround; ++k) {
       const double a = 2.0 * kPi * k / kAround;
-      const Eigen::Vector3d n = std::cos(a) * side + std::sin(a) * up;
-      mesh.positions_mm.push_back((path[i] + radius_mm * n).cast<float>());
-      mesh.normals.push_back(n.cast<float>());
+      const Eigen::Vector3d normal = std::cos(a) * side + std::sin(a) * up;
+      mesh.positions_mm.push_back((path[i] + radius_mm * normal).cast<float>());
+      mesh.normals.push_back(normal.cast<float>());
     }
   }
-  for (std::uint32_t i = 0; i + 1 < path.size(); ++i) {
+  const std::uint32_t rings = static_cast<std::uint32_t>(n);
+  const std::uint32_t segments = closed ? rings : rings - 1;
+  for (std::uint32_t i = 0; i < segments; ++i) {
+    const std::uint32_t i1 = (i + 1) % rings;
     for (std::uint32_t k = 0; k < static_cast<std::uint32_t>(kAround); ++k) {
       const std::uint32_t k1 = (k + 1) % kAround;
       const std::uint32_t a = i * kAround + k, b = i * kAround + k1;
-      const std::uint32_t c = (i + 1) * kAround + k1, d = (i + 1) * kAround + k;
+      const std::uint32_t c = i1 * kAround + k1, d = i1 * kAround + k;
       mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
     }
   }

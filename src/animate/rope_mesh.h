@@ -3,6 +3,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <string>
+#include <vector>
 
 #include "core/mesh.h"
 
@@ -13,5 +15,11 @@ namespace unfurl {
 // depth capped at a third of the span; otherwise it is straight. Open ends; smooth normals.
 TriangleMesh RopeMesh(const Eigen::Vector3d& p_WA, const Eigen::Vector3d& p_WB, double free_length_mm,
                       const Eigen::Vector3d& sag_W, double radius_mm);
+
+// A tube of `radius_mm` along `path` (world, mm), for a path that lies in a plane whose normal is
+// `side_W` (each ring is square to the path, spanned by side_W and path tangent x side_W); closed
+// joins the last point to the first. Smooth normals, open ends. Fewer than 2 points: no mesh.
+TriangleMesh TubeMesh(const std::vector<Eigen::Vector3d>& path, double radius_mm, const Eigen::Vector3d& side_W,
+                      bool closed, const std::string& name);
 
 }  // namespace unfurl

@@ -152,19 +152,6 @@ const char kRenderHelp[] =
     "its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
     "peak or [reflector] deviation_range_mm).\n";
 
-// the scene's [rope] as the rope-pulley module's layout, placed like the six-bars
-RopeLayout RopeLayoutOf(const SceneDesc& scene) {
-  RopeLayout rope;
-  rope.ribs = scene.layout.ribs.value;
-  rope.azimuth0_rad = scene.layout.azimuth0_deg.value * kDeg;
-  rope.fixed_radius_mm = scene.rope.fixed_radius_mm.value;
-  rope.fixed_pulley_radius_mm = scene.rope.fixed_pulley_radius_mm.value;
-  rope.slider_pulley_radius_mm = scene.rope.slider_pulley_radius_mm.value;
-  rope.slider_pulley_offset_mm = scene.rope.slider_pulley_offset_mm.value;
-  rope.drum_radius_mm = scene.rope.drum_radius_mm.value;
-  return rope;
-}
-
 // the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
 // is blamed on the [rope] table with the instant
 RopeState RopeStateAt(const SceneDesc& scene, const AntennaAnimation& animation, double t_s) {

@@ -29,8 +29,8 @@ TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {
   const AntennaAnimation animation(DefaultScene());
   const DrawList list = animation.FrameAt(0.0, Camera{});
   // 7 hub parts once (plate, hub, rib-mount bearings, fixed pulleys, drum, feed horn and struts),
-  // 16 per-rib parts (the rib among them) eight times, and the reflector
-  EXPECT_EQ(list.items.size(), 7u + 16u * 8u + 1u);
+  // 16 per-rib parts (the rib among them) eight times, the rope and the reflector
+  EXPECT_EQ(list.items.size(), 7u + 16u * 8u + 2u);
   EXPECT_EQ(list.lights.size(), 3u);
 }
 
@@ -291,6 +291,31 @@ TEST(AntennaAnimationTest, UsersGoreIsBoundToTheGoresAndDeformedWithThem) {
       const Eigen::Vector3f expected = now.mesh.positions_mm[w] + 2.0f * now.mesh.normals[w];
       ASSERT_LT((moved.positions_mm[k * n + v] - expected).norm(), 0.05) << k << " " << v;
     }
+  }
+}
+
+// The rope drawn round the pulleys is the rope-pulley model's loop: its length matches the loop
+// length to the arcs' chords (10 degree steps: 0.13 % short on the wraps), in the rope's plane.
+TEST(AntennaAnimationTest, RopeIsDrawnAsTheModelsLoop) {
+  const SceneDesc scene = DefaultScene();
+  const AntennaAnimation animation(scene);
+  for (const double fraction : {0.0, 0.5, 1.0}) {
+    const SixBarPose pose = animation.PoseAt(animation.TimeAt(fraction));
+    const RopeState rope = RopeAt(RopeLayoutOf(scene), SliderPinRadius(pose, scene.layout.p1_radius_mm.value));
+    ASSERT_TRUE(rope.ok()) << rope.detail;
+    const std::vector<Eigen::Vector3d> path = RopeLoopPath(rope, 25.0);
+    double length = 0;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      length += (path[(i + 1) % path.size()] - path[i]).norm();
+      EXPECT_EQ(path[i].z(), 25.0);
+    }
+    EXPECT_LT(length, rope.loop_length_mm + 1e-6);
+    EXPECT_GT(length, rope.loop_length_mm - 0.0013 * rope.wrap_length_mm - 1e-6) << fraction;
+    bool drawn = false;
+    for (const DrawItem& item : animation.FrameAt(animation.TimeAt(fraction), Camera{}).items) {
+      drawn = drawn || (item.mesh->name == "rope" && item.frame_mesh != nullptr);
+    }
+    EXPECT_TRUE(drawn);
   }
 }
 

@@ -22,7 +22,10 @@ struct Checked {
 // `unfurl check` on a scene whose one part reads `bytes` as file `name` (line 3, column 8), with
 // more [[part]] keys from line 5 on
 Checked CheckPart(const std::string& name, const std::string& bytes, const std::string& more_keys = "") {
-  const std::filesystem::path dir = testing::ScratchDir("import_cli_" + std::filesystem::path(name).stem().string());
+  // a folder of its own per test and file: ctest runs tests in parallel, and two use the same name
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path dir =
+      testing::ScratchDir("import_cli_" + test + "_" + std::filesystem::path(name).stem().string());
   Checked c;
   c.mesh = (dir / name).string();
   if (bytes != "(none)") testing::WriteBytes(c.mesh, bytes);
