@@ -132,10 +132,31 @@ double ColorBarReserve(const AntennaAnimation& animation, const RenderOptions& o
   return std::min(0.5, ColorBarReservePx(DeviationBar(animation), options.height) / options.width);
 }
 
-// one frame as the renderer draws it, with the colour bar over it when the reflector is coloured
-Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera) {
+// the caption of a frame at `t_s`: the scene's title, then on a line of its own (so that a long
+// title, cut short, never hides it) the time and the share of the deployment in time,
+// "t = 4.00 s · 50 % deployed"
+std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
+  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
+  const double fraction = t1 > t0 ? (t_s - t0) / (t1 - t0) : 1.0;  // TimeAt inverted
+  char when[64];
+  std::snprintf(when, sizeof when, "t = %.2f s \u00b7 %.0f %% deployed", t_s, 100.0 * fraction);
+  const std::string& title = animation.scene().title.value;
+  return title.empty() ? std::string(when) : title + "\n" + when;
+}
+
+// one frame of `view` as the renderer draws it, with the overlays `view` asks for and the colour
+// bar when the reflector is coloured
+Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
+                  const ViewDesc& view) {
   Image image = renderer.Render(animation.FrameAt(t_s, camera));
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
+  if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), &image);
+  if (view.scale_bar.value) {
+    // perspective: the scale holds at the target's depth only, nearer parts look longer
+    const double distance_mm = (camera.p_WEye - camera.p_WTarget).norm();
+    const double mm_per_pixel = 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
+    DrawScaleBar(mm_per_pixel, &image);
+  }
   return image;
 }
 
@@ -356,7 +377,7 @@ int RunRender(const std::vector<std::string>& args) {
     std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
     for (int i = 0; i < frames; ++i) {
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
-      const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera);
+      const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
       const std::vector<std::uint8_t> png = EncodePng(image);
       out.Write("frames/" + FrameName(name, i), png);
       for (std::size_t f = 0; f < std::size(figures); ++f) {
@@ -367,7 +388,7 @@ int RunRender(const std::vector<std::string>& args) {
     for (std::size_t f = 0; f < std::size(figures); ++f) {
       if (figure_png[f].empty()) {
         const double t = animation.TimeAt(figures[f].second);
-        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, camera));
+        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, camera, view));
       }
       out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
     }
@@ -415,7 +436,7 @@ int RunStill(const std::vector<std::string>& args) {
   Renderer renderer(options);
   const Camera camera = animation.FrameView(view, static_cast<double>(options.width) / options.height,
                                             ColorBarReserve(animation, options));
-  const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera);
+  const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
   WriteFileAtomically(path, EncodePng(image));

@@ -1,5 +1,5 @@
-// The colour bar overlay (overlay.h): the frame is copied into a Cairo image surface, drawn on,
-// and copied back.
+// The overlays (overlay.h): the frame is copied into a Cairo image surface, drawn on, and copied
+// back.
 #include "plot/overlay.h"
 
 #include <cairo.h>
@@ -54,6 +54,22 @@ void Validate(const ColorBar& bar) {
   }
 }
 
+// the overlays' text size, padding and margin from the edge of the picture
+struct TextLayout {
+  double font = 0, pad = 0, margin = 0;
+};
+
+// selects the overlays' font on `cr` for a picture `height` px tall: 2.4 % of it (13 px at 540),
+// 9 px or more
+TextLayout TextLayoutFor(cairo_t* cr, double height) {
+  TextLayout t;
+  t.font = std::max(9.0, 0.024 * height);
+  t.pad = 0.6 * t.font;
+  t.margin = 1.2 * t.font;
+  SetFont(cr, t.font, false);
+  return t;
+}
+
 // The bar's layout in a picture `height` px tall, from the font's metrics on `cr`.
 struct BarLayout {
   double font = 0, bar_h = 0, bar_w = 0, pad = 0, tick = 0;
@@ -63,12 +79,12 @@ struct BarLayout {
 };
 
 BarLayout LayOut(cairo_t* cr, const ColorBar& bar, double height) {
-  // sizes from the picture's height: a bar 40 % of it tall, text 2.4 % (13 px at 540), 9 px or more
+  // sizes from the picture's height: a bar 40 % of it tall, text as TextLayoutFor sizes it
   BarLayout l;
-  l.font = std::max(9.0, 0.024 * height);
+  const TextLayout t = TextLayoutFor(cr, height);
+  l.font = t.font;
   l.bar_h = 0.40 * height;
   l.bar_w = std::max(8.0, 0.022 * height);
-  SetFont(cr, l.font, false);
   const FontLine line = LineOf(cr);
   l.ticks = NiceTicks(bar.lo, bar.hi, 5, true, true);
   double label_w = 0;
@@ -76,55 +92,76 @@ BarLayout LayOut(cairo_t* cr, const ColorBar& bar, double height) {
     l.labels.push_back(FormatTickLabel(v, l.ticks.decimals));
     label_w = std::max(label_w, TextWidth(cr, l.labels.back()));
   }
-  l.pad = 0.6 * l.font;
+  l.pad = t.pad;
   l.tick = 0.4 * l.font;
   l.panel_w = std::max(l.bar_w + l.tick + l.pad + label_w, TextWidth(cr, bar.title)) + 2 * l.pad;
   l.panel_h = line.height() + l.pad + l.bar_h + line.height() + 2 * l.pad;
-  l.right_margin = 1.2 * l.font;
+  l.right_margin = t.margin;
   return l;
 }
 
-}  // namespace
-
-double ColorBarReservePx(const ColorBar& bar, int image_height) {
-  Validate(bar);
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
-  cairo_t* cr = cairo_create(surface);
-  const BarLayout l = LayOut(cr, bar, image_height);
-  cairo_destroy(cr);
-  cairo_surface_destroy(surface);
-  return l.panel_w + 2 * l.right_margin;
+// a translucent white panel, so that what is drawn on it reads on any background; leaves the
+// source at the overlays' dark grey
+void Panel(cairo_t* cr, double x, double y, double w, double h) {
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.82);
+  cairo_rectangle(cr, x, y, w, h);
+  cairo_fill(cr);
+  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
 }
 
-void DrawColorBar(const ColorBar& bar, Image* image) {
-  Validate(bar);
+// `text` cut at a character boundary and ended with an ellipsis so that it is at most `max_w`
+// wide in the current font; `text` itself when it fits
+std::string Elide(cairo_t* cr, const std::string& text, double max_w) {
+  if (TextWidth(cr, text) <= max_w) return text;
+  constexpr char kEllipsis[] = "\xe2\x80\xa6";  // U+2026
+  std::string cut = text;
+  while (!cut.empty()) {
+    // drop the last UTF-8 character: its continuation bytes, then its lead byte
+    while (!cut.empty() && (static_cast<unsigned char>(cut.back()) & 0xc0) == 0x80) cut.pop_back();
+    if (!cut.empty()) cut.pop_back();
+    while (!cut.empty() && cut.back() == ' ') cut.pop_back();
+    if (TextWidth(cr, cut + kEllipsis) <= max_w) break;
+  }
+  return cut + kEllipsis;
+}
+
+// copies `image` into a Cairo surface, calls `draw` on it and copies the result back; `what`
+// names the overlay in a SystemError when Cairo fails
+template <typename Draw>
+void DrawOnto(Image* image, const char* what, const Draw& draw) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, image->width, image->height);
   if (cairo_surface_status(surface) != CAIRO_STATUS_SUCCESS) {
     const cairo_status_t status = cairo_surface_status(surface);
     cairo_surface_destroy(surface);
-    throw SystemError("colour bar", std::string("cairo: ") + cairo_status_to_string(status));
+    throw SystemError(what, std::string("cairo: ") + cairo_status_to_string(status));
   }
   cairo_surface_flush(surface);
   const int stride = cairo_image_surface_get_stride(surface);
   ToCairo(*image, cairo_image_surface_get_data(surface), stride);
   cairo_surface_mark_dirty(surface);
   cairo_t* cr = cairo_create(surface);
+  draw(cr);
+  const cairo_status_t status = cairo_status(cr);
+  cairo_destroy(cr);
+  cairo_surface_flush(surface);
+  if (status == CAIRO_STATUS_SUCCESS) FromCairo(cairo_image_surface_get_data(surface), stride, image);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS) throw SystemError(what, std::string("cairo: ") + cairo_status_to_string(status));
+}
 
-  const double h = image->height;
+// the colour bar on `cr`, over a picture `width` x `height` px
+void DrawColorBarOn(cairo_t* cr, const ColorBar& bar, int width, int height) {
+  const double h = height;
   const BarLayout l = LayOut(cr, bar, h);
   const FontLine line = LineOf(cr);
   const double font = l.font, pad = l.pad, tick = l.tick, bar_w = l.bar_w, bar_h = l.bar_h;
   const double panel_w = l.panel_w, panel_h = l.panel_h;
   const AxisTicks& ticks = l.ticks;
   const std::vector<std::string>& labels = l.labels;
-  const double panel_x = std::round(image->width - panel_w - l.right_margin);
+  const double panel_x = std::round(width - panel_w - l.right_margin);
   const double panel_y = std::round(0.5 * (h - panel_h));
 
-  // the panel, so the bar reads on any background
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.82);
-  cairo_rectangle(cr, panel_x, panel_y, panel_w, panel_h);
-  cairo_fill(cr);
-  cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+  Panel(cr, panel_x, panel_y, panel_w, panel_h);
   cairo_move_to(cr, panel_x + pad, panel_y + pad + line.ascent);
   cairo_show_text(cr, bar.title.c_str());
 
@@ -153,14 +190,105 @@ void DrawColorBar(const ColorBar& bar, Image* image) {
     cairo_move_to(cr, bx + bar_w + tick + 0.3 * font, y + 0.5 * (line.ascent - line.descent));
     cairo_show_text(cr, labels[i].c_str());
   }
-  const cairo_status_t status = cairo_status(cr);
+}
+
+}  // namespace
+
+double ColorBarReservePx(const ColorBar& bar, int image_height) {
+  Validate(bar);
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  const BarLayout l = LayOut(cr, bar, image_height);
   cairo_destroy(cr);
-  cairo_surface_flush(surface);
-  if (status == CAIRO_STATUS_SUCCESS) FromCairo(cairo_image_surface_get_data(surface), stride, image);
   cairo_surface_destroy(surface);
-  if (status != CAIRO_STATUS_SUCCESS) {
-    throw SystemError("colour bar", std::string("cairo: ") + cairo_status_to_string(status));
+  return l.panel_w + 2 * l.right_margin;
+}
+
+void DrawColorBar(const ColorBar& bar, Image* image) {
+  Validate(bar);
+  DrawOnto(image, "colour bar", [&](cairo_t* cr) { DrawColorBarOn(cr, bar, image->width, image->height); });
+}
+
+void DrawCaption(const std::string& text, Image* image) {
+  if (text.empty()) return;
+  DrawOnto(image, "caption", [&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, image->height);
+    const FontLine line = LineOf(cr);
+    // each line cut so that the panel ends by 60 % of the width, leaving the rest to the scale bar
+    std::vector<std::string> lines;
+    double text_w = 0;
+    for (std::size_t begin = 0; begin <= text.size();) {
+      const std::size_t newline = std::min(text.find('\n', begin), text.size());
+      lines.push_back(Elide(cr, text.substr(begin, newline - begin), 0.6 * image->width - t.margin - 2 * t.pad - 1));
+      text_w = std::max(text_w, TextWidth(cr, lines.back()));
+      begin = newline + 1;
+    }
+    const double panel_w = std::ceil(text_w + 2 * t.pad);
+    const double panel_h = std::ceil(lines.size() * line.height() + 2 * t.pad);
+    const double panel_x = std::round(t.margin);
+    const double panel_y = std::round(image->height - t.margin - panel_h);
+    Panel(cr, panel_x, panel_y, panel_w, panel_h);
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      cairo_move_to(cr, panel_x + t.pad, panel_y + t.pad + i * line.height() + line.ascent);
+      cairo_show_text(cr, lines[i].c_str());
+    }
+  });
+}
+
+double NiceLength(double length) {
+  if (!(std::isfinite(length) && length > 0)) {
+    throw InputError("scale bar: a nice length needs a finite positive length, got " + FormatShortest(length));
   }
+  // the decade below, then the step of 1, 2, 5 or 10 nearest on a log scale; a negative power
+  // divides, so that 0.2 is the double nearest 0.2
+  const int k = static_cast<int>(std::floor(std::log10(length)));
+  const double decade = k >= 0 ? std::pow(10.0, k) : 1.0 / std::pow(10.0, -k);
+  double best = decade;
+  for (const double m : {2.0, 5.0, 10.0}) {
+    if (std::abs(std::log(m * decade / length)) < std::abs(std::log(best / length))) best = m * decade;
+  }
+  return best;
+}
+
+double ScaleBarLengthMm(double mm_per_pixel, int image_width) {
+  if (!(std::isfinite(mm_per_pixel) && mm_per_pixel > 0)) {
+    throw InputError("scale bar: mm per pixel must be finite and positive, got " + FormatShortest(mm_per_pixel));
+  }
+  return NiceLength(0.2 * image_width * mm_per_pixel);
+}
+
+void DrawScaleBar(double mm_per_pixel, Image* image) {
+  const double length_mm = ScaleBarLengthMm(mm_per_pixel, image->width);
+  DrawOnto(image, "scale bar", [&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, image->height);
+    const FontLine line = LineOf(cr);
+    const std::string label = FormatShortest(length_mm) + " mm";
+    // whole pixels, so that the bar is as long as it says to the pixel and its edges are crisp
+    const double bar_px = std::max(1.0, std::round(length_mm / mm_per_pixel));
+    const double bar_t = std::max(2.0, std::round(0.3 * t.font));
+    const double tick_w = std::max(1.0, std::round(0.15 * t.font));
+    const double tick_ext = std::round(0.35 * t.font);
+    const double gap = std::round(0.3 * t.font);
+    const double panel_w = std::ceil(std::max(bar_px, TextWidth(cr, label)) + 2 * t.pad);
+    const double panel_h = std::ceil(line.height() + gap + 2 * tick_ext + bar_t + 2 * t.pad);
+    const double panel_x = std::round(image->width - t.margin - panel_w);
+    const double panel_y = std::round(image->height - t.margin - panel_h);
+    Panel(cr, panel_x, panel_y, panel_w, panel_h);
+
+    // the label centred over the bar
+    const double x0 = std::round(panel_x + 0.5 * (panel_w - bar_px));
+    const double baseline = std::round(panel_y + t.pad + line.ascent);
+    cairo_move_to(cr, x0 + 0.5 * (bar_px - TextWidth(cr, label)), baseline);
+    cairo_show_text(cr, label.c_str());
+
+    // the bar, and its end ticks inside its length so that they do not lengthen it
+    const double tick_y = std::round(baseline + line.descent + gap);
+    const double bar_y = tick_y + tick_ext;
+    cairo_rectangle(cr, x0, bar_y, bar_px, bar_t);
+    cairo_rectangle(cr, x0, tick_y, tick_w, bar_t + 2 * tick_ext);
+    cairo_rectangle(cr, x0 + bar_px - tick_w, tick_y, tick_w, bar_t + 2 * tick_ext);
+    cairo_fill(cr);
+  });
 }
 
 }  // namespace unfurl

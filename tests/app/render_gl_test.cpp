@@ -2,6 +2,7 @@
 // tells the truth, that reruns are byte-identical, and the deployed figure against its golden image.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <regex>
 
 #include "app/run_unfurl.h"
@@ -17,6 +18,7 @@ using testing::ReadText;
 using testing::RunResult;
 using testing::RunUnfurl;
 using testing::ScratchDir;
+using testing::WriteText;
 
 std::vector<std::uint8_t> Bytes(const fs::path& path) {
   const std::string text = ReadText(path);
@@ -234,6 +236,42 @@ TEST(ReflectorRenderTest, GoresAreDrawnAndColouredByDeviation) {
   EXPECT_GT(golden, gold.width * gold.height / 8);  // the dish, under the feed standing above it
   EXPECT_GT(purple, 200);
   EXPECT_GT(bar_yellow, 4);  // columns across the bar
+}
+
+// A view with caption = true draws its caption: dark text on a light panel at the bottom-left,
+// where the plain still has none, and the rest of the picture unchanged. The scene is a copy of
+// six_bar.toml with its part files found from the source tree.
+TEST(OverlayRenderTest, CaptionIsDrawnWhereTheViewAsksForIt) {
+  const fs::path dir = ScratchDir("caption_render");
+  std::string text = ReadText(fs::path(UNFURL_SOURCE_DIR) / "scenes/six_bar.toml");
+  for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../", at)) {
+    text.replace(at + 1, 2, UNFURL_SOURCE_DIR "/scenes/..");
+  }
+  const std::size_t fov = text.find("fov_deg = 30.0\n", text.find("[[view]]"));
+  ASSERT_NE(fov, std::string::npos);
+  text.insert(fov, "caption = true\n");
+  const std::string scene = WriteText(dir / "captioned.toml", text);
+  RunResult r = RunUnfurl("still scenes/six_bar.toml --at 0.5 --size 320x180 -o " + (dir / "plain.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunUnfurl("still " + scene + " --at 0.5 --size 320x180 -o " + (dir / "captioned.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image plain = ReadPng((dir / "plain.png").string());
+  const Image captioned = ReadPng((dir / "captioned.png").string());
+  auto dark_bottom_left = [](const Image& image) {
+    int dark = 0;
+    for (int y = image.height * 3 / 4; y < image.height; ++y) {
+      for (int x = 0; x < image.width * 6 / 10; ++x) {
+        const std::uint8_t* p = image.Pixel(x, y);
+        dark += p[0] < 80 && p[1] < 80 && p[2] < 80;
+      }
+    }
+    return dark;
+  };
+  EXPECT_GT(dark_bottom_left(captioned), dark_bottom_left(plain) + 50);
+  // above the caption's panel the two pictures are the same bytes
+  const std::size_t top = static_cast<std::size_t>(plain.width) * (plain.height * 3 / 4) * 4;
+  ASSERT_EQ(plain.rgba.size(), captioned.rgba.size());
+  EXPECT_TRUE(std::equal(plain.rgba.begin(), plain.rgba.begin() + top, captioned.rgba.begin()));
 }
 
 // A machine that cannot give an OpenGL 4.5 core context is a failure of the machine: exit 3, the

@@ -173,6 +173,28 @@ fov_deg = 45.5
   EXPECT_EQ(scene.views[1].loc.line, 5);
 }
 
+TEST(SceneParserTest, ViewOverlaysAreOffUnlessAsked) {
+  const SceneDesc scene = ParseScene(R"(
+[[view]]
+name = "plain"
+[[view]]
+name = "annotated"
+caption = true
+scale_bar = true
+)",
+                                     "s.toml");
+  ASSERT_EQ(scene.views.size(), 2u);
+  EXPECT_FALSE(scene.views[0].caption.value);
+  EXPECT_FALSE(scene.views[0].scale_bar.value);
+  EXPECT_TRUE(scene.views[1].caption.value);
+  EXPECT_TRUE(scene.views[1].scale_bar.value);
+  EXPECT_EQ(scene.views[1].scale_bar.loc.line, 7);
+  // the view made when there is none has neither
+  const SceneDesc none = ParseScene("", "s.toml");
+  EXPECT_FALSE(none.views[0].caption.value);
+  EXPECT_FALSE(none.views[0].scale_bar.value);
+}
+
 // error paths: each checks the whole message
 
 TEST(SceneParserErrorTest, MissingFile) {
@@ -295,6 +317,14 @@ TEST(SceneParserErrorTest, UnknownKeyInPartAndView) {
             "s.toml:3:1: error: unknown key 'colour' in [[part]]; did you mean 'color'?");
   EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\n[[view]]\nname = \"b\"\nfov = 20\n"),
             "s.toml:5:1: error: unknown key 'fov' in [[view]]; did you mean 'fov_deg'?");
+}
+
+TEST(SceneParserErrorTest, ViewOverlayKeysAreTyped) {
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\ncaption = 1\n"), "s.toml:3:11: error: 'caption' must be true or false");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\nscale_bar = \"yes\"\n"),
+            "s.toml:3:13: error: 'scale_bar' must be true or false");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\nscalebar = true\n"),
+            "s.toml:3:1: error: unknown key 'scalebar' in [[view]]; did you mean 'scale_bar'?");
 }
 
 TEST(SceneParserErrorTest, UnknownTable) {
