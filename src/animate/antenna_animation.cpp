@@ -77,6 +77,19 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
   SetUpReflector();
 }
 
+double AntennaAnimation::DeployedFraction(double t_s) const {
+  if (release_) {
+    const double stowed = scene_.release.stowed_deg.value, deployed = scene_.release.deployed_deg.value;
+    double sum = 0;
+    const std::vector<double> angles = ReleaseAnglesAt(t_s);
+    for (const double a : angles) sum += (stowed - a) / (stowed - deployed);
+    return angles.empty() ? 1.0 : std::clamp(sum / static_cast<double>(angles.size()), 0.0, 1.0);
+  }
+  const double r0 = PoseAt(TimeAt(0.0)).rocker_rad, r1 = PoseAt(TimeAt(1.0)).rocker_rad;
+  if (!(std::abs(r1 - r0) > 1e-12)) return 1.0;
+  return std::clamp((PoseAt(t_s).rocker_rad - r0) / (r1 - r0), 0.0, 1.0);
+}
+
 std::vector<Eigen::Isometry3d> AntennaAnimation::RibPosesAt(double t_s) const {
   std::vector<Eigen::Isometry3d> poses;
   if (release_) {

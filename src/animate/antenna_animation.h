@@ -91,6 +91,11 @@ class AntennaAnimation {
   // simulation's samples, the rest from the nearer sample
   std::vector<RibSample> ReleaseStateAt(double t_s) const;
 
+  // how far the ribs have opened at time t, 0 stowed to 1 deployed: the rocker's (and rib's) angle
+  // from its value at the drive's start to its value at the end, or for a torsion-spring scene
+  // the ribs' mean elevation from stowed_deg to deployed_deg. Not the share of the time: a
+  // released rib opens in the first part of the run and latches.
+  double DeployedFraction(double t_s) const;
   // each rib body's pose at time t, in azimuth order: the six-bar's rocker (which carries the
   // rib), or the torsion-spring rib's turned hinge frame
   std::vector<Eigen::Isometry3d> RibPosesAt(double t_s) const;

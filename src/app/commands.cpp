@@ -133,13 +133,12 @@ double ColorBarReserve(const AntennaAnimation& animation, const RenderOptions& o
 }
 
 // the caption of a frame at `t_s`: the scene's title, then on a line of its own (so that a long
-// title, cut short, never hides it) the time and the share of the deployment in time,
-// "t = 4.00 s · 50 % deployed"
+// title, cut short, never hides it) the time and how far the ribs have opened,
+// "t = 4.00 s · 50 % deployed" (AntennaAnimation::DeployedFraction)
 std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
-  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
-  const double fraction = t1 > t0 ? (t_s - t0) / (t1 - t0) : 1.0;  // TimeAt inverted
   char when[64];
-  std::snprintf(when, sizeof when, "t = %.2f s \u00b7 %.0f %% deployed", t_s, 100.0 * fraction);
+  std::snprintf(when, sizeof when, "t = %.2f s \u00b7 %.0f %% deployed", t_s,
+                100.0 * animation.DeployedFraction(t_s));
   const std::string& title = animation.scene().title.value;
   return title.empty() ? std::string(when) : title + "\n" + when;
 }

@@ -319,5 +319,22 @@ TEST(AntennaAnimationTest, RopeIsDrawnAsTheModelsLoop) {
   }
 }
 
+// The caption's "% deployed" is how far the ribs have opened, not the share of the time: 0 and 1
+// at the drive's ends and rising with the rocker; a released rib is fully open (latched) well
+// before the run ends.
+TEST(AntennaAnimationTest, DeployedFractionFollowsTheRibs) {
+  const AntennaAnimation six(DefaultScene());
+  EXPECT_NEAR(six.DeployedFraction(six.TimeAt(0.0)), 0.0, 1e-12);
+  EXPECT_NEAR(six.DeployedFraction(six.TimeAt(1.0)), 1.0, 1e-12);
+  const SixBarPose a = six.PoseAt(six.TimeAt(0.0)), h = six.PoseAt(six.TimeAt(0.5)), b = six.PoseAt(six.TimeAt(1.0));
+  EXPECT_NEAR(six.DeployedFraction(six.TimeAt(0.5)), (h.rocker_rad - a.rocker_rad) / (b.rocker_rad - a.rocker_rad), 1e-12);
+  const AntennaAnimation fixture(LoadScene(std::string(UNFURL_SOURCE_DIR) + "/scenes/two_rib_fixture.toml"));
+  EXPECT_NEAR(fixture.DeployedFraction(0.0), 0.0, 1e-9);   // held stowed at release
+  EXPECT_NEAR(fixture.DeployedFraction(15.0), 1.0, 1e-9);  // latched at 12.5 s
+  const double mid = fixture.DeployedFraction(6.0);
+  EXPECT_GT(mid, 0.05);
+  EXPECT_LT(mid, 0.95);
+}
+
 }  // namespace
 }  // namespace unfurl
