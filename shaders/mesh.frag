@@ -82,22 +82,22 @@ vec2 EnvironmentBrdf(float roughness, float n_dot_v) {
   return vec2(-1.04, 1.04) * a004 + r.zw;
 }
 
-// Fraction of the key light reaching p_W: 3x3 taps of the hardware 2x2 compare filter, spaced
-// 1.5 texels, so edges are soft over about five texels. The point is pushed along the normal,
-// more at grazing light, to keep acne off lit faces without a large depth bias.
+// Fraction of the key light reaching p_W: four taps of the hardware 2x2 compare filter, one texel
+// diagonally either way, so edges are soft over about four texels. (Nine taps 1.5 texels apart
+// cost about a third of the shading under 4x MSAA, where llvmpipe shades every sample, and looked
+// the same.) The point is pushed along the normal, more at grazing light, to keep acne off lit
+// faces without a large depth bias.
 float KeyLightVisibility(vec3 p_W, vec3 n_W, float n_dot_l) {
   float push_mm = u_shadow_texel_mm * (1.0 + 2.0 * (1.0 - n_dot_l));
   vec4 p_S = u_T_SW * vec4(p_W + n_W * push_mm, 1.0);
   vec3 uvz = p_S.xyz / p_S.w * 0.5 + 0.5;
   if (any(lessThan(uvz, vec3(0.0))) || any(greaterThan(uvz, vec3(1.0)))) return 1.0;
-  vec2 step_uv = 1.5 / vec2(textureSize(u_shadow_map, 0));
-  float lit = 0.0;
-  for (int j = -1; j <= 1; ++j) {
-    for (int i = -1; i <= 1; ++i) {
-      lit += texture(u_shadow_map, vec3(uvz.xy + vec2(i, j) * step_uv, uvz.z - 1e-4));
-    }
-  }
-  return lit / 9.0;
+  vec2 step_uv = 1.0 / vec2(textureSize(u_shadow_map, 0));
+  float z = uvz.z - 1e-4;
+  return 0.25 * (texture(u_shadow_map, vec3(uvz.xy + vec2(-1.0, -1.0) * step_uv, z)) +
+                 texture(u_shadow_map, vec3(uvz.xy + vec2(1.0, -1.0) * step_uv, z)) +
+                 texture(u_shadow_map, vec3(uvz.xy + vec2(-1.0, 1.0) * step_uv, z)) +
+                 texture(u_shadow_map, vec3(uvz.xy + vec2(1.0, 1.0) * step_uv, z)));
 }
 
 void main() {
