@@ -622,6 +622,37 @@ Eigen::AlignedBox3d AntennaAnimation::BoundsAt(double t_s) const {
   return box;
 }
 
+namespace {
+
+// An orthographic camera looking along -back that holds every point: the picture's half-height
+// the larger of the points' spread up and across (over the aspect of the part kept free), centred
+// on them, then turned so that the free part is on the left; the eye behind every point.
+Camera FrameOrthographic(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& back,
+                         const Eigen::Vector3d& right, const Eigen::Vector3d& up, double aspect_full,
+                         double keep, double fill) {
+  double x_min = 1e300, x_max = -1e300, y_min = 1e300, y_max = -1e300, z_min = 1e300, z_max = -1e300;
+  for (const Eigen::Vector3d& p : points) {
+    x_min = std::min(x_min, p.dot(right)), x_max = std::max(x_max, p.dot(right));
+    y_min = std::min(y_min, p.dot(up)), y_max = std::max(y_max, p.dot(up));
+    z_min = std::min(z_min, p.dot(back)), z_max = std::max(z_max, p.dot(back));
+  }
+  const double half_height =
+      std::max({0.5 * (y_max - y_min), 0.5 * (x_max - x_min) / (aspect_full * keep), 1.0}) / fill;
+  const double depth = std::max(z_max - z_min, 1.0);
+  Camera camera;
+  camera.orthographic = true;
+  camera.ortho_half_height_mm = half_height;
+  camera.p_WTarget = 0.5 * (x_min + x_max) * right + 0.5 * (y_min + y_max) * up + 0.5 * (z_min + z_max) * back +
+                     (1.0 - keep) * half_height * aspect_full * right;
+  camera.p_WEye = camera.p_WTarget + depth * back;  // half the depth behind the nearest point
+  camera.up_W = Eigen::Vector3d::UnitZ();
+  camera.near_mm = 0.25 * depth;
+  camera.far_mm = 1.75 * depth;
+  return camera;
+}
+
+}  // namespace
+
 Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, double reserve_right) const {
   // frame in the part of the picture left free, then turn the camera so that part is on the left
   const double keep = 1.0 - std::clamp(reserve_right, 0.0, 0.5);
@@ -648,9 +679,10 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, dou
                              std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
   const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
   const Eigen::Vector3d up = back.cross(right);
+  constexpr double kFill = 0.94;  // the widest point reaches 94 % of the half-width or half-height
+  if (view.projection.value == "orthographic") return FrameOrthographic(points, back, right, up, aspect_full, keep, kFill);
   const double tan_y = std::tan(0.5 * view.fov_deg.value * kDeg);
   const double tan_x = tan_y * aspect;
-  constexpr double kFill = 0.94;  // the widest point reaches 94 % of the half-width or half-height
 
   // the nearest distance at which every point is inside the frustum, then re-aim at the middle of
   // what the camera sees; three rounds centre the picture to well under a pixel's worth

@@ -31,7 +31,7 @@ struct DrawItem {
   Material material;
 };
 
-// A perspective camera in world coordinates, millimetres.
+// A perspective (or orthographic) camera in world coordinates, millimetres.
 struct Camera {
   Eigen::Vector3d p_WEye{0, -3000, 1500};
   Eigen::Vector3d p_WTarget{0, 0, 0};
@@ -39,6 +39,10 @@ struct Camera {
   double fov_y_deg = 30.0;
   double near_mm = 10.0;
   double far_mm = 100000.0;
+  // orthographic: parallel rays along the eye-to-target line, the picture ortho_half_height_mm
+  // high either side of the target (fov_y_deg unused); for CAD-like front, side and top views
+  bool orthographic = false;
+  double ortho_half_height_mm = 1000.0;
 };
 
 // A directional light; direction_W points from the scene toward the light.

@@ -151,9 +151,12 @@ Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double 
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
   if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), &image);
   if (view.scale_bar.value) {
-    // perspective: the scale holds at the target's depth only, nearer parts look longer
+    // perspective: the scale holds at the target's depth only, nearer parts look longer;
+    // orthographic: everywhere
     const double distance_mm = (camera.p_WEye - camera.p_WTarget).norm();
-    const double mm_per_pixel = 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
+    const double mm_per_pixel =
+        camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image.height
+                            : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
     DrawScaleBar(mm_per_pixel, &image);
   }
   return image;

@@ -81,9 +81,27 @@ Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
   return X_CW;
 }
 
-// OpenGL perspective projection, camera frame C to clip space D (depth -1 at near, +1 at far).
-// Throws InputError for a field of view outside (0, 180) degrees or near/far out of order.
+// OpenGL perspective or orthographic projection, camera frame C to clip space D (depth -1 at
+// near, +1 at far). Throws InputError for a field of view outside (0, 180) degrees, a
+// non-positive orthographic height, or near/far out of order.
 Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
+  if (camera.orthographic) {
+    const double h = camera.ortho_half_height_mm;
+    if (!(h > 0.0 && std::isfinite(h))) {
+      throw InputError("camera: ortho_half_height_mm must be positive, got " + std::to_string(h));
+    }
+    if (!(camera.far_mm > camera.near_mm)) {
+      throw InputError("camera: need near_mm < far_mm, got " + std::to_string(camera.near_mm) + " and " +
+                       std::to_string(camera.far_mm));
+    }
+    const double n = camera.near_mm, fa = camera.far_mm;
+    Eigen::Matrix4d T_DC = Eigen::Matrix4d::Identity();
+    T_DC(0, 0) = 1.0 / (h * aspect);
+    T_DC(1, 1) = 1.0 / h;
+    T_DC(2, 2) = -2.0 / (fa - n);
+    T_DC(2, 3) = -(fa + n) / (fa - n);
+    return T_DC;
+  }
   if (!(camera.fov_y_deg > 0.0 && camera.fov_y_deg < 180.0)) {
     throw InputError("camera: fov_y_deg must be within (0, 180), got " +
                      std::to_string(camera.fov_y_deg));

@@ -174,7 +174,8 @@ struct ViewDesc {
   Param<std::string> name;
   Param<double> azimuth_deg;    // from world +x toward +y
   Param<double> elevation_deg;  // above the base plate's plane
-  Param<double> fov_deg;        // vertical field of view
+  Param<double> fov_deg;        // vertical field of view (perspective)
+  Param<std::string> projection;  // "perspective" or "orthographic"
   Param<bool> caption;          // the title, time and deployed share at the bottom-left
   Param<bool> scale_bar;        // a bar of a nice length in mm, true at the camera target's depth
   SourceLoc loc;

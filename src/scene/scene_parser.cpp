@@ -721,13 +721,15 @@ class SceneParser {
     RequireClosedRange(v.elevation_deg, "elevation_deg", -89.0, 89.0);
     v.fov_deg = r.Number("fov_deg", 30.0);
     RequireOpenRange(v.fov_deg, "fov_deg", 1.0, 170.0);
+    v.projection = r.String("projection", "perspective");
+    RequireOneOf(v.projection, "projection", Names{"perspective", "orthographic"});
     v.caption = r.Boolean("caption", false);
     v.scale_bar = r.Boolean("scale_bar", false);
     return v;
   }
 
   std::vector<ViewDesc> ParseViews(const toml::table& root) const {
-    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "caption", "scale_bar"};
+    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "caption", "scale_bar"};
     std::vector<ViewDesc> views;
     for (const toml::table* table : ArrayOfTables(root, "view")) {
       views.push_back(
@@ -742,6 +744,7 @@ class SceneParser {
       v.azimuth_deg = {-60.0, v.loc};
       v.elevation_deg = {24.0, v.loc};
       v.fov_deg = {30.0, v.loc};
+      v.projection = {"perspective", v.loc};
       v.caption = {false, v.loc};
       v.scale_bar = {false, v.loc};
       views.push_back(v);

@@ -336,5 +336,36 @@ TEST(AntennaAnimationTest, DeployedFractionFollowsTheRibs) {
   EXPECT_LT(mid, 0.95);
 }
 
+// An orthographic view holds every vertex of every instant inside the picture, and the widest
+// spread fills 94 % of it, whichever is the limit.
+TEST(AntennaAnimationTest, OrthographicViewFramesTheAntenna) {
+  SceneDesc scene = DefaultScene();
+  ViewDesc view = scene.views[0];
+  view.azimuth_deg.value = -90;
+  view.elevation_deg.value = 0;
+  view.projection.value = "orthographic";
+  const AntennaAnimation animation(scene);
+  const double aspect = 16.0 / 9.0;
+  const Camera camera = animation.FrameView(view, aspect);
+  ASSERT_TRUE(camera.orthographic);
+  const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
+  EXPECT_LT((back - Eigen::Vector3d(0, -1, 0)).norm(), 1e-12);
+  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  const Eigen::Vector3d up = back.cross(right);
+  double x = 0, y = 0;
+  for (const double fraction : {0.0, 0.5, 1.0}) {
+    for (const DrawItem& item : animation.FrameAt(animation.TimeAt(fraction), camera).items) {
+      for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) {
+        const Eigen::Vector3d c = item.X_WM * p_M.cast<double>() - camera.p_WTarget;
+        x = std::max(x, std::abs(c.dot(right)) / (camera.ortho_half_height_mm * aspect));
+        y = std::max(y, std::abs(c.dot(up)) / camera.ortho_half_height_mm);
+        ASSERT_GT((camera.p_WEye - camera.p_WTarget).norm() - c.dot(back), camera.near_mm);  // in front
+      }
+    }
+  }
+  EXPECT_LE(std::max(x, y), 0.94 + 1e-9);
+  EXPECT_GT(std::max(x, y), 0.90);  // the sampled instants are the framing's own but three
+}
+
 }  // namespace
 }  // namespace unfurl

@@ -241,6 +241,38 @@ TEST_F(RendererTest, TranslucentItemsBlendOverTheBackground) {
   EXPECT_EQ(h[3], 255);  // the frame stays opaque
 }
 
+// Orthographic: the cube's silhouette keeps its size however far back the eye is, and its width
+// in pixels is its size over the picture's height in mm; in perspective it shrinks with distance.
+TEST_F(RendererTest, OrthographicSilhouetteKeepsItsSizeWithDistance) {
+  const Image empty = Render(DrawList{});
+  auto covered_columns = [&](const Image& image) {
+    int columns = 0;
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = image.Pixel(x, kH / 2);
+      if (MaxChannelDifference(p, empty.Pixel(x, kH / 2)) > 40) ++columns;
+    }
+    return columns;
+  };
+  DrawList list = list_;
+  list.camera.p_WTarget = {0, 0, 0};
+  list.camera.orthographic = true;
+  list.camera.ortho_half_height_mm = 200;  // 48 rows over 400 mm: 8.33 mm a row
+  std::vector<int> widths;
+  for (const double distance : {600.0, 3000.0}) {
+    list.camera.p_WEye = {0, -distance, 0};
+    list.camera.near_mm = 10;
+    list.camera.far_mm = distance + 1000;
+    widths.push_back(covered_columns(Render(list)));
+  }
+  EXPECT_EQ(widths[0], widths[1]);
+  EXPECT_NEAR(widths[0], 200.0 / (400.0 / kH), 1.5);  // the 200 mm face: 24 px
+  list.camera.orthographic = false;
+  list.camera.p_WEye = {0, -600, 0};
+  const int near = covered_columns(Render(list));
+  list.camera.p_WEye = {0, -3000, 0};
+  EXPECT_GT(near, covered_columns(Render(list)) + 10);
+}
+
 TEST_F(RendererTest, MultisamplingChangesOnlyEdges) {
   const Image single = Render(list_, 1);
   const Image multi = Render(list_, 4);

@@ -291,6 +291,15 @@ TEST(SceneParserErrorTest, ReflectorMistakesAreNamed) {
   EXPECT_EQ(ErrorOf("[reflector]\nmaterial = \"gold\"\n").rfind("s.toml:2:12: error: unknown material 'gold'", 0), 0u);
 }
 
+TEST(SceneParserTest, ViewProjectionIsPerspectiveUnlessAsked) {
+  EXPECT_EQ(ParseScene("", "s.toml").views[0].projection.value, "perspective");
+  EXPECT_EQ(ParseScene("[[view]]\nname = \"front\"\nprojection = \"orthographic\"\n", "s.toml").views[0].projection.value,
+            "orthographic");
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"front\"\nprojection = \"ortho\"\n").rfind(
+                "s.toml:3:14: error: unknown projection 'ortho'", 0),
+            0u);
+}
+
 TEST(SceneParserErrorTest, LoadKeysAreTyped) {
   EXPECT_EQ(ErrorOf("[load]\ngravity = 1\n"), "s.toml:2:11: error: 'gravity' must be true or false");
   EXPECT_EQ(ErrorOf("[load]\nrib_mass_kg = -0.4\n"),
