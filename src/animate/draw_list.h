@@ -54,6 +54,9 @@ struct DirectionalLight {
 
 struct DrawList {
   std::vector<DrawItem> items;
+  // dark lines, as CAD drawings show them, on every opaque item: its silhouette from the camera,
+  // its creases (faces meeting at more than 30 degrees) and its open edges
+  bool feature_lines = false;
   Camera camera;
   std::vector<DirectionalLight> lights;
   Eigen::Vector3f ambient_sky_linear{0.20f, 0.22f, 0.26f};     // hemisphere light from +z

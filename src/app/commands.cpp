@@ -147,7 +147,9 @@ std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
 // bar when the reflector is coloured
 Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
                   const ViewDesc& view) {
-  Image image = renderer.Render(animation.FrameAt(t_s, camera));
+  DrawList list = animation.FrameAt(t_s, camera);
+  list.feature_lines = view.feature_lines.value;
+  Image image = renderer.Render(list);
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
   if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), &image);
   if (view.scale_bar.value) {

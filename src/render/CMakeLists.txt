@@ -7,7 +7,9 @@ set(unfurl_shaders
   shaders/mesh.vert
   shaders/mesh.frag
   shaders/shadow.vert
-  shaders/shadow.frag)
+  shaders/shadow.frag
+  shaders/line.vert
+  shaders/line.frag)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

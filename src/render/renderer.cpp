@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
 #include <string>
 #include <mutex>
 #include <unordered_map>
@@ -132,6 +133,56 @@ struct GpuMesh {
   bool vertex_colors = false;    // the buffer holds a colour per vertex
 };
 
+// A mesh's edges for feature lines, corners joined by position: each with the normals of the one
+// or two faces on it. An edge is always drawn when it is open, shared by more than two faces or a
+// crease; otherwise when it is on the silhouette (one face toward the eye, the other away).
+struct MeshEdges {
+  struct Edge {
+    Eigen::Vector3f a, b;
+    Eigen::Vector3f n1, n2;  // n2 zero for an open edge
+    bool always = false;
+  };
+  std::vector<Edge> edges;
+};
+
+constexpr double kCreaseDeg = 30.0;  // faces meeting at more than this draw their edge
+
+MeshEdges FindEdges(const TriangleMesh& m) {
+  // corners joined by exact position, then each edge's faces
+  std::map<std::array<float, 3>, std::uint32_t> id_of;
+  std::vector<std::uint32_t> id(m.positions_mm.size());
+  for (std::size_t v = 0; v < m.positions_mm.size(); ++v) {
+    const Eigen::Vector3f& p = m.positions_mm[v];
+    id[v] = id_of.emplace(std::array<float, 3>{p.x(), p.y(), p.z()}, static_cast<std::uint32_t>(id_of.size())).first->second;
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> faces_of;
+  std::vector<Eigen::Vector3f> normal(m.indices.size() / 3);
+  for (std::size_t t = 0; t < normal.size(); ++t) {
+    const std::uint32_t i[3] = {m.indices[3 * t], m.indices[3 * t + 1], m.indices[3 * t + 2]};
+    normal[t] = (m.positions_mm[i[1]] - m.positions_mm[i[0]]).cross(m.positions_mm[i[2]] - m.positions_mm[i[0]]);
+    if (normal[t].norm() < 1e-12f) continue;  // a degenerate face has no side
+    normal[t].normalize();
+    for (int k = 0; k < 3; ++k) {
+      const std::uint32_t a = id[i[k]], b = id[i[(k + 1) % 3]];
+      faces_of[{std::min(a, b), std::max(a, b)}].push_back(t);
+    }
+  }
+  std::vector<Eigen::Vector3f> position(id_of.size());
+  for (std::size_t v = 0; v < m.positions_mm.size(); ++v) position[id[v]] = m.positions_mm[v];
+  const float cos_crease = static_cast<float>(std::cos(kCreaseDeg * M_PI / 180.0));
+  MeshEdges out;
+  for (const auto& [key, faces] : faces_of) {
+    MeshEdges::Edge e;
+    e.a = position[key.first];
+    e.b = position[key.second];
+    e.n1 = normal[faces[0]];
+    e.n2 = faces.size() == 2 ? normal[faces[1]] : Eigen::Vector3f::Zero();
+    e.always = faces.size() != 2 || e.n1.dot(e.n2) < cos_crease;
+    out.edges.push_back(e);
+  }
+  return out;
+}
+
 struct MeshUniforms {
   GLint X_WM = -1;
   GLint T_DW = -1;
@@ -175,6 +226,9 @@ struct Renderer::Impl {
   MeshUniforms mu_;
 
   std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
+  std::unordered_map<const TriangleMesh*, MeshEdges> edges_;  // for feature lines, on first need
+  ShaderProgram line_;
+  GLint line_T_DW_ = -1, line_color_ = -1;
   std::vector<std::uint8_t> readback_;
   std::string description_;
 
@@ -193,6 +247,8 @@ struct Renderer::Impl {
                        double* texel_mm);
   void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
   void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
+  // the feature lines of every opaque item, in world space, drawn over the opaque pass
+  void DrawFeatureLines(const DrawList& list, const Eigen::Matrix4d& T_DW);
   void Delete(GpuMesh& gpu);
   void ReleaseFrameMeshes();
   void Release();
@@ -277,6 +333,9 @@ void Renderer::Impl::CreatePrograms() {
   background_ = ShaderProgram::FromEmbedded("background");
   mesh_ = ShaderProgram::FromEmbedded("mesh");
   shadow_ = ShaderProgram::FromEmbedded("shadow");
+  line_ = ShaderProgram::FromEmbedded("line");
+  line_T_DW_ = line_.Uniform("u_T_DW");
+  line_color_ = line_.Uniform("u_color_linear");
   bg_top_ = background_.Uniform("u_top_linear");
   bg_bottom_ = background_.Uniform("u_bottom_linear");
   bg_height_ = background_.Uniform("u_height_px");
@@ -517,7 +576,17 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
   for (const bool translucent : {false, true}) {
+    // with feature lines the opaque faces sit a little behind their edges' lines
+    if (!translucent && list.feature_lines) {
+      glEnable(GL_POLYGON_OFFSET_FILL);
+      glPolygonOffset(1.0f, 2.0f);
+    }
     if (translucent) {
+      glDisable(GL_POLYGON_OFFSET_FILL);
+      if (list.feature_lines) {
+        DrawFeatureLines(list, T_DW);
+        glUseProgram(mesh_.id());
+      }
       glEnable(GL_BLEND);
       glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied by the shader
       glDepthMask(GL_FALSE);
@@ -542,6 +611,62 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glDepthMask(GL_TRUE);
 }
 
+void Renderer::Impl::DrawFeatureLines(const DrawList& list, const Eigen::Matrix4d& T_DW) {
+  // segments in world space: creases and open edges always, smooth edges where the faces on them
+  // turn from the eye to away from it (the eye's position in the mesh's frame decides)
+  std::vector<GLfloat> vertices;
+  std::vector<const TriangleMesh*> fresh;  // frame meshes whose edges this frame has found
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr || item.material.opacity < 1.0f || item.mesh->indices.empty()) continue;
+    auto found = edges_.find(item.mesh);
+    const bool stale = item.frame_mesh != nullptr && std::find(fresh.begin(), fresh.end(), item.mesh) == fresh.end();
+    if (found == edges_.end() || stale) {
+      found = edges_.insert_or_assign(item.mesh, FindEdges(*item.mesh)).first;
+      if (item.frame_mesh != nullptr) fresh.push_back(item.mesh);
+    }
+    const Eigen::Vector3f p_MEye = (item.X_WM.inverse() * list.camera.p_WEye).cast<float>();
+    for (const MeshEdges::Edge& e : found->second.edges) {
+      bool draw = e.always;
+      if (!draw) {
+        const Eigen::Vector3f to_eye = p_MEye - e.a;
+        draw = (e.n1.dot(to_eye) > 0) != (e.n2.dot(to_eye) > 0);
+      }
+      if (!draw) continue;
+      for (const Eigen::Vector3f& p_M : {e.a, e.b}) {
+        const Eigen::Vector3d p_W = item.X_WM * p_M.cast<double>();
+        vertices.insert(vertices.end(), {static_cast<GLfloat>(p_W.x()), static_cast<GLfloat>(p_W.y()),
+                                         static_cast<GLfloat>(p_W.z())});
+      }
+    }
+  }
+  // a frame's own meshes change every frame: their edges are not kept
+  for (const DrawItem& item : list.items) {
+    if (item.frame_mesh != nullptr) edges_.erase(item.mesh);
+  }
+  if (vertices.empty()) return;
+  GLuint vao = 0, vbo = 0;
+  glGenVertexArrays(1, &vao);
+  glBindVertexArray(vao);
+  glGenBuffers(1, &vbo);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo);
+  glBufferStorage(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GLfloat)), vertices.data(), 0);
+  glBindVertexBuffer(0, vbo, 0, 3 * sizeof(GLfloat));
+  glEnableVertexAttribArray(0);
+  glVertexAttribFormat(0, 3, GL_FLOAT, GL_FALSE, 0);
+  glVertexAttribBinding(0, 0);
+  glUseProgram(line_.id());
+  const std::array<GLfloat, 16> T_DW_f = ToFloat(T_DW);
+  glUniformMatrix4fv(line_T_DW_, 1, GL_FALSE, T_DW_f.data());
+  const GLfloat ink[3] = {0.012f, 0.013f, 0.015f};  // near black in linear light
+  glUniform3fv(line_color_, 1, ink);
+  glDepthFunc(GL_LEQUAL);
+  glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(vertices.size() / 3));
+  glDepthFunc(GL_LESS);
+  glBindVertexArray(0);
+  glDeleteBuffers(1, &vbo);
+  glDeleteVertexArrays(1, &vao);
+}
+
 void Renderer::Impl::Delete(GpuMesh& gpu) {
   glDeleteVertexArrays(1, &gpu.vao);
   glDeleteBuffers(1, &gpu.vbo);
@@ -562,9 +687,11 @@ void Renderer::Impl::ReleaseFrameMeshes() {
 void Renderer::Impl::Release() {
   for (auto& entry : meshes_) Delete(entry.second);
   meshes_.clear();
+  edges_.clear();
   background_ = ShaderProgram();
   mesh_ = ShaderProgram();
   shadow_ = ShaderProgram();
+  line_ = ShaderProgram();
   const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_};
   glDeleteFramebuffers(3, framebuffers);
   const GLuint renderbuffers[] = {msaa_color_, msaa_depth_, final_color_, final_depth_};

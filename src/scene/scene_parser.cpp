@@ -723,13 +723,14 @@ class SceneParser {
     RequireOpenRange(v.fov_deg, "fov_deg", 1.0, 170.0);
     v.projection = r.String("projection", "perspective");
     RequireOneOf(v.projection, "projection", Names{"perspective", "orthographic"});
+    v.feature_lines = r.Boolean("feature_lines", false);
     v.caption = r.Boolean("caption", false);
     v.scale_bar = r.Boolean("scale_bar", false);
     return v;
   }
 
   std::vector<ViewDesc> ParseViews(const toml::table& root) const {
-    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "caption", "scale_bar"};
+    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "feature_lines", "caption", "scale_bar"};
     std::vector<ViewDesc> views;
     for (const toml::table* table : ArrayOfTables(root, "view")) {
       views.push_back(
@@ -745,6 +746,7 @@ class SceneParser {
       v.elevation_deg = {24.0, v.loc};
       v.fov_deg = {30.0, v.loc};
       v.projection = {"perspective", v.loc};
+      v.feature_lines = {false, v.loc};
       v.caption = {false, v.loc};
       v.scale_bar = {false, v.loc};
       views.push_back(v);

@@ -247,11 +247,16 @@ TEST(OverlayRenderTest, CaptionIsDrawnWhereTheViewAsksForIt) {
   for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../", at)) {
     text.replace(at + 1, 2, UNFURL_SOURCE_DIR "/scenes/..");
   }
+  // without feature lines, whose dark strokes the caption's panel would cover
+  const std::size_t lines = text.find("feature_lines = true");
+  ASSERT_NE(lines, std::string::npos);
+  text.replace(lines, 20, "feature_lines = false");
+  const std::string plain_scene = WriteText(dir / "plain.toml", text);
   const std::size_t fov = text.find("fov_deg = 30.0\n", text.find("[[view]]"));
   ASSERT_NE(fov, std::string::npos);
   text.insert(fov, "caption = true\n");
   const std::string scene = WriteText(dir / "captioned.toml", text);
-  RunResult r = RunUnfurl("still scenes/six_bar.toml --at 0.5 --size 320x180 -o " + (dir / "plain.png").string());
+  RunResult r = RunUnfurl("still " + plain_scene + " --at 0.5 --size 320x180 -o " + (dir / "plain.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   r = RunUnfurl("still " + scene + " --at 0.5 --size 320x180 -o " + (dir / "captioned.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;

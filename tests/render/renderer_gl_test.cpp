@@ -273,6 +273,32 @@ TEST_F(RendererTest, OrthographicSilhouetteKeepsItsSizeWithDistance) {
   EXPECT_GT(near, covered_columns(Render(list)) + 10);
 }
 
+// Feature lines draw the cube's outline and its edges dark, and leave the middle of its faces as
+// they were.
+TEST_F(RendererTest, FeatureLinesDrawTheCubesEdgesDark) {
+  const Image plain = Render(list_);
+  DrawList lined = list_;
+  lined.feature_lines = true;
+  const Image with_lines = Render(lined);
+  // pixels the lines darken by more than a quarter of the scale: the outline's ~ 4 x 20 px and the
+  // edges between the three faces seen
+  int darker = 0;
+  for (int y = 0; y < kH; ++y) {
+    for (int x = 0; x < kW; ++x) darker += Luma(plain.Pixel(x, y)) - Luma(with_lines.Pixel(x, y)) > 64.0f ? 1 : 0;
+  }
+  EXPECT_GT(darker, 40);
+  // the face toward the camera, away from its edges, keeps its colour
+  const Eigen::Vector2d c = ProjectToPixel(list_.camera, kW, kH, Eigen::Vector3d(30, -100, 20));
+  const int x = static_cast<int>(c.x()), y = static_cast<int>(c.y());
+  EXPECT_LE(MaxChannelDifference(plain.Pixel(x, y), with_lines.Pixel(x, y)), 2);
+  // deterministic, and a frame's own mesh gets its lines too
+  EXPECT_EQ(Render(lined).rgba, with_lines.rgba);
+  auto mesh = std::make_shared<TriangleMesh>(cube_);
+  lined.items[0].frame_mesh = mesh;
+  lined.items[0].mesh = mesh.get();
+  EXPECT_EQ(Render(lined).rgba, with_lines.rgba);
+}
+
 TEST_F(RendererTest, MultisamplingChangesOnlyEdges) {
   const Image single = Render(list_, 1);
   const Image multi = Render(list_, 4);
@@ -363,7 +389,8 @@ TEST_F(RendererTest, BadMeshIsAnInputErrorNamingIt) {
 TEST(RendererGl, AllShadersAreEmbedded) {
   for (const char* path :
        {"shaders/common.glsl", "shaders/mesh.vert", "shaders/mesh.frag", "shaders/background.vert",
-        "shaders/background.frag", "shaders/shadow.vert", "shaders/shadow.frag"}) {
+        "shaders/background.frag", "shaders/shadow.vert", "shaders/shadow.frag", "shaders/line.vert",
+        "shaders/line.frag"}) {
     const char* text = FindEmbeddedShader(path);
     ASSERT_NE(text, nullptr) << path;
     const std::string source = text;

@@ -291,6 +291,13 @@ TEST(SceneParserErrorTest, ReflectorMistakesAreNamed) {
   EXPECT_EQ(ErrorOf("[reflector]\nmaterial = \"gold\"\n").rfind("s.toml:2:12: error: unknown material 'gold'", 0), 0u);
 }
 
+TEST(SceneParserTest, FeatureLinesAreOffUnlessAsked) {
+  EXPECT_FALSE(ParseScene("", "s.toml").views[0].feature_lines.value);
+  EXPECT_TRUE(ParseScene("[[view]]\nname = \"a\"\nfeature_lines = true\n", "s.toml").views[0].feature_lines.value);
+  EXPECT_EQ(ErrorOf("[[view]]\nname = \"a\"\nfeature_lines = 1\n"),
+            "s.toml:3:17: error: 'feature_lines' must be true or false");
+}
+
 TEST(SceneParserTest, ViewProjectionIsPerspectiveUnlessAsked) {
   EXPECT_EQ(ParseScene("", "s.toml").views[0].projection.value, "perspective");
   EXPECT_EQ(ParseScene("[[view]]\nname = \"front\"\nprojection = \"orthographic\"\n", "s.toml").views[0].projection.value,
