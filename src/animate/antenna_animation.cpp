@@ -675,12 +675,37 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, dou
 
   const double azimuth = view.azimuth_deg.value * kDeg;
   const double elevation = view.elevation_deg.value * kDeg;
-  const Eigen::Vector3d back(std::cos(elevation) * std::cos(azimuth),
-                             std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
-  const Eigen::Vector3d right = Eigen::Vector3d::UnitZ().cross(back).normalized();
+  Eigen::Vector3d back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                       std::sin(elevation));
+  Eigen::Vector3d up_hint = Eigen::Vector3d::UnitZ();
+  if (view.has_position) {
+    back = (view.position_mm.value - view.target_mm.value).normalized();
+    up_hint = view.up.value.normalized();
+  }
+  const Eigen::Vector3d right = up_hint.cross(back).normalized();
   const Eigen::Vector3d up = back.cross(right);
   constexpr double kFill = 0.94;  // the widest point reaches 94 % of the half-width or half-height
-  if (view.projection.value == "orthographic") return FrameOrthographic(points, back, right, up, aspect_full, keep, kFill);
+  if (view.projection.value == "orthographic") {
+    Camera camera = FrameOrthographic(points, back, right, up, aspect_full, keep, kFill);
+    camera.up_W = up_hint;
+    return camera;
+  }
+  if (view.has_position) {
+    // placed by hand: exactly there, near and far round what it sees
+    Camera camera;
+    camera.p_WEye = view.position_mm.value;
+    camera.p_WTarget = view.target_mm.value;
+    camera.up_W = up_hint;
+    camera.fov_y_deg = view.fov_deg.value;
+    double nearest = 1e300, farthest = 0;
+    for (const Eigen::Vector3d& p : points) {
+      const double depth = (camera.p_WEye - p).dot(back);
+      nearest = std::min(nearest, depth), farthest = std::max(farthest, depth);
+    }
+    camera.near_mm = std::max(1.0, 0.8 * nearest);
+    camera.far_mm = std::max(camera.near_mm * 2, 1.2 * farthest);
+    return camera;
+  }
   const double tan_y = std::tan(0.5 * view.fov_deg.value * kDeg);
   const double tan_x = tan_y * aspect;
 

@@ -176,6 +176,10 @@ struct ViewDesc {
   Param<double> elevation_deg;  // above the base plate's plane
   Param<double> fov_deg;        // vertical field of view (perspective)
   Param<std::string> projection;  // "perspective" or "orthographic"
+  // a camera placed by hand instead of azimuth and elevation: eye, the point looked at and the up
+  // direction, W mm (perspective: exactly there; orthographic: the direction, framed automatically)
+  bool has_position = false;
+  Param<Eigen::Vector3d> position_mm, target_mm, up;
   Param<bool> feature_lines;    // silhouettes, creases and open edges drawn dark, as CAD drawings
   Param<bool> caption;          // the title, time and deployed share at the bottom-left
   Param<bool> scale_bar;        // a bar of a nice length in mm, true at the camera target's depth

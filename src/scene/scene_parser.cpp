@@ -6,6 +6,8 @@
 
 #include <toml++/toml.h>
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -723,6 +725,22 @@ class SceneParser {
     RequireOpenRange(v.fov_deg, "fov_deg", 1.0, 170.0);
     v.projection = r.String("projection", "perspective");
     RequireOneOf(v.projection, "projection", Names{"perspective", "orthographic"});
+    v.has_position = r.Has("position_mm");
+    v.position_mm = r.Vector3("position_mm", Eigen::Vector3d::Zero(), false);
+    v.target_mm = r.Vector3("target_mm", Eigen::Vector3d(0, 0, 500), false);
+    v.up = r.Vector3("up", Eigen::Vector3d::UnitZ(), false);
+    if (!v.has_position && (r.Has("target_mm") || r.Has("up"))) {
+      Fail(r.Has("target_mm") ? v.target_mm.loc : v.up.loc,
+           "'target_mm' and 'up' place a camera with 'position_mm', which this view does not give");
+    }
+    if (v.has_position) {
+      const Eigen::Vector3d look = v.target_mm.value - v.position_mm.value;
+      if (look.norm() < 1e-6) Fail(v.target_mm.loc, "'target_mm' is where the camera is ('position_mm'): it looks nowhere");
+      if (v.up.value.norm() < 1e-12) Fail(v.up.loc, "'up' must not be zero");
+      if (look.normalized().cross(v.up.value.normalized()).norm() < 1e-6) {
+        Fail(v.up.loc, "'up' is along the line of sight from 'position_mm' to 'target_mm'");
+      }
+    }
     v.feature_lines = r.Boolean("feature_lines", false);
     v.caption = r.Boolean("caption", false);
     v.scale_bar = r.Boolean("scale_bar", false);
@@ -730,7 +748,7 @@ class SceneParser {
   }
 
   std::vector<ViewDesc> ParseViews(const toml::table& root) const {
-    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "feature_lines", "caption", "scale_bar"};
+    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "position_mm", "target_mm", "up", "feature_lines", "caption", "scale_bar"};
     std::vector<ViewDesc> views;
     for (const toml::table* table : ArrayOfTables(root, "view")) {
       views.push_back(
@@ -747,6 +765,9 @@ class SceneParser {
       v.fov_deg = {30.0, v.loc};
       v.projection = {"perspective", v.loc};
       v.feature_lines = {false, v.loc};
+      v.position_mm = {Eigen::Vector3d::Zero(), v.loc};
+      v.target_mm = {Eigen::Vector3d(0, 0, 500), v.loc};
+      v.up = {Eigen::Vector3d::UnitZ(), v.loc};
       v.caption = {false, v.loc};
       v.scale_bar = {false, v.loc};
       views.push_back(v);

@@ -367,5 +367,22 @@ TEST(AntennaAnimationTest, OrthographicViewFramesTheAntenna) {
   EXPECT_GT(std::max(x, y), 0.90);  // the sampled instants are the framing's own but three
 }
 
+// A view placed by hand puts the eye and target exactly where the scene says, with near and far
+// round everything drawn.
+TEST(AntennaAnimationTest, ViewPlacedByHandIsWhereTheSceneSays) {
+  SceneDesc scene = DefaultScene();
+  ViewDesc view = scene.views[0];
+  view.has_position = true;
+  view.position_mm.value = Eigen::Vector3d(900, -1400, 700);
+  view.target_mm.value = Eigen::Vector3d(0, 0, 250);
+  const AntennaAnimation animation(scene);
+  const Camera camera = animation.FrameView(view, 16.0 / 9.0);
+  EXPECT_EQ(camera.p_WEye, view.position_mm.value);
+  EXPECT_EQ(camera.p_WTarget, view.target_mm.value);
+  EXPECT_FALSE(camera.orthographic);
+  EXPECT_GT(camera.near_mm, 0.0);
+  EXPECT_GT(camera.far_mm, 1600.0);
+}
+
 }  // namespace
 }  // namespace unfurl

@@ -298,6 +298,27 @@ TEST(SceneParserTest, FeatureLinesAreOffUnlessAsked) {
             "s.toml:3:17: error: 'feature_lines' must be true or false");
 }
 
+TEST(SceneParserTest, ViewPlacedByHand) {
+  const ViewDesc v = ParseScene("[[view]]\nname = \"a\"\nposition_mm = [900, -1400, 700]\ntarget_mm = [0, 0, 250]\n",
+                                "s.toml").views[0];
+  EXPECT_TRUE(v.has_position);
+  EXPECT_EQ(v.position_mm.value, Eigen::Vector3d(900, -1400, 700));
+  EXPECT_EQ(v.target_mm.value, Eigen::Vector3d(0, 0, 250));
+  EXPECT_EQ(v.up.value, Eigen::Vector3d::UnitZ());
+  EXPECT_FALSE(ParseScene("", "s.toml").views[0].has_position);
+}
+
+TEST(SceneParserErrorTest, ViewPlacedByHandMustLookSomewhere) {
+  const std::string head = "[[view]]\nname = \"a\"\n";
+  EXPECT_EQ(ErrorOf(head + "target_mm = [0, 0, 1]\n"),
+            "s.toml:3:13: error: 'target_mm' and 'up' place a camera with 'position_mm', which this view does not give");
+  EXPECT_EQ(ErrorOf(head + "position_mm = [1, 2, 3]\ntarget_mm = [1, 2, 3]\n"),
+            "s.toml:4:13: error: 'target_mm' is where the camera is ('position_mm'): it looks nowhere");
+  EXPECT_EQ(ErrorOf(head + "position_mm = [0, 0, 3000]\ntarget_mm = [0, 0, 0]\n"),
+            "s.toml:1:1: error: 'up' is along the line of sight from 'position_mm' to 'target_mm'");
+  EXPECT_EQ(ErrorOf(head + "position_mm = [0, -3000, 0]\nup = [0, 0, 0]\n"), "s.toml:4:6: error: 'up' must not be zero");
+}
+
 TEST(SceneParserTest, ViewProjectionIsPerspectiveUnlessAsked) {
   EXPECT_EQ(ParseScene("", "s.toml").views[0].projection.value, "perspective");
   EXPECT_EQ(ParseScene("[[view]]\nname = \"front\"\nprojection = \"orthographic\"\n", "s.toml").views[0].projection.value,
