@@ -15,7 +15,10 @@ namespace {
 
 // a scene in a scratch folder beside an assembly of a rib node and a hub node
 std::string SceneDir() {
-  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "bind_parts";
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "bind_parts" /
+      // a folder per test: ctest runs the tests in parallel, and tests write files of the same name
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) + "." +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   testing::GlbBuilder glb;
   const int cube = glb.AddMesh("cube", {testing::Cube(10.0f)});
   glb.AddNode("assembly", "\"children\":[1,2]");

@@ -17,7 +17,10 @@ std::string TwoNodeFile() {
   glb.AddNode("assembly", "\"children\":[1,2]");
   glb.AddNode("left", "\"mesh\":" + std::to_string(cube));
   glb.AddNode("right", "\"mesh\":" + std::to_string(cube) + ",\"translation\":[5,0,0]");
-  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "mesh_cache";
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "mesh_cache" /
+      // a folder per test: ctest runs the tests in parallel, and tests write files of the same name
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) + "." +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   const std::string path = (dir / "two_nodes.glb").string();
   testing::WriteBytes(path, glb.Build(0));
   return path;

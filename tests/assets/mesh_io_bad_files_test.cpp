@@ -34,7 +34,10 @@ const std::string kAt = "scenes/s.toml:12:8: error: ";
 const std::string kAtNode = "scenes/s.toml:13:8: error: ";
 
 std::string TempPath(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "bad_meshes";
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "bad_meshes" /
+      // a folder per test: ctest runs the tests in parallel, and tests write files of the same name
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) + "." +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

@@ -22,7 +22,10 @@ namespace unfurl {
 namespace {
 
 std::string TempPath(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "assets";
+  const std::filesystem::path dir = std::filesystem::path(UNFURL_BINARY_DIR) / "test_tmp" / "assets" /
+      // a folder per test: ctest runs the tests in parallel, and tests write files of the same name
+      (std::string(::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name()) + "." +
+       ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
