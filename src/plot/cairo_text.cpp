@@ -1,9 +1,56 @@
 // Text settings shared by plots and overlays (cairo_text.h).
 #include "plot/cairo_text.h"
 
+#include <fontconfig/fontconfig.h>
+
+#include <mutex>
+
+#include "core/warning.h"
+
 namespace unfurl {
 
+std::string FontFallback() {
+  // what fontconfig gives Cairo for our family: itself when installed, else its substitute
+  std::string found;
+  FcPattern* pattern = FcNameParse(reinterpret_cast<const FcChar8*>(kFontFamily));
+  if (pattern == nullptr) return found;
+  FcConfigSubstitute(nullptr, pattern, FcMatchPattern);
+  FcDefaultSubstitute(pattern);
+  FcResult result = FcResultNoMatch;
+  FcPattern* match = FcFontMatch(nullptr, pattern, &result);
+  FcChar8* family = nullptr;
+  FcChar8* file = nullptr;
+  if (match != nullptr && FcPatternGetString(match, FC_FAMILY, 0, &family) == FcResultMatch &&
+      FcPatternGetString(match, FC_FILE, 0, &file) == FcResultMatch) {
+    found = reinterpret_cast<const char*>(family);
+  }
+  if (match != nullptr) FcPatternDestroy(match);
+  FcPatternDestroy(pattern);
+  return found;
+}
+
+namespace {
+
+// Once a process: a machine without DejaVu Sans still gets its text, in the font fontconfig
+// substitutes (named in the warning), or in
+// Cairo's own built-in font when fontconfig has none (seen: Greek letters then draw as boxes); either way its pictures differ from ours.
+void CheckFontOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    const std::string family = FontFallback();
+    if (family == kFontFamily) return;
+    Warn(SourceLoc{}, std::string("font '") + kFontFamily + "' is not installed (Debian: fonts-dejavu-core); " +
+                          (family.empty() ? std::string("no font is, so text is drawn in Cairo's built-in outline font, "
+                                                         "which has no Greek letters")
+                                          : "text is drawn in '" + family + "' instead") +
+                          ", and pictures with text will differ from references made with it");
+  });
+}
+
+}  // namespace
+
 void SetFont(cairo_t* cr, double size, bool bold) {
+  CheckFontOnce();
   cairo_select_font_face(cr, kFontFamily, CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);

@@ -10,6 +10,11 @@ namespace unfurl {
 
 inline constexpr char kFontFamily[] = "DejaVu Sans";
 
+// The family fontconfig matches for kFontFamily: kFontFamily itself when it is installed, the
+// substitute when not, "" when the machine has no font at all. SetFont warns once a process
+// when it is not kFontFamily.
+std::string FontFallback();
+
 // selects the font at `size` (user units) on `cr`
 void SetFont(cairo_t* cr, double size, bool bold);
 

@@ -608,5 +608,28 @@ TEST(CliTest, DiffExitCodes) {
   EXPECT_EQ(r.err, text + ": error: not a PNG file\n");
 }
 
+
+// A machine without DejaVu Sans (fontconfig here told to look in no folder) still writes its plots,
+// and says once which font the text fell back to; with the font installed nothing is said.
+TEST(CliTest, MissingFontIsAWarningNamingTheFallback) {
+  const std::filesystem::path dir = ScratchDir("cli_missing_font");
+  const std::string conf = WriteText(dir / "fonts.conf",
+                                     "<?xml version=\"1.0\"?>\n<fontconfig><cachedir>" + (dir / "cache").string() +
+                                         "</cachedir></fontconfig>\n");
+  const RunResult bare = RunUnfurl("plot scenes/six_bar_linkage.toml --out " + (dir / "bare").string(),
+                                   "FONTCONFIG_FILE=" + conf);
+  EXPECT_EQ(bare.exit_code, 0) << bare.err;
+  EXPECT_NE(bare.err.find("warning: font 'DejaVu Sans' is not installed (Debian: fonts-dejavu-core); "),
+            std::string::npos)
+      << bare.err;
+  // once a process, however many plots drew text
+  EXPECT_EQ(bare.err.find("warning: font", bare.err.find("warning: font") + 1), std::string::npos) << bare.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "bare" / "plots" / "fig3_3_displacement.png"));
+
+  const RunResult usual = RunUnfurl("plot scenes/six_bar_linkage.toml --out " + (dir / "usual").string());
+  EXPECT_EQ(usual.exit_code, 0) << usual.err;
+  EXPECT_EQ(usual.err.find("font"), std::string::npos) << usual.err;
+}
+
 }  // namespace
 }  // namespace unfurl
