@@ -1,2 +1,3 @@
 unfurl_test(sha256_test sha256_test.cpp unfurl_output)
 unfurl_test(file_writer_test file_writer_test.cpp unfurl_output)
+unfurl_test(video_test video_test.cpp unfurl_output unfurl_image)
