@@ -1,3 +1,4 @@
 unfurl_test(sha256_test sha256_test.cpp unfurl_output)
 unfurl_test(file_writer_test file_writer_test.cpp unfurl_output)
 unfurl_test(video_test video_test.cpp unfurl_output unfurl_image)
+unfurl_test(progress_test progress_test.cpp unfurl_output)
