@@ -294,6 +294,14 @@ void AntennaAnimation::SetUpSixBar() {
   }
   drive_.t_start_s = d.t_start_s.value;
   drive_.t_end_s = d.t_end_s.value;
+  drive_.profile = d.profile.value == "trapezoid" ? DriveProfile::kTrapezoid
+                   : d.profile.value == "s_curve" ? DriveProfile::kSCurve
+                   : d.profile.value == "stepper" ? DriveProfile::kStepper
+                                                  : DriveProfile::kConstant;
+  drive_.accel_fraction = d.accel_fraction.value;
+  drive_.steps = d.steps.value;
+  drive_.hold_stowed_s = d.hold_stowed_s.value;
+  drive_.hold_deployed_s = d.hold_deployed_s.value;
   layout_.ribs = scene_.layout.ribs.value;
   layout_.p1_radius_mm = scene_.layout.p1_radius_mm.value;
   layout_.p1_height_mm = scene_.layout.p1_height_mm.value;
@@ -382,7 +390,14 @@ void AntennaAnimation::CheckDriveStaysFeasible() {
     const double bound = theta1_end > theta1_start ? interval_.hi_rad : interval_.lo_rad;
     const bool leaves = theta1_end > theta1_start ? theta1_end >= bound : theta1_end <= bound;
     if (!interval_.full_turn && leaves) {
-      const double t_exit = drive_.t_start_s + (bound - theta1_start) / drive_.rate;
+      // the profile is monotone: the first instant at the bound, by bisection over the move
+      double t_lo = drive_.t_start_s, t_hi = drive_.t_end_s;
+      for (int i = 0; i < 80; ++i) {
+        const double t_mid = 0.5 * (t_lo + t_hi);
+        const double v = drive_.ValueAt(t_mid);
+        ((theta1_end > theta1_start) ? v >= bound : v <= bound) ? t_hi = t_mid : t_lo = t_mid;
+      }
+      const double t_exit = t_hi;
       char text[256];
       std::snprintf(text, sizeof(text),
                     "the drive leaves the feasible interval theta1 in [%.3f, %.3f] deg at t = %.3f s "

@@ -68,7 +68,7 @@ class AntennaAnimation {
   const SceneDesc& scene() const { return scene_; }
   const std::vector<BoundPart>& parts() const { return parts_; }
   const SixBarGeometry& geometry() const { return geometry_; }
-  const ConstantRateDrive& drive() const { return drive_; }
+  const DriveMotion& drive() const { return drive_; }
 
   // time of a deployment fraction: 0 stowed (drive start), 1 deployed (drive end), 0.5 halfway
   double TimeAt(double fraction) const { return drive_.TimeAt(fraction); }
@@ -139,7 +139,7 @@ class AntennaAnimation {
 
   SceneDesc scene_;
   SixBarGeometry geometry_;
-  ConstantRateDrive drive_;
+  DriveMotion drive_;
   BayLayout layout_;
   Theta1Interval interval_;
   std::optional<SevenBarParams> ring_;

@@ -516,8 +516,15 @@ int RunCheck(const std::vector<std::string>& args) {
   std::printf("%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s\n", scene.path.c_str(),
               scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
               scene.views.size() == 1 ? "" : "s");
-  std::printf("  drive: %s over t %s..%s s: theta1 %s -> %s deg\n", scene.drive.driver.value.c_str(),
-              Fixed(animation.TimeAt(0.0), 2).c_str(), Fixed(animation.TimeAt(1.0), 2).c_str(),
+  const DriveDesc& drive = scene.drive;
+  const bool shaped = drive.profile.value != "constant" || drive.hold_stowed_s.value > 0 || drive.hold_deployed_s.value > 0;
+  const std::string shape = !shaped ? std::string()
+                                    : " (" + drive.profile.value + " over " + Fixed(drive.t_start_s.value, 2) + ".." +
+                                          Fixed(drive.t_end_s.value, 2) + " s, held " +
+                                          Fixed(drive.hold_stowed_s.value, 2) + " s stowed and " +
+                                          Fixed(drive.hold_deployed_s.value, 2) + " s deployed)";
+  std::printf("  drive: %s over t %s..%s s%s: theta1 %s -> %s deg\n", drive.driver.value.c_str(),
+              Fixed(animation.TimeAt(0.0), 2).c_str(), Fixed(animation.TimeAt(1.0), 2).c_str(), shape.c_str(),
               Fixed(stowed.theta1_rad / kDeg, 3).c_str(), Fixed(deployed.theta1_rad / kDeg, 3).c_str());
   if (interval.full_turn) {
     std::printf("  feasible theta1: every angle (the linkage closes all the way round)\n");

@@ -27,9 +27,11 @@ struct SixBarDesc {
   SourceLoc loc;              // the [mechanism] header
 };
 
-// [drive]: one coordinate at constant rate for t in [t_start_s, t_end_s]. With driver "theta1" (the
-// thesis's MATLAB run): theta1(t) = theta1_start_deg + theta1_rate_deg_s * (t - t_start_s); with
-// "x" (the slider, as the rope drives it): x(t) = x_start_mm + x_rate_mm_s * (t - t_start_s).
+// [drive]: one coordinate moved over t in [t_start_s, t_end_s]. With driver "theta1" (the thesis's
+// MATLAB run) from theta1_start_deg by theta1_rate_deg_s * (t_end_s - t_start_s); with "x" (the
+// slider, as the rope drives it) from x_start_mm by x_rate_mm_s * (t_end_s - t_start_s). The rate is
+// the mean one: `profile` shapes the move (mechanism/drive.h), constant by default, and the
+// timeline holds the antenna stowed for hold_stowed_s before and deployed for hold_deployed_s after.
 struct DriveDesc {
   Param<std::string> driver;        // "theta1" or "x"
   Param<double> theta1_start_deg;
@@ -39,6 +41,11 @@ struct DriveDesc {
   Param<double> t_start_s;
   Param<double> t_end_s;
   Param<double> sample_interval_s;  // `unfurl solve`'s samples: the MATLAB's 0.05 s
+  Param<std::string> profile;       // "constant", "trapezoid", "s_curve" or "stepper"
+  Param<double> accel_fraction;     // trapezoid, s_curve: share of the move speeding up, (0, 0.5]
+  Param<int> steps;                 // stepper: equal steps over the move
+  Param<double> hold_stowed_s;
+  Param<double> hold_deployed_s;
   SourceLoc loc;
 };
 

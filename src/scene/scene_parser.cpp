@@ -467,7 +467,8 @@ class SceneParser {
   DriveDesc ParseDrive(const toml::table& root) const {
     TableReader r = Section(root, "drive",
                             {"driver", "theta1_start_deg", "theta1_rate_deg_s", "x_start_mm",
-                             "x_rate_mm_s", "t_start_s", "t_end_s", "sample_interval_s"});
+                             "x_rate_mm_s", "t_start_s", "t_end_s", "sample_interval_s", "profile",
+                             "accel_fraction", "steps", "hold_stowed_s", "hold_deployed_s"});
     r.RejectUnknownKeys();
     // the thesis's MATLAB run: theta1 = (2*pi/40 rad/s) * t for t in [0, 8] s, sampled every 0.05 s
     DriveDesc d;
@@ -487,6 +488,25 @@ class SceneParser {
     d.sample_interval_s = PositiveNumber(r, "sample_interval_s", 0.05);
     if ((d.t_end_s.value - d.t_start_s.value) / d.sample_interval_s.value > 1e6) {
       Fail(d.sample_interval_s.loc, "'sample_interval_s' gives more than a million samples");
+    }
+    d.profile = r.String("profile", "constant");
+    const std::string& profile = d.profile.value;
+    if (profile != "constant" && profile != "trapezoid" && profile != "s_curve" && profile != "stepper") {
+      Fail(d.profile.loc, "'profile' must be 'constant', 'trapezoid', 's_curve' or 'stepper', got '" +
+                              d.profile.value + "'");
+    }
+    d.accel_fraction = r.Number("accel_fraction", 0.25);
+    if (!(d.accel_fraction.value > 0.0 && d.accel_fraction.value <= 0.5)) {
+      Fail(d.accel_fraction.loc, "'accel_fraction' must be within (0, 0.5] (the share of the move spent speeding up, "
+                                 "the same slowing down), got " + FormatNumber(d.accel_fraction.value));
+    }
+    d.steps = r.Integer("steps", 40, 1, 100000);
+    d.hold_stowed_s = r.Number("hold_stowed_s", 0.0);
+    d.hold_deployed_s = r.Number("hold_deployed_s", 0.0);
+    for (const Param<double>* hold : {&d.hold_stowed_s, &d.hold_deployed_s}) {
+      if (!(hold->value >= 0.0 && std::isfinite(hold->value))) {
+        Fail(hold->loc, "a hold must be zero or more seconds, got " + FormatNumber(hold->value));
+      }
     }
     return d;
   }

@@ -631,5 +631,40 @@ TEST(CliTest, MissingFontIsAWarningNamingTheFallback) {
   EXPECT_EQ(usual.err.find("font"), std::string::npos) << usual.err;
 }
 
+// A drive profile with holds: the timeline runs a second either side of the move, the ribs still at
+// the ends; an S-curve passes half its travel at half its time and cruises faster than the mean.
+TEST(CliTest, DriveProfileWithHoldsShapesTheSolvedMotion) {
+  const std::filesystem::path dir = ScratchDir("cli_drive_profile");
+  const std::string path = WriteText(
+      dir / "s.toml", SceneVariant("t_start_s = 0.0", "profile = \"s_curve\"\naccel_fraction = 0.25\n"
+                                                      "hold_stowed_s = 1.0\nhold_deployed_s = 1.0\nt_start_s = 0.0"));
+  const RunResult r = RunUnfurl("solve " + path + " --csv " + (dir / "m.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(ReadText(dir / "m.csv"));
+  std::string line;
+  std::getline(csv, line);  // header: t_s, theta1_deg, ...
+  std::vector<std::vector<double>> rows;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::istringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  ASSERT_EQ(rows.size(), 201u);  // -1 s to 9 s every 0.05 s
+  EXPECT_DOUBLE_EQ(rows.front()[0], -1.0);
+  EXPECT_DOUBLE_EQ(rows.back()[0], 9.0);
+  EXPECT_NEAR(rows[10][1], 0.0, 1e-9);     // t = -0.5 s: held stowed
+  EXPECT_NEAR(rows[100][1], 36.0, 1e-6);   // t = 4 s: half of 72 degrees
+  EXPECT_NEAR(rows[190][1], 72.0, 1e-6);   // t = 8.5 s: held deployed
+  EXPECT_EQ(rows[10][6], 0.0);             // x_dot at rest during the hold
+  const RunResult check = RunUnfurl("check " + path);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_NE(check.out.find("drive: theta1 over t -1.00..9.00 s (s_curve over 0.00..8.00 s, held 1.00 s stowed and "
+                           "1.00 s deployed)"),
+            std::string::npos)
+      << check.out;
+}
+
 }  // namespace
 }  // namespace unfurl

@@ -234,7 +234,8 @@ TEST(SceneParserErrorTest, UnknownKeyWithSuggestion) {
 TEST(SceneParserErrorTest, UnknownKeyFarFromAnyListsTheValidKeys) {
   EXPECT_EQ(ErrorOf("[drive]\nspeed = 9\n"),
             "s.toml:2:1: error: unknown key 'speed' in [drive]; valid keys: driver, theta1_start_deg, "
-            "theta1_rate_deg_s, x_start_mm, x_rate_mm_s, t_start_s, t_end_s, sample_interval_s");
+            "theta1_rate_deg_s, x_start_mm, x_rate_mm_s, t_start_s, t_end_s, sample_interval_s, profile, "
+            "accel_fraction, steps, hold_stowed_s, hold_deployed_s");
 }
 
 TEST(SceneParserErrorTest, RingAndItsPerturbations) {
@@ -335,6 +336,12 @@ TEST(SceneParserErrorTest, LoadKeysAreTyped) {
 }
 
 TEST(SceneParserErrorTest, DriverMustBeACoordinateOfTheSixBar) {
+  EXPECT_EQ(ErrorOf("[drive]\nprofile = \"ramp\"\n"),
+            "s.toml:2:11: error: 'profile' must be 'constant', 'trapezoid', 's_curve' or 'stepper', got 'ramp'");
+  EXPECT_EQ(ErrorOf("[drive]\nprofile = \"trapezoid\"\naccel_fraction = 0.6\n"),
+            "s.toml:3:18: error: 'accel_fraction' must be within (0, 0.5] (the share of the move spent speeding "
+            "up, the same slowing down), got 0.6");
+  EXPECT_EQ(ErrorOf("[drive]\nhold_deployed_s = -1\n"), "s.toml:2:19: error: a hold must be zero or more seconds, got -1");
   EXPECT_EQ(ErrorOf("[drive]\ndriver = \"rope\"\n"),
             "s.toml:2:10: error: 'driver' must be 'theta1' (the crank) or 'x' (the slider), got 'rope'");
   EXPECT_EQ(ErrorOf("[drive]\nsample_interval_s = 0\n"),
