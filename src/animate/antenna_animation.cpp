@@ -75,6 +75,23 @@ AntennaAnimation::AntennaAnimation(const SceneDesc& scene) : scene_(scene) {
     BindParts();
   }
   SetUpReflector();
+  // a camera path placed by hand must keep out of the antenna: checked here, so that `check`
+  // and every command refuse the scene before writing anything
+  for (const ViewDesc& view : scene_.views) {
+    if (!view.keyframes.empty() && view.keyframes.front().has_position) CameraFor(view, 16.0 / 9.0);
+  }
+  // each reflector label follows the mesh vertex nearest its point when deployed
+  for (std::size_t i = 0; i < scene_.labels.size() && reflector_; ++i) {
+    if (scene_.labels[i].part.value != "reflector") continue;
+    const std::shared_ptr<const TriangleMesh> mesh = ReflectorMeshAt(TimeAt(1.0));
+    std::size_t best = 0;
+    double best_d = 1e300;
+    for (std::size_t v = 0; v < mesh->positions_mm.size(); ++v) {
+      const double d = (mesh->positions_mm[v].cast<double>() - scene_.labels[i].point_mm.value).squaredNorm();
+      if (d < best_d) best_d = d, best = v;
+    }
+    reflector_label_vertex_[i] = best;
+  }
 }
 
 double AntennaAnimation::DeployedFraction(double t_s) const {
@@ -144,6 +161,7 @@ void AntennaAnimation::AddReflectorItem(double t_s, DrawList* list) const {
   item.frame_mesh = ReflectorMeshAt(t_s);
   item.mesh = item.frame_mesh.get();
   item.material = *BuiltinMaterial(scene_.reflector.material.value);
+  item.part = DrawItem::kReflectorItem;
   // coloured by deviation: opaque and unlit, so the colours read as the scale says
   if (color_by_deviation_) {
     item.material.opacity = 1.0f;
@@ -433,6 +451,8 @@ void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<Sev
     DrawItem item;
     item.mesh = part.mesh;
     item.material = part.material;
+    item.part = static_cast<int>(&part - parts_.data());
+    item.instance = static_cast<int>(&loop - loops.data());
     switch (part.ring_body) {
       case RingBody::kCrossA: item.X_WM = loop.X_W_cross_a * part.X_BM; break;
       case RingBody::kHousing: item.X_WM = loop.X_W_housing * part.X_BM; break;
@@ -532,6 +552,8 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
       item.mesh = part.mesh;
       item.X_WM = ribs[static_cast<std::size_t>(k)][body] * part.X_BM;
       item.material = part.material;
+      item.part = static_cast<int>(&part - parts_.data());
+      item.instance = k;
       list.items.push_back(item);
     }
   }
@@ -584,6 +606,8 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
       DrawItem item;
       item.mesh = part.mesh;
       item.material = part.material;
+      item.part = static_cast<int>(&part - parts_.data());
+      item.instance = k;
       if (part.wound_spring) {
         const double angle = angles_deg[static_cast<std::size_t>(k)];
         std::shared_ptr<const TriangleMesh>& mesh = wound[angle];
@@ -653,11 +677,7 @@ Camera FrameOrthographic(const std::vector<Eigen::Vector3d>& points, const Eigen
 
 }  // namespace
 
-Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, double reserve_right) const {
-  // frame in the part of the picture left free, then turn the camera so that part is on the left
-  const double keep = 1.0 - std::clamp(reserve_right, 0.0, 0.5);
-  const double aspect = aspect_full * keep;
-  // every vertex drawn at five instants of the deployment: the camera must hold all of them
+std::vector<Eigen::Vector3d> AntennaAnimation::FramingPoints() const {
   std::vector<Eigen::Vector3d> points;
   for (double fraction : {0.0, 0.25, 0.5, 0.75, 1.0}) {
     for (const DrawItem& item : FrameAt(TimeAt(fraction), Camera{}).items) {
@@ -666,6 +686,90 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, dou
       }
     }
   }
+  return points;
+}
+
+ViewCamera AntennaAnimation::CameraFor(const ViewDesc& view, double aspect, double reserve_right) const {
+  if (!HasCameraPath(view)) return ViewCamera(FrameView(view, aspect, reserve_right));
+  return ViewCamera(view, TimeAt(0.0), TimeAt(1.0), FramingPoints(), aspect, reserve_right);
+}
+
+std::vector<AntennaAnimation::LabelAnchor> AntennaAnimation::LabelAnchorsAt(const ViewDesc& view, double t_s) const {
+  std::vector<LabelAnchor> anchors;
+  std::optional<DrawList> list;
+  for (std::size_t i = 0; i < scene_.labels.size(); ++i) {
+    const LabelDesc& label = scene_.labels[i];
+    const std::vector<std::string>& views = label.views.value;
+    if (!views.empty() && std::find(views.begin(), views.end(), view.name.value) == views.end()) continue;
+    LabelAnchor anchor;
+    anchor.text = label.text.value;
+    if (label.part.value.empty()) {
+      anchor.p_W = label.point_mm.value;
+      anchors.push_back(anchor);
+      continue;
+    }
+    if (!list) list = FrameAt(t_s, Camera{});
+    if (label.part.value == "reflector") {
+      const std::shared_ptr<const TriangleMesh> mesh = ReflectorMeshAt(t_s);
+      const auto vertex = reflector_label_vertex_.find(i);
+      if (!mesh || vertex == reflector_label_vertex_.end() || vertex->second >= mesh->positions_mm.size()) continue;
+      anchor.p_W = mesh->positions_mm[vertex->second].cast<double>();
+      anchors.push_back(anchor);
+      continue;
+    }
+    int part = -1;
+    for (std::size_t k = 0; k < scene_.parts.size(); ++k) {
+      if (scene_.parts[k].name.value == label.part.value) part = static_cast<int>(k);
+    }
+    // the instance of the label's rib, or the part's only one
+    const DrawItem* found = nullptr;
+    for (const DrawItem& item : list->items) {
+      if (item.part != part) continue;
+      if (found == nullptr || item.instance == label.rib.value) found = &item;
+      if (item.instance == label.rib.value) break;
+    }
+    if (found == nullptr) continue;
+    const Eigen::Vector3d p_M =
+        label.has_point ? label.point_mm.value : found->mesh->Bounds().center().cast<double>();
+    anchor.p_W = found->X_WM * p_M;
+    anchors.push_back(anchor);
+  }
+  return anchors;
+}
+
+std::vector<AntennaAnimation::LegendItem> AntennaAnimation::LegendItems() const {
+  std::vector<LegendItem> items;
+  if (!scene_.legend.empty()) {
+    for (const LegendEntryDesc& entry : scene_.legend) items.push_back({entry.text.value, entry.color.value});
+    return items;
+  }
+  auto add = [&](const std::string& text, const Eigen::Vector3d& srgb) {
+    for (const LegendItem& item : items) {
+      if (item.text == text) return;
+    }
+    items.push_back({text, srgb});
+  };
+  for (const PartDesc& part : scene_.parts) {
+    const std::string name = MaterialDisplayName(part.material.value);
+    if (part.has_color) {
+      add(name + " (" + part.name.value + ")", part.color.value);
+    } else {
+      add(name, LinearToSrgb(BuiltinMaterial(part.material.value)->base_color_linear));
+    }
+  }
+  if (scene_.rope.present || release_) add("cotton rope", Eigen::Vector3d(0.86, 0.81, 0.70));
+  if (reflector_ && !color_by_deviation_) {
+    add(MaterialDisplayName(scene_.reflector.material.value),
+        LinearToSrgb(BuiltinMaterial(scene_.reflector.material.value)->base_color_linear));
+  }
+  return items;
+}
+
+Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, double reserve_right) const {
+  // frame in the part of the picture left free, then turn the camera so that part is on the left
+  const double keep = 1.0 - std::clamp(reserve_right, 0.0, 0.5);
+  const double aspect = aspect_full * keep;
+  std::vector<Eigen::Vector3d> points = FramingPoints();
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : points) box.extend(p);
   if (points.empty()) {

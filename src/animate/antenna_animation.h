@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "animate/camera_path.h"
 #include "animate/draw_list.h"
 #include "animate/reflector_binding.h"
 #include "mechanism/antenna_layout.h"
@@ -116,11 +117,32 @@ class AntennaAnimation {
   // With reserve_right > 0 that fraction of the picture's width, at its right, is left free
   // (for a colour bar) and the antenna is framed in the rest.
   Camera FrameView(const ViewDesc& view, double aspect, double reserve_right = 0.0) const;
+  // `view`'s camera at every instant: FrameView's for a view that does not move, else its orbit,
+  // dolly or keyframes framed once over the whole animation (camera_path.h). Throws InputError at
+  // the view's line when a placed camera path enters the antenna's bounding box.
+  ViewCamera CameraFor(const ViewDesc& view, double aspect, double reserve_right = 0.0) const;
+
+  // the [[label]]s `view` shows, with their anchors at time t, W mm
+  struct LabelAnchor {
+    std::string text;
+    Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  };
+  std::vector<LabelAnchor> LabelAnchorsAt(const ViewDesc& view, double t_s) const;
+
+  // the legend: the scene's [[legend]] entries, or else every material drawn (parts in scene
+  // order, then rope and reflector), each once, with its swatch colour (sRGB 0..1)
+  struct LegendItem {
+    std::string text;
+    Eigen::Vector3d color_srgb = Eigen::Vector3d::Ones();
+  };
+  std::vector<LegendItem> LegendItems() const;
 
  private:
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
   // toggle or dead centre at any of kClosureSamples instants
   void CheckDriveStaysFeasible();
+  // every vertex drawn at five instants of the deployment, W mm: what a camera must hold
+  std::vector<Eigen::Vector3d> FramingPoints() const;
   // builds the release fixture from [release] and [layout] and simulates it; throws InputError at
   // the [release] line when the simulation refuses the design
   void SimulateReleaseScene();
@@ -150,6 +172,8 @@ class AntennaAnimation {
   bool color_by_deviation_ = false;
   std::map<std::string, std::unique_ptr<TriangleMesh>> meshes_;  // by resolved path
   std::vector<BoundPart> parts_;
+  // per [[label]] on the reflector, the deployed mesh's vertex nearest its point_mm
+  std::map<std::size_t, std::size_t> reflector_label_vertex_;
 };
 
 }  // namespace unfurl

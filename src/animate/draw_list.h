@@ -29,6 +29,12 @@ struct DrawItem {
   std::shared_ptr<const TriangleMesh> frame_mesh;  // when set, mesh == frame_mesh.get()
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  // mesh frame M in world W, mm
   Material material;
+  // what the item shows, for overlays that point at it (MuJoCo's mjvGeom objtype/objid): the
+  // scene's part index and its instance (the rib or loop), kReflectorItem, or -1; the renderer
+  // ignores them
+  static constexpr int kReflectorItem = -2;
+  int part = -1;
+  int instance = 0;
 };
 
 // A perspective (or orthographic) camera in world coordinates, millimetres.

@@ -1,7 +1,9 @@
 // Values for the built-in materials: metallic/roughness, base colours in linear light.
 #include "animate/materials.h"
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace unfurl {
 
@@ -29,6 +31,33 @@ std::optional<Material> BuiltinMaterial(const std::string& name) {
     if (name == entry.name) return entry.material;
   }
   return std::nullopt;
+}
+
+std::string MaterialDisplayName(const std::string& name) {
+  static const std::pair<const char*, const char*> kNames[] = {
+      {"aluminium", "aluminium 6061"},
+      {"anodised_grey", "aluminium, grey anodised"},
+      {"anodised_blue", "aluminium, blue anodised"},
+      {"anodised_red", "aluminium, red anodised"},
+      {"honeycomb", "aluminium honeycomb panel"},
+      {"steel", "stainless steel"},
+      {"brass", "brass"},
+      {"rubber", "rubber / PTFE"},
+      {"gold_mesh", "gold-plated Mo knit"},
+  };
+  for (const auto& [key, text] : kNames) {
+    if (name == key) return text;
+  }
+  return name;
+}
+
+Eigen::Vector3d LinearToSrgb(const Eigen::Vector3f& linear) {
+  Eigen::Vector3d srgb;
+  for (int i = 0; i < 3; ++i) {
+    const double c = std::clamp(static_cast<double>(linear[i]), 0.0, 1.0);
+    srgb[i] = c <= 0.0031308 ? 12.92 * c : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
+  }
+  return srgb;
 }
 
 Eigen::Vector3f SrgbToLinear(const Eigen::Vector3d& srgb) {

@@ -143,6 +143,47 @@ std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
   return title.empty() ? std::string(when) : title + "\n" + when;
 }
 
+// the legend's entries: the scene's own, or the materials drawn
+std::vector<LegendEntry> LegendEntries(const AntennaAnimation& animation) {
+  std::vector<LegendEntry> entries;
+  for (const AntennaAnimation::LegendItem& item : animation.LegendItems()) {
+    entries.push_back({item.text, Rgb{item.color_srgb.x(), item.color_srgb.y(), item.color_srgb.z()}});
+  }
+  return entries;
+}
+
+// the [[label]]s `view` shows at t_s, projected with the frame's camera and laid out clear of the
+// drawing and of the other overlays (`mm_per_pixel` 0: no scale bar); a label whose anchor is
+// behind the eye or off the picture is left out of this frame
+void DrawViewLabels(const AntennaAnimation& animation, const DrawList& list, const ViewDesc& view, double t_s,
+                    const std::string& caption, double mm_per_pixel, const std::string& legend_title,
+                    const std::vector<LegendEntry>& legend, Image* image) {
+  const std::vector<AntennaAnimation::LabelAnchor> anchors = animation.LabelAnchorsAt(view, t_s);
+  if (anchors.empty()) return;
+  std::vector<Label> labels;
+  for (const AntennaAnimation::LabelAnchor& anchor : anchors) {
+    const PixelPoint p = ProjectToPixel(list.camera, anchor.p_W, image->width, image->height);
+    if (!p.in_front() || p.px.x() < 0 || p.px.y() < 0 || p.px.x() > image->width || p.px.y() > image->height) continue;
+    labels.push_back({anchor.text, p.px.x(), p.px.y()});
+  }
+  LabelArea area;
+  for (const RowSpan& row : ProjectedRowSpans(list, image->width, image->height)) area.rows.emplace_back(row.lo, row.hi);
+  // keep clear of the legend (top-left), the caption (bottom-left), the scale bar (bottom-right)
+  // and the colour bar (right)
+  const double gap = 0.01 * image->height;
+  if (const OverlayBox box = LegendBox(legend_title, legend, image->width, image->height); !box.empty()) {
+    area.top_left = box.y + box.h + gap;
+  }
+  if (const OverlayBox box = CaptionBox(caption, image->width, image->height); !box.empty()) {
+    area.bottom_left = image->height - box.y + gap;
+  }
+  if (mm_per_pixel > 0) area.bottom_right = image->height - ScaleBarBox(mm_per_pixel, image->width, image->height).y + gap;
+  if (animation.color_by_deviation()) {
+    area.right_limit = image->width - ColorBarReservePx(DeviationBar(animation), image->height);
+  }
+  DrawLabels(LayOutLabels(labels, area, image->width, image->height), image);
+}
+
 // one frame of `view` as the renderer draws it, with the overlays `view` asks for and the colour
 // bar when the reflector is coloured
 Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
@@ -151,16 +192,20 @@ Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double 
   list.feature_lines = view.feature_lines.value;
   Image image = renderer.Render(list);
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
-  if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), &image);
-  if (view.scale_bar.value) {
-    // perspective: the scale holds at the target's depth only, nearer parts look longer;
-    // orthographic: everywhere
-    const double distance_mm = (camera.p_WEye - camera.p_WTarget).norm();
-    const double mm_per_pixel =
-        camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image.height
-                            : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
-    DrawScaleBar(mm_per_pixel, &image);
-  }
+  // perspective: the scale holds at the target's depth only, nearer parts look longer;
+  // orthographic: everywhere
+  const double distance_mm = (camera.p_WEye - camera.p_WTarget).norm();
+  const double mm_per_pixel =
+      camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image.height
+                          : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
+  const std::string caption = view.caption.value ? CaptionAt(animation, t_s) : "";
+  const std::vector<LegendEntry> legend = view.legend.value ? LegendEntries(animation) : std::vector<LegendEntry>{};
+  const std::string legend_title = animation.scene().legend.empty() ? "Materials" : "";
+  DrawViewLabels(animation, list, view, t_s, caption, view.scale_bar.value ? mm_per_pixel : 0.0, legend_title, legend,
+                 &image);
+  DrawCaption(caption, &image);
+  if (view.scale_bar.value) DrawScaleBar(mm_per_pixel, &image);
+  DrawLegend(legend_title, legend, &image);
   return image;
 }
 
@@ -373,7 +418,7 @@ int RunRender(const std::vector<std::string>& args) {
   Renderer renderer(options);
   const double aspect = static_cast<double>(options.width) / options.height;
   for (const ViewDesc& view : views) {
-    const Camera camera = animation.FrameView(view, aspect, ColorBarReserve(animation, options));
+    const ViewCamera cameras = animation.CameraFor(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
     // a figure whose instant is also a frame's (stowed is frame 0, deployed the last, half the
     // middle one of an odd count) reuses that frame's bytes instead of drawing it again
@@ -381,7 +426,8 @@ int RunRender(const std::vector<std::string>& args) {
     std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
     for (int i = 0; i < frames; ++i) {
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
-      const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
+      const double t = animation.TimeAt(fraction);
+      const Image image = RenderFrame(renderer, animation, t, cameras.At(t), view);
       const std::vector<std::uint8_t> png = EncodePng(image);
       out.Write("frames/" + FrameName(name, i), png);
       for (std::size_t f = 0; f < std::size(figures); ++f) {
@@ -392,7 +438,7 @@ int RunRender(const std::vector<std::string>& args) {
     for (std::size_t f = 0; f < std::size(figures); ++f) {
       if (figure_png[f].empty()) {
         const double t = animation.TimeAt(figures[f].second);
-        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, camera, view));
+        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, cameras.At(t), view));
       }
       out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
     }
@@ -438,9 +484,10 @@ int RunStill(const std::vector<std::string>& args) {
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
   Renderer renderer(options);
-  const Camera camera = animation.FrameView(view, static_cast<double>(options.width) / options.height,
-                                            ColorBarReserve(animation, options));
-  const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
+  const ViewCamera cameras = animation.CameraFor(view, static_cast<double>(options.width) / options.height,
+                                                 ColorBarReserve(animation, options));
+  const double t = animation.TimeAt(fraction);
+  const Image image = RenderFrame(renderer, animation, t, cameras.At(t), view);
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
   WriteFileAtomically(path, EncodePng(image));

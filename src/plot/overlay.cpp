@@ -192,7 +192,249 @@ void DrawColorBarOn(cairo_t* cr, const ColorBar& bar, int width, int height) {
   }
 }
 
+// calls `measure` on a 1 x 1 surface's context, for layouts drawn later
+template <typename Measure>
+auto Measure1x1(const Measure& measure) {
+  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* cr = cairo_create(surface);
+  auto result = measure(cr);
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  return result;
+}
+
+// the legend's layout: its panel, the swatch's side and each entry's text as drawn
+struct LegendLayout {
+  OverlayBox panel;
+  double swatch = 0, row = 0, gap = 0;
+  std::string title;
+  std::vector<std::string> lines;
+};
+
+LegendLayout LayOutLegend(cairo_t* cr, const std::string& title, const std::vector<LegendEntry>& entries, int width,
+                          int height) {
+  LegendLayout l;
+  if (entries.empty()) return l;
+  const TextLayout t = TextLayoutFor(cr, height);
+  const FontLine line = LineOf(cr);
+  l.row = std::ceil(1.25 * line.height());
+  l.swatch = std::round(0.9 * line.height());
+  l.gap = std::round(0.5 * t.font);
+  const double max_text = 0.4 * width - l.swatch - l.gap - 2 * t.pad;
+  double text_w = 0;
+  for (const LegendEntry& e : entries) {
+    l.lines.push_back(Elide(cr, e.text, max_text));
+    text_w = std::max(text_w, l.swatch + l.gap + TextWidth(cr, l.lines.back()));
+  }
+  double title_h = 0;
+  if (!title.empty()) {
+    SetFont(cr, t.font, true);
+    l.title = Elide(cr, title, 0.4 * width - 2 * t.pad);
+    text_w = std::max(text_w, TextWidth(cr, l.title));
+    SetFont(cr, t.font, false);
+    title_h = l.row;
+  }
+  l.panel.x = std::round(t.margin);
+  l.panel.y = std::round(t.margin);
+  l.panel.w = std::ceil(text_w + 2 * t.pad);
+  l.panel.h = std::ceil(title_h + entries.size() * l.row + 2 * t.pad - (l.row - line.height()));
+  return l;
+}
+
 }  // namespace
+
+OverlayBox CaptionBox(const std::string& text, int width, int height) {
+  if (text.empty()) return {};
+  return Measure1x1([&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, height);
+    const FontLine line = LineOf(cr);
+    const std::size_t lines = 1 + static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    OverlayBox box;
+    box.h = std::ceil(lines * line.height() + 2 * t.pad);
+    box.x = std::round(t.margin);
+    box.y = std::round(height - t.margin - box.h);
+    box.w = 0.6 * width - t.margin;  // at most
+    return box;
+  });
+}
+
+OverlayBox ScaleBarBox(double mm_per_pixel, int width, int height) {
+  const double length_mm = ScaleBarLengthMm(mm_per_pixel, width);
+  return Measure1x1([&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, height);
+    const FontLine line = LineOf(cr);
+    const std::string label = FormatShortest(length_mm) + " mm";
+    const double bar_px = std::max(1.0, std::round(length_mm / mm_per_pixel));
+    const double bar_t = std::max(2.0, std::round(0.3 * t.font));
+    const double tick_ext = std::round(0.35 * t.font);
+    const double gap = std::round(0.3 * t.font);
+    OverlayBox box;
+    box.w = std::ceil(std::max(bar_px, TextWidth(cr, label)) + 2 * t.pad);
+    box.h = std::ceil(line.height() + gap + 2 * tick_ext + bar_t + 2 * t.pad);
+    box.x = std::round(width - t.margin - box.w);
+    box.y = std::round(height - t.margin - box.h);
+    return box;
+  });
+}
+
+std::vector<PlacedLabel> LayOutLabels(const std::vector<Label>& labels, const LabelArea& area, int width, int height) {
+  return Measure1x1([&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, height);
+    const FontLine line = LineOf(cr);
+    const double pad = std::round(0.35 * t.font), gap = std::round(0.3 * t.font);
+    const double clear = std::round(1.0 * t.font);  // between the drawing and a column
+    const double margin = std::round(0.5 * t.margin);
+    // the drawing's middle decides each label's side
+    double x_lo = 1e300, x_hi = -1e300;
+    for (const auto& [lo, hi] : area.rows) {
+      if (lo <= hi) x_lo = std::min(x_lo, lo), x_hi = std::max(x_hi, hi);
+    }
+    const double middle = x_lo <= x_hi ? 0.5 * (x_lo + x_hi) : 0.5 * width;
+    std::vector<PlacedLabel> placed;
+    for (const Label& label : labels) {
+      PlacedLabel p;
+      p.label = label;
+      p.label.text = Elide(cr, label.text, 0.3 * width);
+      p.left = label.anchor_x < middle;
+      // an anchor in the height another overlay takes on its side goes to the other side when
+      // that one is free there, rather than far down its own
+      const bool top_blocked_left = label.anchor_y < area.top_left, top_blocked_right = label.anchor_y < area.top_right;
+      const bool low_blocked_left = label.anchor_y > height - area.bottom_left;
+      const bool low_blocked_right = label.anchor_y > height - area.bottom_right;
+      if (p.left && (top_blocked_left || low_blocked_left) && !top_blocked_right && !low_blocked_right) p.left = false;
+      else if (!p.left && (top_blocked_right || low_blocked_right) && !top_blocked_left && !low_blocked_left) p.left = true;
+      p.box.w = std::ceil(TextWidth(cr, p.label.text) + 2 * pad);
+      p.box.h = std::ceil(line.height() + 2 * pad);
+      placed.push_back(p);
+    }
+    for (const bool left : {true, false}) {
+      std::vector<PlacedLabel*> column;
+      for (PlacedLabel& p : placed) {
+        if (p.left == left) column.push_back(&p);
+      }
+      if (column.empty()) continue;
+      std::stable_sort(column.begin(), column.end(),
+                       [](const PlacedLabel* a, const PlacedLabel* b) { return a->label.anchor_y < b->label.anchor_y; });
+      // stack: each as near its anchor's height as the one above allows, then pushed up from the
+      // bottom where the column overflows
+      const double y_lo = margin + (left ? area.top_left : area.top_right);
+      const double y_hi = height - margin - (left ? area.bottom_left : area.bottom_right);
+      double below = y_lo;
+      for (PlacedLabel* p : column) {
+        p->box.y = std::round(std::max(p->label.anchor_y - 0.5 * p->box.h, below));
+        below = p->box.y + p->box.h + gap;
+      }
+      double above = y_hi;
+      for (auto it = column.rbegin(); it != column.rend(); ++it) {
+        PlacedLabel* p = *it;
+        p->box.y = std::round(std::max(y_lo, std::min(p->box.y, above - p->box.h)));
+        above = p->box.y - gap;
+      }
+      // the column's edge: clear of the drawing over every row its boxes and anchors span
+      double row_lo = 1e300, row_hi = -1e300, widest = 0;
+      for (const PlacedLabel* p : column) {
+        row_lo = std::min({row_lo, p->box.y, p->label.anchor_y});
+        row_hi = std::max({row_hi, p->box.y + p->box.h, p->label.anchor_y});
+        widest = std::max(widest, p->box.w);
+      }
+      double edge = left ? 1e300 : -1e300;
+      for (int r = std::max(0, static_cast<int>(row_lo)); r < std::min<int>(static_cast<int>(area.rows.size()), static_cast<int>(row_hi) + 1); ++r) {
+        const auto& [lo, hi] = area.rows[static_cast<std::size_t>(r)];
+        if (lo > hi) continue;
+        edge = left ? std::min(edge, lo - clear) : std::max(edge, hi + clear);
+      }
+      // where the drawing leaves no room, at the margin; never past the anchors
+      for (const PlacedLabel* p : column) {
+        edge = left ? std::min(edge, p->label.anchor_x - clear) : std::max(edge, p->label.anchor_x + clear);
+      }
+      const double right_end = std::min(static_cast<double>(width), area.right_limit) - margin;
+      edge = left ? std::max(edge, margin + widest) : std::min(edge, right_end - widest);
+      edge = std::round(edge);
+      for (PlacedLabel* p : column) {
+        p->box.x = left ? edge - p->box.w : edge;
+        p->leader_x = edge;
+        p->leader_y = p->box.y + 0.5 * p->box.h;
+      }
+    }
+    return placed;
+  });
+}
+
+void DrawLabels(const std::vector<PlacedLabel>& labels, Image* image) {
+  if (labels.empty()) return;
+  DrawOnto(image, "labels", [&](cairo_t* cr) {
+    const TextLayout t = TextLayoutFor(cr, image->height);
+    const FontLine line = LineOf(cr);
+    const double dot = std::max(1.5, 0.2 * t.font);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    // leaders and dots first, on a white halo, so that no box is crossed by another's leader
+    for (const PlacedLabel& p : labels) {
+      cairo_move_to(cr, p.label.anchor_x, p.label.anchor_y);
+      cairo_line_to(cr, p.leader_x, p.leader_y);
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.85);
+      cairo_set_line_width(cr, std::max(2.5, 0.25 * t.font));
+      cairo_stroke(cr);
+      cairo_arc(cr, p.label.anchor_x, p.label.anchor_y, dot + 1.0, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+    for (const PlacedLabel& p : labels) {
+      cairo_set_source_rgb(cr, 0.12, 0.12, 0.12);
+      cairo_move_to(cr, p.label.anchor_x, p.label.anchor_y);
+      cairo_line_to(cr, p.leader_x, p.leader_y);
+      cairo_set_line_width(cr, std::max(1.0, 0.08 * t.font));
+      cairo_stroke(cr);
+      cairo_arc(cr, p.label.anchor_x, p.label.anchor_y, dot, 0, 2 * M_PI);
+      cairo_fill(cr);
+    }
+    for (const PlacedLabel& p : labels) {
+      cairo_set_source_rgba(cr, 1, 1, 1, 0.88);
+      cairo_rectangle(cr, p.box.x, p.box.y, p.box.w, p.box.h);
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0.35, 0.35, 0.35);
+      cairo_set_line_width(cr, 1.0);
+      cairo_rectangle(cr, p.box.x + 0.5, p.box.y + 0.5, p.box.w - 1, p.box.h - 1);
+      cairo_stroke(cr);
+      cairo_set_source_rgb(cr, 0.12, 0.12, 0.12);
+      cairo_move_to(cr, p.box.x + 0.5 * (p.box.w - TextWidth(cr, p.label.text)),
+                    p.box.y + 0.5 * (p.box.h - line.height()) + line.ascent);
+      cairo_show_text(cr, p.label.text.c_str());
+    }
+  });
+}
+
+OverlayBox LegendBox(const std::string& title, const std::vector<LegendEntry>& entries, int width, int height) {
+  return Measure1x1([&](cairo_t* cr) { return LayOutLegend(cr, title, entries, width, height).panel; });
+}
+
+void DrawLegend(const std::string& title, const std::vector<LegendEntry>& entries, Image* image) {
+  if (entries.empty()) return;
+  DrawOnto(image, "legend", [&](cairo_t* cr) {
+    const LegendLayout l = LayOutLegend(cr, title, entries, image->width, image->height);
+    const TextLayout t = TextLayoutFor(cr, image->height);
+    const FontLine line = LineOf(cr);
+    Panel(cr, l.panel.x, l.panel.y, l.panel.w, l.panel.h);
+    double y = l.panel.y + t.pad;
+    if (!l.title.empty()) {
+      SetFont(cr, t.font, true);
+      cairo_move_to(cr, l.panel.x + t.pad, y + line.ascent);
+      cairo_show_text(cr, l.title.c_str());
+      SetFont(cr, t.font, false);
+      y += l.row;
+    }
+    for (std::size_t i = 0; i < entries.size(); ++i, y += l.row) {
+      const double sx = l.panel.x + t.pad, sy = std::round(y + 0.5 * (line.height() - l.swatch));
+      cairo_set_source_rgb(cr, entries[i].color.r, entries[i].color.g, entries[i].color.b);
+      cairo_rectangle(cr, sx, sy, l.swatch, l.swatch);
+      cairo_fill(cr);
+      cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+      cairo_set_line_width(cr, 1.0);
+      cairo_rectangle(cr, sx + 0.5, sy + 0.5, l.swatch - 1, l.swatch - 1);
+      cairo_stroke(cr);
+      cairo_move_to(cr, sx + l.swatch + l.gap, y + line.ascent);
+      cairo_show_text(cr, l.lines[i].c_str());
+    }
+  });
+}
 
 double ColorBarReservePx(const ColorBar& bar, int image_height) {
   Validate(bar);

@@ -169,6 +169,18 @@ struct PartDesc {
   SourceLoc loc;  // the [[part]] header
 };
 
+// [[view.keyframe]]: where a view's camera is at one instant. Either by angles about the antenna
+// (azimuth_deg, elevation_deg, distance: a factor on the framed distance) or placed by hand
+// (position_mm, target_mm, up); one kind for all of a view's keyframes.
+struct KeyframeDesc {
+  Param<double> t_s;           // the drive's time; `at` (share of the animation, 0..1) sets it too
+  bool has_angles = false;     // azimuth_deg / elevation_deg / distance given
+  Param<double> azimuth_deg, elevation_deg, distance;
+  bool has_position = false;   // position_mm given (then target_mm and up)
+  Param<Eigen::Vector3d> position_mm, target_mm, up;
+  SourceLoc loc;               // the [[view.keyframe]] header
+};
+
 // [[view]]: a named camera looking at the antenna's centre, framed automatically.
 struct ViewDesc {
   Param<std::string> name;
@@ -183,6 +195,33 @@ struct ViewDesc {
   Param<bool> feature_lines;    // silhouettes, creases and open edges drawn dark, as CAD drawings
   Param<bool> caption;          // the title, time and deployed share at the bottom-left
   Param<bool> scale_bar;        // a bar of a nice length in mm, true at the camera target's depth
+  Param<bool> legend;           // a box of the materials drawn (or the scene's [[legend]] entries)
+  // a moving camera (animate/camera_path.h): turned about the antenna's axis by orbit_deg over the
+  // animation and its distance scaled from 1 to dolly_to; or through keyframes
+  Param<double> orbit_deg;
+  Param<double> dolly_to;
+  std::vector<KeyframeDesc> keyframes;  // in time order (the parser checks)
+  SourceLoc loc;
+};
+
+// [[label]]: a text with a leader line to a point of the antenna, drawn on the views it names.
+struct LabelDesc {
+  Param<std::string> text;
+  // the anchor: a point of a part (in its mesh frame M, mm; the centre of its bounds when absent)
+  // on rib instance `rib` of a per-rib part; for part "reflector", the deployed mesh's vertex
+  // nearest point_mm (W), followed as it folds; with no part, point_mm is a world point
+  Param<std::string> part;
+  Param<int> rib;
+  bool has_point = false;
+  Param<Eigen::Vector3d> point_mm;
+  Param<std::vector<std::string>> views;  // empty: every view
+  SourceLoc loc;
+};
+
+// [[legend]]: the scene's own legend entries, replacing the materials' list
+struct LegendEntryDesc {
+  Param<std::string> text;
+  Param<Eigen::Vector3d> color;  // sRGB 0..1
   SourceLoc loc;
 };
 
@@ -212,6 +251,8 @@ struct SceneDesc {
   ReflectorDesc reflector;
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
+  std::vector<LabelDesc> labels;
+  std::vector<LegendEntryDesc> legend;
   RenderDesc render;
 };
 

@@ -134,6 +134,20 @@ class TableReader {
 
   bool Has(std::string_view key) const { return Find(key) != nullptr; }
 
+  // The tables of the array of tables `key` ([[<label>.key]]), in file order; none when absent.
+  std::vector<const toml::table*> Tables(std::string_view key, const std::string& header) const {
+    std::vector<const toml::table*> tables;
+    const toml::node* node = Find(key);
+    if (node == nullptr) return tables;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of tables (" + header + ")");
+    for (const toml::node& element : *array) {
+      if (!element.is_table()) Fail(Loc(element), Quoted(key) + " must be an array of tables (" + header + ")");
+      tables.push_back(element.as_table());
+    }
+    return tables;
+  }
+
   // A finite number; integers are accepted.
   Param<double> Number(std::string_view key, double fallback) const {
     const toml::node* node = Find(key);
@@ -338,8 +352,14 @@ class SceneParser {
     scene.release = ParseRelease(root);
     scene.reflector = ParseReflector(root, scene.dir);
     scene.render = ParseRender(root);
-    scene.views = ParseViews(root);
+    // the animation's time span, which keyframes must keep within
+    const bool torsion = scene.mechanism.type.value == "torsion_spring";
+    const double t0 = torsion ? 0.0 : scene.drive.t_start_s.value;
+    const double t1 = torsion ? scene.release.t_end_s.value : scene.drive.t_end_s.value;
+    scene.views = ParseViews(root, t0, t1);
     scene.parts = ParseParts(root, scene.dir);
+    scene.labels = ParseLabels(root, scene);
+    scene.legend = ParseLegend(root);
     const bool release = scene.mechanism.type.value == "torsion_spring";
     for (const PartDesc& part : scene.parts) {
       const bool release_body = part.body.value.rfind("release_", 0) == 0;
@@ -357,10 +377,11 @@ class SceneParser {
  private:
   static inline const Names kSections = {"scene", "mechanism", "drive",   "layout", "load",
                                          "rope",  "ring",      "release", "render", "view",
-                                         "part",  "ring_perturbation", "reflector"};
+                                         "part",  "ring_perturbation", "reflector", "label", "legend"};
 
   static bool IsArrayOfTables(std::string_view name) {
-    return name == "view" || name == "part" || name == "ring_perturbation";
+    return name == "view" || name == "part" || name == "ring_perturbation" || name == "label" ||
+           name == "legend";
   }
 
   // Top-level names are tables, so the message shows them as headers: [x] or [[x]].
@@ -711,7 +732,7 @@ class SceneParser {
     return d;
   }
 
-  ViewDesc ParseView(const TableReader& r) const {
+  ViewDesc ParseView(const TableReader& r, double t0, double t1) const {
     r.RejectUnknownKeys();
     ViewDesc v;
     v.loc = r.loc();
@@ -744,15 +765,154 @@ class SceneParser {
     v.feature_lines = r.Boolean("feature_lines", false);
     v.caption = r.Boolean("caption", false);
     v.scale_bar = r.Boolean("scale_bar", false);
+    v.legend = r.Boolean("legend", false);
+    v.orbit_deg = r.Number("orbit_deg", 0.0);
+    v.dolly_to = PositiveNumber(r, "dolly_to", 1.0);
+    if (v.has_position && (r.Has("orbit_deg") || r.Has("dolly_to"))) {
+      Fail(r.Has("orbit_deg") ? v.orbit_deg.loc : v.dolly_to.loc,
+           "'orbit_deg' and 'dolly_to' move a camera framed by azimuth and elevation; this view is "
+           "placed by 'position_mm' (use [[view.keyframe]] instead)");
+    }
+    const std::vector<const toml::table*> keys = r.Tables("keyframe", "[[view.keyframe]]");
+    for (const toml::table* table : keys) {
+      v.keyframes.push_back(ParseKeyframe(
+          TableReader(path_, table, "[[view.keyframe]]", LocOf(path_, table->source()),
+                      {"t_s", "at", "azimuth_deg", "elevation_deg", "distance", "position_mm", "target_mm", "up"}),
+          v, t0, t1));
+      const KeyframeDesc& k = v.keyframes.back();
+      if (v.keyframes.size() >= 2) {
+        const KeyframeDesc& before = v.keyframes[v.keyframes.size() - 2];
+        if (k.t_s.value <= before.t_s.value) {
+          Fail(k.t_s.loc, "keyframes out of order: t = " + FormatNumber(k.t_s.value) + " s comes after t = " +
+                              FormatNumber(before.t_s.value) + " s (line " + std::to_string(before.loc.line) +
+                              "); a view's keyframes must be in increasing time");
+        }
+        if (k.has_position != before.has_position) {
+          Fail(k.loc, std::string("this keyframe is placed by ") +
+                          (k.has_position ? "'position_mm'" : "azimuth, elevation and distance") +
+                          ", the one at line " + std::to_string(before.loc.line) + " by " +
+                          (before.has_position ? "'position_mm'" : "azimuth, elevation and distance") +
+                          ": a view's keyframes use one kind");
+        }
+      }
+    }
+    if (!v.keyframes.empty()) {
+      if (r.Has("orbit_deg") || r.Has("dolly_to")) {
+        Fail(r.Has("orbit_deg") ? v.orbit_deg.loc : v.dolly_to.loc,
+             "'orbit_deg' and 'dolly_to' and [[view.keyframe]] both move the camera: use one or the other");
+      }
+      if (v.has_position) {
+        Fail(v.position_mm.loc, "'position_mm' places this view's camera, and so do its [[view.keyframe]]s: "
+                                "use one or the other");
+      }
+    }
     return v;
   }
 
-  std::vector<ViewDesc> ParseViews(const toml::table& root) const {
-    const Names keys = {"name", "azimuth_deg", "elevation_deg", "fov_deg", "projection", "position_mm", "target_mm", "up", "feature_lines", "caption", "scale_bar"};
+  // One [[view.keyframe]] of `view`: its time (t_s, or `at` as a share of [t0, t1]) and pose.
+  KeyframeDesc ParseKeyframe(const TableReader& r, const ViewDesc& view, double t0, double t1) const {
+    r.RejectUnknownKeys();
+    KeyframeDesc k;
+    k.loc = r.loc();
+    if (r.Has("t_s") == r.Has("at")) {
+      Fail(k.loc, r.Has("t_s") ? "a keyframe gives 't_s' or 'at', not both"
+                               : "a keyframe needs its time: 't_s' (s) or 'at' (0 stowed .. 1 deployed)");
+    }
+    if (r.Has("at")) {
+      const Param<double> at = r.Number("at", 0.0);
+      RequireClosedRange(at, "at", 0.0, 1.0);
+      k.t_s = {t0 + at.value * (t1 - t0), at.loc};
+    } else {
+      k.t_s = r.Number("t_s", t0);
+      if (k.t_s.value < t0 - 1e-9 || k.t_s.value > t1 + 1e-9) {
+        Fail(k.t_s.loc, "keyframe time t_s = " + FormatNumber(k.t_s.value) + " s is outside the animation (" +
+                            FormatNumber(t0) + " to " + FormatNumber(t1) + " s)");
+      }
+    }
+    k.has_position = r.Has("position_mm");
+    k.has_angles = r.Has("azimuth_deg") || r.Has("elevation_deg") || r.Has("distance");
+    if (k.has_position && k.has_angles) {
+      Fail(k.loc, "a keyframe is placed by 'position_mm' or by azimuth, elevation and distance, not both");
+    }
+    // angles: what a keyframe leaves out is the view's
+    k.azimuth_deg = r.Number("azimuth_deg", view.azimuth_deg.value);
+    k.elevation_deg = r.Number("elevation_deg", view.elevation_deg.value);
+    RequireClosedRange(k.elevation_deg, "elevation_deg", -89.0, 89.0);
+    k.distance = PositiveNumber(r, "distance", 1.0);
+    k.position_mm = r.Vector3("position_mm", Eigen::Vector3d::Zero(), false);
+    k.target_mm = r.Vector3("target_mm", Eigen::Vector3d(0, 0, 500), false);
+    k.up = r.Vector3("up", Eigen::Vector3d::UnitZ(), false);
+    if (!k.has_position && (r.Has("target_mm") || r.Has("up"))) {
+      Fail(r.Has("target_mm") ? k.target_mm.loc : k.up.loc,
+           "'target_mm' and 'up' place a camera with 'position_mm', which this keyframe does not give");
+    }
+    if (r.Has("up") && k.up.value.norm() < 1e-12) Fail(k.up.loc, "'up' must not be zero");
+    if (k.has_position) {
+      const Eigen::Vector3d look = k.target_mm.value - k.position_mm.value;
+      if (look.norm() < 1e-6) Fail(k.target_mm.loc, "'target_mm' is where the camera is ('position_mm'): it looks nowhere");
+      if (look.normalized().cross(k.up.value.normalized()).norm() < 1e-6) {
+        Fail(k.up.loc, "'up' is along the line of sight from 'position_mm' to 'target_mm'");
+      }
+    }
+    return k;
+  }
+
+  std::vector<LabelDesc> ParseLabels(const toml::table& root, const SceneDesc& scene) const {
+    const Names keys = {"text", "part", "rib", "point_mm", "views"};
+    std::vector<LabelDesc> labels;
+    Names parts;
+    for (const PartDesc& part : scene.parts) parts.push_back(part.name.value);
+    if (scene.reflector.present) parts.push_back("reflector");
+    Names views;
+    for (const ViewDesc& view : scene.views) views.push_back(view.name.value);
+    for (const toml::table* table : ArrayOfTables(root, "label")) {
+      TableReader r(path_, table, "[[label]]", LocOf(path_, table->source()), keys);
+      r.RejectUnknownKeys();
+      LabelDesc l;
+      l.loc = r.loc();
+      l.text = r.RequiredString("text");
+      l.part = r.String("part", "");
+      if (r.Has("part")) RequireOneOf(l.part, "part", parts);
+      l.rib = r.Integer("rib", 0, 0, std::max(0, scene.layout.ribs.value - 1));
+      l.has_point = r.Has("point_mm");
+      l.point_mm = r.Vector3("point_mm", Eigen::Vector3d::Zero(), false);
+      if (!r.Has("part") && !l.has_point) {
+        Fail(l.loc, "a label needs its anchor: 'part' (with 'point_mm' in its frame, or its centre) or "
+                    "'point_mm' (a world point)");
+      }
+      if (l.part.value == "reflector" && !l.has_point) {
+        Fail(l.part.loc, "a label on the reflector needs 'point_mm': a world point near the deployed mesh");
+      }
+      l.views = r.Strings("views");
+      for (const std::string& name : l.views.value) RequireOneOf(Param<std::string>{name, l.views.loc}, "view", views);
+      labels.push_back(std::move(l));
+    }
+    return labels;
+  }
+
+  std::vector<LegendEntryDesc> ParseLegend(const toml::table& root) const {
+    std::vector<LegendEntryDesc> entries;
+    for (const toml::table* table : ArrayOfTables(root, "legend")) {
+      TableReader r(path_, table, "[[legend]]", LocOf(path_, table->source()), {"text", "color"});
+      r.RejectUnknownKeys();
+      LegendEntryDesc e;
+      e.loc = r.loc();
+      e.text = r.RequiredString("text");
+      if (!r.Has("color")) Fail(e.loc, "missing required key 'color' in [[legend]]");
+      e.color = r.Vector3("color", Eigen::Vector3d::Ones(), true);
+      entries.push_back(std::move(e));
+    }
+    return entries;
+  }
+
+  std::vector<ViewDesc> ParseViews(const toml::table& root, double t0, double t1) const {
+    const Names keys = {"name",      "azimuth_deg", "elevation_deg", "fov_deg",   "projection",
+                        "position_mm", "target_mm", "up",            "feature_lines", "caption",
+                        "scale_bar", "legend",      "orbit_deg",     "dolly_to",  "keyframe"};
     std::vector<ViewDesc> views;
     for (const toml::table* table : ArrayOfTables(root, "view")) {
       views.push_back(
-          ParseView(TableReader(path_, table, "[[view]]", LocOf(path_, table->source()), keys)));
+          ParseView(TableReader(path_, table, "[[view]]", LocOf(path_, table->source()), keys), t0, t1));
       RejectDuplicateName(views, "view");
     }
     if (views.empty()) {
@@ -770,6 +930,9 @@ class SceneParser {
       v.up = {Eigen::Vector3d::UnitZ(), v.loc};
       v.caption = {false, v.loc};
       v.scale_bar = {false, v.loc};
+      v.legend = {false, v.loc};
+      v.orbit_deg = {0.0, v.loc};
+      v.dolly_to = {1.0, v.loc};
       views.push_back(v);
     }
     return views;

@@ -49,9 +49,12 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
   EXPECT_EQ(scene.render.height.value, 540);
   EXPECT_EQ(scene.render.msaa.value, 4);
   EXPECT_EQ(scene.render.background_top.value, Eigen::Vector3d(0.32, 0.40, 0.52));
-  ASSERT_EQ(scene.views.size(), 1u);
+  ASSERT_EQ(scene.views.size(), 2u);
   EXPECT_EQ(scene.views[0].name.value, "iso");
   EXPECT_EQ(scene.views[0].fov_deg.value, 30.0);
+  EXPECT_EQ(scene.views[1].name.value, "review");  // labelled, with the legend
+  EXPECT_TRUE(scene.views[1].legend.value);
+  EXPECT_EQ(scene.labels.size(), 6u);
   ASSERT_EQ(scene.parts.size(), 23u);
   EXPECT_EQ(scene.parts[0].name.value, "base plate");
   // the first [[part]] header's line, found in the file rather than written here
