@@ -5,6 +5,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 
 #include "core/error.h"
@@ -214,7 +215,7 @@ struct LegendLayout {
 LegendLayout LayOutLegend(cairo_t* cr, const std::string& title, const std::vector<LegendEntry>& entries, int width,
                           int height) {
   LegendLayout l;
-  if (entries.empty()) return l;
+  if (entries.empty() || height < kMinLabelledHeightPx) return l;
   const TextLayout t = TextLayoutFor(cr, height);
   const FontLine line = LineOf(cr);
   l.row = std::ceil(1.25 * line.height());
@@ -278,6 +279,7 @@ OverlayBox ScaleBarBox(double mm_per_pixel, int width, int height) {
 }
 
 std::vector<PlacedLabel> LayOutLabels(const std::vector<Label>& labels, const LabelArea& area, int width, int height) {
+  if (height < kMinLabelledHeightPx) return {};
   return Measure1x1([&](cairo_t* cr) {
     const TextLayout t = TextLayoutFor(cr, height);
     const FontLine line = LineOf(cr);
@@ -355,6 +357,31 @@ std::vector<PlacedLabel> LayOutLabels(const std::vector<Label>& labels, const La
         p->leader_x = edge;
         p->leader_y = p->box.y + 0.5 * p->box.h;
       }
+      // two leaders that cross trade their boxes' heights (of one height, so the stack holds)
+      auto crossing = [](const PlacedLabel* a, const PlacedLabel* b) {
+        auto side = [](double ax, double ay, double bx, double by, double cx, double cy) {
+          return (bx - ax) * (cy - ay) - (by - ay) * (cx - ax);
+        };
+        const double d1 = side(a->label.anchor_x, a->label.anchor_y, a->leader_x, a->leader_y, b->label.anchor_x, b->label.anchor_y);
+        const double d2 = side(a->label.anchor_x, a->label.anchor_y, a->leader_x, a->leader_y, b->leader_x, b->leader_y);
+        const double d3 = side(b->label.anchor_x, b->label.anchor_y, b->leader_x, b->leader_y, a->label.anchor_x, a->label.anchor_y);
+        const double d4 = side(b->label.anchor_x, b->label.anchor_y, b->leader_x, b->leader_y, a->leader_x, a->leader_y);
+        return d1 * d2 < 0 && d3 * d4 < 0;
+      };
+      for (int pass = 0; pass < 8; ++pass) {
+        bool swapped = false;
+        for (std::size_t i = 0; i < column.size(); ++i) {
+          for (std::size_t j = i + 1; j < column.size(); ++j) {
+            PlacedLabel* a = column[i];
+            PlacedLabel* b = column[j];
+            if (a->box.h != b->box.h || !crossing(a, b)) continue;
+            std::swap(a->box.y, b->box.y);
+            std::swap(a->leader_y, b->leader_y);
+            swapped = true;
+          }
+        }
+        if (!swapped) break;
+      }
     }
     return placed;
   });
@@ -407,7 +434,7 @@ OverlayBox LegendBox(const std::string& title, const std::vector<LegendEntry>& e
 }
 
 void DrawLegend(const std::string& title, const std::vector<LegendEntry>& entries, Image* image) {
-  if (entries.empty()) return;
+  if (entries.empty() || image->height < kMinLabelledHeightPx) return;
   DrawOnto(image, "legend", [&](cairo_t* cr) {
     const LegendLayout l = LayOutLegend(cr, title, entries, image->width, image->height);
     const TextLayout t = TextLayoutFor(cr, image->height);

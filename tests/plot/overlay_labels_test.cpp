@@ -148,6 +148,11 @@ TEST(OverlayLabelsTest, LegendSwatchesAreInItsBoxInTheirColours) {
   DrawLegend("Materials", {}, &plain);
   EXPECT_EQ(plain.rgba, Grey(64, 64).rgba);
   EXPECT_TRUE(LegendBox("Materials", {}, 64, 64).empty());
+  // a thumbnail gets neither labels nor legend
+  Image thumb = Grey(240, 135);
+  DrawLegend("Materials", entries, &thumb);
+  EXPECT_EQ(thumb.rgba, Grey(240, 135).rgba);
+  EXPECT_TRUE(LayOutLabels({{"hub", 120, 60}}, LabelArea{}, 240, 135).empty());
 }
 
 }  // namespace
