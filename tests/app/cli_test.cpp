@@ -88,7 +88,7 @@ TEST(CliTest, BadSizeAndFrames) {
   EXPECT_EQ(r.err, "error: --at: must be in 0..1, got 1.5\n");
   r = RunUnfurl("render --view top");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso)\n");
+  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso, review)\n");
 }
 
 TEST(CliTest, MissingSceneFile) {

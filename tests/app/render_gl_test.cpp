@@ -103,7 +103,7 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
     EXPECT_EQ(Sha256Hex(bytes), (*it)[3].str()) << file;
     ++count;
   }
-  EXPECT_EQ(count, 7);  // 4 frames and 3 figures
+  EXPECT_EQ(count, 14);  // 4 frames and 3 figures of each of the two views (iso, review)
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
 }
 
