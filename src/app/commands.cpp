@@ -81,7 +81,8 @@ std::vector<ViewDesc> SelectViews(const SceneDesc& scene, const ParsedArgs& pars
 }
 
 
-// picture size and samples: the scene's [render] table, overridden by --size and --msaa
+// picture size and samples: the scene's [render] table, overridden by --size and --msaa;
+// the GL backend from --gl (OSMesa by default)
 RenderOptions ReadRenderOptions(const SceneDesc& scene, const ParsedArgs& parsed) {
   RenderOptions options;
   options.width = scene.render.width.value;
@@ -89,6 +90,11 @@ RenderOptions ReadRenderOptions(const SceneDesc& scene, const ParsedArgs& parsed
   options.msaa = scene.render.msaa.value;
   if (parsed.Has("--size")) ParseSize("--size", parsed.Get("--size"), &options.width, &options.height);
   if (parsed.Has("--msaa")) options.msaa = ParseInt("--msaa", parsed.Get("--msaa"), 1, 16);
+  if (parsed.Has("--gl")) {
+    const std::optional<GlBackend> backend = ParseGlBackend(parsed.Get("--gl"));
+    if (!backend) throw InputError("--gl " + parsed.Get("--gl") + ": must be osmesa or egl");
+    options.backend = *backend;
+  }
   return options;
 }
 
@@ -166,7 +172,7 @@ Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double 
 
 const char kRenderHelp[] =
     "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
-    "                     [--deviation]\n"
+    "                     [--deviation] [--gl osmesa|egl]\n"
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
@@ -175,7 +181,8 @@ const char kRenderHelp[] =
     "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
     "[render] table; --view renders one of its views only. --deviation colours the reflector by\n"
     "its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
-    "peak or [reflector] deviation_range_mm).\n";
+    "peak or [reflector] deviation_range_mm). --gl egl renders through EGL instead of OSMesa\n"
+    "(Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU).\n";
 
 // the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
 // is blamed on the [rope] table with the instant
@@ -354,7 +361,8 @@ int RunRender(const std::vector<std::string>& args) {
                                        {"--frames", true, ""},
                                        {"--view", true, ""},
                                        {"--msaa", true, ""},
-                                       {"--deviation", false, ""}},
+                                       {"--deviation", false, ""},
+                                       {"--gl", true, ""}},
                                       "render");
   if (WantsHelp(parsed, kRenderHelp)) return 0;
 
@@ -413,17 +421,19 @@ int RunRender(const std::vector<std::string>& args) {
 int RunStill(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] [--deviation]\n"
-      "                    -o FILE.png\n"
+      "                    [--gl osmesa|egl] -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
       "1 deployed) from the scene's first view, or the one --view names. --deviation colours the\n"
-      "reflector by its axial deviation, with a colour bar.\n";
+      "reflector by its axial deviation, with a colour bar. --gl egl renders through EGL instead\n"
+      "of OSMesa (Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU).\n";
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--at", true, ""},
                                        {"--view", true, ""},
                                        {"--size", true, ""},
                                        {"--msaa", true, ""},
                                        {"--deviation", false, ""},
+                                       {"--gl", true, ""},
                                        {"--output", true, "-o"}},
                                       "still");
   if (WantsHelp(parsed, kHelp)) return 0;

@@ -1,4 +1,4 @@
-# The render stage: OSMesa + OpenGL 4.5 core, a DrawList in, an sRGB Image out.
+# The render stage: OpenGL 4.5 core on OSMesa or EGL, a DrawList in, an sRGB Image out.
 # Links only unfurl_core; includes animate/draw_list.h as a data header, never the animate library.
 set(unfurl_shaders
   shaders/common.glsl
@@ -26,8 +26,32 @@ add_custom_command(
   COMMENT "Embedding shaders"
   VERBATIM)
 
+# a pointer for every GL 1.0..4.5 function, generated from Khronos' glcorearb.h (libgl-dev)
+find_file(GL_COREARB_H GL/glcorearb.h REQUIRED)
+set(gl_functions_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(gl_functions_h ${gl_functions_dir}/render/gl_functions.h)
+set(gl_functions_cpp ${gl_functions_dir}/render/gl_functions.cpp)
+add_custom_command(
+  OUTPUT ${gl_functions_h} ${gl_functions_cpp}
+  COMMAND ${CMAKE_COMMAND} -DHEADER=${GL_COREARB_H} -DOUT_H=${gl_functions_h}
+          -DOUT_CPP=${gl_functions_cpp} -P ${PROJECT_SOURCE_DIR}/cmake/gl_functions.cmake
+  DEPENDS ${GL_COREARB_H} ${PROJECT_SOURCE_DIR}/cmake/gl_functions.cmake
+  COMMENT "Generating the GL function loader"
+  VERBATIM)
+add_custom_target(unfurl_gl_functions DEPENDS ${gl_functions_h} ${gl_functions_cpp})
+
 add_library(unfurl_render STATIC
   renderer.cpp
   shader_program.cpp
+  gl_context.cpp
+  gl_context_osmesa.cpp
+  gl_context_egl.cpp
+  ${gl_functions_cpp}
   ${embedded_cpp})
-target_link_libraries(unfurl_render PUBLIC unfurl_core PRIVATE PkgConfig::OSMESA)
+add_dependencies(unfurl_render unfurl_gl_functions)
+# tests include shader_program.h, hence gl_api.h and the generated header: PUBLIC
+target_include_directories(unfurl_render PUBLIC ${gl_functions_dir})
+# libOSMesa and libEGL are opened at run time (dlopen), not linked, so the binary starts where
+# either one is missing (Mesa >= 25.1 has no OSMesa); their headers are needed to build
+target_include_directories(unfurl_render PRIVATE ${OSMESA_INCLUDE_DIRS} ${EGL_INCLUDE_DIRS})
+target_link_libraries(unfurl_render PUBLIC unfurl_core PRIVATE ${CMAKE_DL_LIBS})

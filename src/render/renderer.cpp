@@ -1,4 +1,4 @@
-// The OSMesa renderer: a shadow pass for the key light, then the background gradient and the
+// The renderer: a shadow pass for the key light, then the background gradient and the
 // meshes into a multisampled sRGB framebuffer, resolved and read back top to bottom.
 #include "render/renderer.h"
 
@@ -18,6 +18,7 @@
 
 #include "core/error.h"
 #include "render/gl_api.h"
+#include "render/gl_context.h"
 #include "render/shader_program.h"
 
 namespace unfurl {
@@ -210,8 +211,7 @@ struct MeshUniforms {
 struct Renderer::Impl {
   RenderOptions options_;
   int samples_ = 1;  // what the colour buffer really has
-  OSMesaContext context_ = nullptr;
-  std::array<std::uint8_t, 4> dummy_pixel_{};  // OSMesa wants a buffer; we draw into FBOs
+  std::unique_ptr<GlContext> context_;
 
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;  // only when samples_ > 1
   GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
@@ -232,11 +232,7 @@ struct Renderer::Impl {
   std::vector<std::uint8_t> readback_;
   std::string description_;
 
-  void MakeCurrent() {
-    if (!OSMesaMakeCurrent(context_, dummy_pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
-      throw SystemError("OSMesa", "cannot make the OpenGL context current");
-    }
-  }
+  void MakeCurrent() { context_->MakeCurrent(); }
   void CreateFramebuffers();
   void CreatePrograms();
   // the mesh's buffers, made on first sight; frame_only ones last until ReleaseFrameMeshes()
@@ -714,49 +710,27 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
   TuneMallocOnce();
   impl_->options_ = options;
 
-  // clang-format off
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 0,  // depth lives in our framebuffers
-                            OSMESA_STENCIL_BITS, 0,
-                            OSMESA_ACCUM_BITS, 0,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 4,
-                            OSMESA_CONTEXT_MINOR_VERSION, 5,
-                            0};
-  // clang-format on
-  // Mesa 22.3's OSMesa dereferences a null screen when GALLIUM_DRIVER names a driver it cannot
-  // load (seen: GALLIUM_DRIVER=nonexistent crashes inside OSMesaCreateContextAttribs), so refuse
-  // such a setting here rather than crash
-  const char* driver = std::getenv("GALLIUM_DRIVER");
-  if (driver != nullptr && *driver != '\0' && std::string(driver) != "llvmpipe" &&
-      std::string(driver) != "softpipe") {
-    throw SystemError("OSMesa", std::string("GALLIUM_DRIVER=") + driver +
-                                    " is not a driver OSMesa can run (llvmpipe or softpipe)");
-  }
-  impl_->context_ = OSMesaCreateContextAttribs(attributes, nullptr);
-  if (impl_->context_ == nullptr) {
-    throw SystemError("OSMesa", "cannot create an OpenGL 4.5 core context");
-  }
+  impl_->context_ = GlContext::Create(options.backend);
   try {
     impl_->MakeCurrent();
-    impl_->description_ = std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))) +
-                          "; " + reinterpret_cast<const char*>(glGetString(GL_VERSION));
+    impl_->description_ = impl_->context_->Description();
     impl_->CreateFramebuffers();
     impl_->CreatePrograms();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
   } catch (...) {
     impl_->Release();
-    OSMesaDestroyContext(impl_->context_);
     throw;
   }
 }
 
 Renderer::~Renderer() {
   if (impl_->context_ == nullptr) return;
-  if (OSMesaMakeCurrent(impl_->context_, impl_->dummy_pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
+  try {
+    impl_->MakeCurrent();
     impl_->Release();
+  } catch (const SystemError&) {
+    // a context that cannot be made current any more takes its objects with it
   }
-  OSMesaDestroyContext(impl_->context_);
 }
 
 Image Renderer::Render(const DrawList& list) {

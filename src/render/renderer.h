@@ -1,4 +1,5 @@
-// Headless OpenGL 4.5 core renderer on OSMesa (llvmpipe): a DrawList in, an sRGB Image out.
+// Headless OpenGL 4.5 core renderer on OSMesa or EGL (llvmpipe, or a GPU): a DrawList in, an sRGB
+// Image out.
 // Multisampled FBO, depth test, embedded shaders; meshes uploaded once, on first sight.
 #pragma once
 
@@ -7,6 +8,7 @@
 
 #include "animate/draw_list.h"
 #include "core/image.h"
+#include "render/gl_backend.h"
 
 namespace unfurl {
 
@@ -14,12 +16,14 @@ struct RenderOptions {
   int width = 960;
   int height = 540;
   int msaa = 4;  // 1 = no multisampling; clamped to GL_MAX_SAMPLES
+  GlBackend backend = GlBackend::kOsMesa;  // the library that makes the context (--gl)
 };
 
 class Renderer {
  public:
-  // Creates the OSMesa context and framebuffers. Throws SystemError ("OSMesa: error: ...") when
-  // no OpenGL 4.5 core context can be made, and InputError for a size or sample count out of range.
+  // Creates the backend's context and framebuffers. Throws SystemError ("OSMesa: error: ...",
+  // "EGL: error: ...") when the backend's library cannot be loaded or no OpenGL 4.5 core context
+  // can be made, and InputError for a size or sample count out of range.
   explicit Renderer(const RenderOptions& options);
   ~Renderer();
   Renderer(const Renderer&) = delete;
@@ -30,7 +34,8 @@ class Renderer {
   // uploaded for this frame alone. Deterministic for the same inputs.
   Image Render(const DrawList& list);
 
-  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6"
+  // GL_RENDERER, GL_VERSION and the backend, e.g.
+  // "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6; EGL surfaceless"
   std::string Description() const;
 
  private:

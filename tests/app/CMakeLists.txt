@@ -8,3 +8,6 @@ unfurl_test(import_cli_test import_cli_test.cpp unfurl_core)
 add_dependencies(import_cli_test unfurl)
 unfurl_test(import_gl_test import_gl_test.cpp unfurl_assets unfurl_image)
 add_dependencies(import_gl_test unfurl)
+# --gl osmesa|egl: the same picture from either library, and the errors of a bad value
+unfurl_test(gl_option_gl_test gl_option_gl_test.cpp unfurl_image)
+add_dependencies(gl_option_gl_test unfurl)
