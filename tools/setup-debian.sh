@@ -7,7 +7,10 @@ packages=(
   g++ cmake make pkg-config  # the toolchain
   libeigen3-dev              # Eigen: linear algebra in the mechanism solver
   libassimp-dev assimp-utils # assimp: CAD mesh import and export; `assimp info` to inspect parts
-  libosmesa6-dev libgl-dev   # OSMesa with llvmpipe: headless OpenGL 4.5 core, and the GL headers
+  libosmesa6-dev libgl-dev   # OSMesa with llvmpipe: headless OpenGL 4.5 core (--gl osmesa); GL/glcorearb.h
+  libegl-dev                 # EGL headers, and libegl1: libEGL.so.1, glvnd's loader (--gl egl)
+  libegl-mesa0               # libEGL_mesa.so.0: Mesa's EGL driver, surfaceless platform
+  libgl1-mesa-dri            # swrast_dri.so: llvmpipe for EGL (only recommended by libegl-mesa0)
   libpng-dev                 # libpng: PNG frames and figures
   libcairo2-dev              # Cairo: plots (PNG and SVG) and the overlays on rendered frames
   fonts-dejavu-core          # DejaVu Sans: the one font plots and overlays are drawn in

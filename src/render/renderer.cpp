@@ -257,7 +257,7 @@ void Renderer::Impl::CreateFramebuffers() {
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const int wanted = std::min(options_.msaa, std::max(max_samples, 1));
 
-  // libOSMesa exports no direct-state-access entry points: bind, then edit
+  // bind, then edit (written when libOSMesa exported no direct-state-access entry points)
   auto check = [](GLuint fbo, const char* what) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
