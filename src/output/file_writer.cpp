@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <system_error>
@@ -69,14 +70,15 @@ void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t
 
 OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) { CreateDirectories(root_); }
 
-void OutputFolder::Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes) {
+void OutputFolder::Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes,
+                         const std::string& meta) {
   const fs::path full = fs::path(root_) / relative_path;
   if (full.has_parent_path()) CreateDirectories(full.parent_path().string());
   WriteFileAtomically(full.string(), bytes);
   entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
                                 [&](const Entry& e) { return e.path == relative_path; }),
                  entries_.end());
-  entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes)});
+  entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta});
 }
 
 void OutputFolder::RemoveStale(const std::string& folder, const std::string& prefix) {
@@ -97,24 +99,6 @@ void OutputFolder::RemoveStale(const std::string& folder, const std::string& pre
 
 namespace {
 
-// the paths an earlier manifest.json in `root` lists (our own format: one {"path": ...} a line)
-std::vector<std::string> EarlierManifestPaths(const fs::path& root) {
-  std::vector<std::string> paths;
-  std::FILE* file = std::fopen((root / "manifest.json").string().c_str(), "rb");
-  if (file == nullptr) return paths;
-  char line[4096];
-  const std::string key = "{\"path\": \"";
-  while (std::fgets(line, sizeof(line), file) != nullptr) {
-    const std::string text = line;
-    const std::size_t at = text.find(key);
-    if (at == std::string::npos) continue;
-    const std::size_t end = text.find('"', at + key.size());
-    if (end != std::string::npos) paths.push_back(text.substr(at + key.size(), end - at - key.size()));
-  }
-  std::fclose(file);
-  return paths;
-}
-
 std::vector<std::uint8_t> ReadAll(const fs::path& path) {
   std::vector<std::uint8_t> bytes;
   std::FILE* file = std::fopen(path.string().c_str(), "rb");
@@ -133,14 +117,25 @@ void OutputFolder::WriteManifest(const std::vector<std::pair<std::string, std::s
   // files an earlier command wrote here and this one did not stay listed, hashed afresh from what
   // is on disk now (so `plot` after `render` keeps the frames in the manifest, truthfully)
   std::vector<Entry> sorted = entries_;
-  for (const std::string& path : EarlierManifestPaths(root_)) {
+  std::vector<Entry> earlier;
+  const fs::path earlier_path = fs::path(root_) / "manifest.json";
+  std::error_code exists_ec;
+  if (fs::exists(earlier_path, exists_ec)) {
+    try {
+      earlier = ReadManifest(earlier_path.string()).files;
+    } catch (const InputError&) {
+      // an earlier manifest we cannot read is replaced, not trusted
+    }
+  }
+  for (const Entry& old : earlier) {
+    const std::string& path = old.path;
     const bool rewritten = std::any_of(entries_.begin(), entries_.end(),
                                        [&](const Entry& e) { return e.path == path; });
     const fs::path full = fs::path(root_) / path;
     std::error_code ec;
     if (rewritten || path.find("..") != std::string::npos || !fs::is_regular_file(full, ec)) continue;
     const std::vector<std::uint8_t> bytes = ReadAll(full);
-    sorted.push_back(Entry{path, bytes.size(), Sha256Hex(bytes)});
+    sorted.push_back(Entry{path, bytes.size(), Sha256Hex(bytes), old.meta});
   }
   std::sort(sorted.begin(), sorted.end(),
             [](const Entry& a, const Entry& b) { return a.path < b.path; });
@@ -150,7 +145,8 @@ void OutputFolder::WriteManifest(const std::vector<std::pair<std::string, std::s
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     json += "    {\"path\": " + JsonString(sorted[i].path) +
             ", \"bytes\": " + std::to_string(sorted[i].bytes) + ", \"sha256\": \"" +
-            sorted[i].sha256 + "\"}" + (i + 1 < sorted.size() ? ",\n" : "\n");
+            sorted[i].sha256 + "\"" + (sorted[i].meta.empty() ? "" : ", " + sorted[i].meta) + "}" +
+            (i + 1 < sorted.size() ? ",\n" : "\n");
   }
   json += "  ]\n}\n";
   WriteFileAtomically((fs::path(root_) / "manifest.json").string(),
@@ -176,6 +172,128 @@ std::string JsonString(const std::string& text) {
     }
   }
   return out + "\"";
+}
+
+
+std::string JsonFields(const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::string out;
+  for (const auto& [key, value] : fields) out += (out.empty() ? "" : ", ") + JsonString(key) + ": " + value;
+  return out;
+}
+
+namespace {
+
+// the end of the JSON string starting at `open` (its opening quote), or npos
+std::size_t StringEnd(const std::string& text, std::size_t open) {
+  for (std::size_t i = open + 1; i < text.size(); ++i) {
+    if (text[i] == '\\') {
+      ++i;
+    } else if (text[i] == '"') {
+      return i;
+    }
+  }
+  return std::string::npos;
+}
+
+std::string Unescape(const std::string& quoted) {
+  std::string out;
+  for (std::size_t i = 1; i + 1 < quoted.size(); ++i) {
+    if (quoted[i] == '\\' && i + 2 < quoted.size()) {
+      const char c = quoted[++i];
+      out += c == 'n' ? '\n' : c == 't' ? '\t' : c;
+    } else {
+      out += quoted[i];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string JsonStringField(const std::string& json, const std::string& key) {
+  const std::string needle = JsonString(key) + ": \"";
+  const std::size_t at = json.find(needle);
+  if (at == std::string::npos) return "";
+  const std::size_t open = at + needle.size() - 1;
+  const std::size_t end = StringEnd(json, open);
+  return end == std::string::npos ? "" : Unescape(json.substr(open, end - open + 1));
+}
+
+std::string Manifest::Field(const std::string& key) const {
+  for (const auto& [k, v] : fields) {
+    if (k == key) return v;
+  }
+  return "";
+}
+
+Manifest ReadManifest(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw InputError(SourceLoc{path, 0, 0}, std::string("cannot read manifest: ") + std::strerror(errno));
+  std::string text;
+  char buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, file)) > 0;) text.append(buffer, n);
+  std::fclose(file);
+  Manifest manifest;
+  bool in_files = false, closed = false;
+  int line_number = 0;
+  std::size_t start = 0;
+  auto fail = [&](const std::string& why) {
+    throw InputError(SourceLoc{path, line_number, 0}, "not an unfurl manifest: " + why);
+  };
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(start, end - start);
+    start = end + 1;
+    ++line_number;
+    const std::size_t first = line.find_first_not_of(' ');
+    if (first == std::string::npos) continue;
+    const std::string body = line.substr(first);
+    if (line_number == 1) {
+      if (body != "{") fail("it does not start with '{'");
+      continue;
+    }
+    if (!in_files) {
+      if (body == "\"files\": [") {
+        in_files = true;
+        continue;
+      }
+      if (body == "}") break;
+      if (body.empty() || body[0] != '"') fail("expected a field");
+      const std::size_t key_end = StringEnd(body, 0);
+      if (key_end == std::string::npos || body.compare(key_end + 1, 2, ": ") != 0) fail("expected \"key\": value");
+      std::string value = body.substr(key_end + 3);
+      if (!value.empty() && value.back() == ',') value.pop_back();
+      manifest.fields.emplace_back(Unescape(body.substr(0, key_end + 1)), value);
+      continue;
+    }
+    if (body == "]") {
+      closed = true;
+      in_files = false;
+      continue;
+    }
+    std::string entry = body;
+    if (!entry.empty() && entry.back() == ',') entry.pop_back();
+    if (entry.size() < 2 || entry.front() != '{' || entry.back() != '}') fail("expected one file entry a line");
+    entry = entry.substr(1, entry.size() - 2);
+    OutputFolder::Entry e;
+    e.path = JsonStringField(entry, "path");
+    e.sha256 = JsonStringField(entry, "sha256");
+    const std::size_t bytes_at = entry.find("\"bytes\": ");
+    const std::size_t sha_at = entry.find("\"sha256\": \"");
+    if (e.path.empty() || e.sha256.size() != 64 || bytes_at == std::string::npos || sha_at == std::string::npos) {
+      fail("a file entry needs path, bytes and sha256");
+    }
+    e.bytes = static_cast<std::size_t>(std::strtoull(entry.c_str() + bytes_at + 9, nullptr, 10));
+    const std::size_t after_sha = sha_at + 11 + 64 + 1;  // past the hash's closing quote
+    if (after_sha < entry.size()) {
+      if (entry.compare(after_sha, 2, ", ") != 0) fail("a file entry's fields are not comma-separated");
+      e.meta = entry.substr(after_sha + 2);
+    }
+    manifest.files.push_back(e);
+  }
+  if (!closed) fail("no \"files\" list");
+  return manifest;
 }
 
 }  // namespace unfurl

@@ -23,20 +23,22 @@ class OutputFolder {
   explicit OutputFolder(std::string root);  // creates root
 
   const std::string& root() const { return root_; }
-  // writes root/relative_path (creating folders) and records its size and hash
-  void Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes);
+  // writes root/relative_path (creating folders) and records its size and hash, and `meta`: more
+  // already-JSON fields for its manifest entry, such as `"kind": "frame", "view": "iso"` (JsonFields)
+  void Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes, const std::string& meta = "");
   // removes files in root/folder whose names start with `prefix` and are not recorded in this run
   void RemoveStale(const std::string& folder, const std::string& prefix);
-  // manifest.json: {"files": [{"path", "bytes", "sha256"}...]} sorted by path, plus `fields`
-  // (already-JSON key/value pairs, such as the renderer string). Written atomically, last. Files an
-  // earlier manifest here listed, and this run did not write, stay listed if they still exist,
-  // with their size and hash read from disk.
+  // manifest.json: {"files": [{"path", "bytes", "sha256", meta...}...]} sorted by path, one entry a
+  // line, plus `fields` (already-JSON key/value pairs, such as the renderer string). Written
+  // atomically, last. Files an earlier manifest here listed, and this run did not write, stay
+  // listed with their meta if they still exist, with their size and hash read from disk.
   void WriteManifest(const std::vector<std::pair<std::string, std::string>>& fields);
 
   struct Entry {
     std::string path;
-    std::size_t bytes;
+    std::size_t bytes = 0;
     std::string sha256;
+    std::string meta;  // more fields of the entry, already JSON, no braces; may be empty
   };
   const std::vector<Entry>& entries() const { return entries_; }
 
@@ -47,5 +49,22 @@ class OutputFolder {
 
 // JSON string literal with escapes, quotes included.
 std::string JsonString(const std::string& text);
+
+// `"key": value, ...` from already-JSON values, for OutputFolder::Write's meta.
+std::string JsonFields(const std::vector<std::pair<std::string, std::string>>& fields);
+
+// A manifest.json as WriteManifest writes it: its top-level fields (raw JSON values) and its
+// entries. Reads only that format (one entry a line). Throws InputError "<path>: error: ..." when
+// the file cannot be read or is not such a manifest.
+struct Manifest {
+  std::vector<std::pair<std::string, std::string>> fields;
+  std::vector<OutputFolder::Entry> files;
+  // the raw JSON value of a top-level field, "" when absent
+  std::string Field(const std::string& key) const;
+};
+Manifest ReadManifest(const std::string& path);
+
+// A string value of an entry's meta or a manifest field: `"view": "iso"` gives iso. "" when absent.
+std::string JsonStringField(const std::string& json, const std::string& key);
 
 }  // namespace unfurl

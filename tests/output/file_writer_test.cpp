@@ -139,5 +139,51 @@ TEST(FileWriterManifestTest, AManifestKeepsWhatAnEarlierCommandWrote) {
   EXPECT_EQ(manifest.find("gone.png"), std::string::npos);  // deleted since: no longer listed
 }
 
+// An entry's meta is written after its hash, read back by ReadManifest, and kept when a later
+// command rewrites the manifest without touching that file.
+TEST(FileWriterManifestTest, MetaRoundTripsAndSurvivesALaterCommand) {
+  const fs::path dir = Scratch("manifest_meta");
+  {
+    OutputFolder render(dir.string());
+    render.Write("frames/iso_00003.png", {7, 8, 9},
+                 JsonFields({{"kind", JsonString("frame")}, {"view", JsonString("iso \"a\"")}, {"frame", "3"}}));
+    render.WriteManifest({{"scene", JsonString("scenes/six_bar.toml")}, {"frames", "24"}});
+  }
+  Manifest m = ReadManifest((dir / "manifest.json").string());
+  ASSERT_EQ(m.files.size(), 1u);
+  EXPECT_EQ(m.files[0].path, "frames/iso_00003.png");
+  EXPECT_EQ(m.files[0].bytes, 3u);
+  EXPECT_EQ(m.files[0].sha256, Sha256Hex(std::vector<std::uint8_t>{7, 8, 9}));
+  EXPECT_EQ(JsonStringField(m.files[0].meta, "view"), "iso \"a\"");
+  EXPECT_EQ(JsonStringField(m.files[0].meta, "kind"), "frame");
+  EXPECT_EQ(m.Field("frames"), "24");
+  EXPECT_EQ(JsonStringField("{" + JsonFields(m.fields) + "}", "scene"), "scenes/six_bar.toml");
+  {
+    OutputFolder plot(dir.string());
+    plot.Write("plots/p.png", {1});
+    plot.WriteManifest({});
+  }
+  m = ReadManifest((dir / "manifest.json").string());
+  ASSERT_EQ(m.files.size(), 2u);
+  EXPECT_EQ(m.files[0].meta, JsonFields({{"kind", JsonString("frame")}, {"view", JsonString("iso \"a\"")}, {"frame", "3"}}));
+}
+
+TEST(FileWriterManifestTest, NotAManifestIsBadInputNamingTheLine) {
+  const fs::path dir = Scratch("manifest_bad");
+  std::ofstream(dir / "m.json") << "{\n  \"files\": [\n    {\"path\": \"a.png\", \"bytes\": 2}\n  ]\n}\n";
+  try {
+    ReadManifest((dir / "m.json").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), (dir / "m.json").string() + ":3: error: not an unfurl manifest: a file entry needs path, bytes and sha256");
+  }
+  try {
+    ReadManifest((dir / "none.json").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("none.json: error: cannot read manifest: No such file or directory"), std::string::npos);
+  }
+}
+
 }  // namespace
 }  // namespace unfurl
