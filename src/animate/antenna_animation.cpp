@@ -456,12 +456,7 @@ void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<Sev
 }
 
 // the ropes' cotton cord: off-white and matte
-Material CottonRope() {
-  Material cotton;
-  cotton.base_color_linear = SrgbToLinear(Eigen::Vector3d(0.86, 0.81, 0.70));
-  cotton.roughness = 0.9f;
-  return cotton;
-}
+Material CottonRope() { return *BuiltinMaterial("cotton_rope"); }
 
 RopeLayout RopeLayoutOf(const SceneDesc& scene) {
   RopeLayout rope;

@@ -20,6 +20,10 @@ struct Material {
   float opacity = 1.0f;
   // drawn in its base (or vertex) colour as it is, without light: a false-colour map
   bool unlit = false;
+  // a knit's loop pitch (mm; 0 = none): close up, the translucent surface shows a procedural
+  // weave of wires and see-through holes whose mean opacity is `opacity`; fading to that uniform
+  // mean where a pixel covers about half a pitch or more, so it never aliases
+  float knit_pitch_mm = 0.0f;
 };
 
 struct DrawItem {
@@ -57,6 +61,8 @@ struct DrawList {
   // dark lines, as CAD drawings show them, on every opaque item: its silhouette from the camera,
   // its creases (faces meeting at more than 30 degrees) and its open edges
   bool feature_lines = false;
+  // screen-space ambient occlusion over the opaque parts: crevices, roots and joints read darker
+  bool ambient_occlusion = true;
   Camera camera;
   std::vector<DirectionalLight> lights;
   Eigen::Vector3f ambient_sky_linear{0.20f, 0.22f, 0.26f};     // hemisphere light from +z

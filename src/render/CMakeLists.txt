@@ -9,7 +9,10 @@ set(unfurl_shaders
   shaders/shadow.vert
   shaders/shadow.frag
   shaders/line.vert
-  shaders/line.frag)
+  shaders/line.frag
+  shaders/ao.frag
+  shaders/ao_blur.frag
+  shaders/oit_composite.frag)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

@@ -1,5 +1,6 @@
 // The OSMesa renderer: a shadow pass for the key light, then the background gradient and the
-// meshes into a multisampled sRGB framebuffer, resolved and read back top to bottom.
+// meshes into a multisampled sRGB framebuffer (screen-space ambient occlusion over the opaque
+// ones, weighted blended OIT for the translucent ones), resolved and read back top to bottom.
 #include "render/renderer.h"
 
 #include <malloc.h>
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <map>
 #include <string>
 #include <mutex>
@@ -17,6 +19,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "render/embedded_shaders.h"
 #include "render/gl_api.h"
 #include "render/shader_program.h"
 
@@ -29,6 +32,15 @@ constexpr int kMaxMsaa = 16;
 constexpr int kMaxLights = 8;  // must match kMaxLights in shaders/mesh.frag
 constexpr int kShadowMapSize = 2048;
 constexpr GLuint kShadowTextureUnit = 0;
+// the full-screen passes' inputs (unit 0 stays the shadow map's)
+constexpr GLuint kAccumMsUnit = 1, kRevealMsUnit = 2, kAccumUnit = 3, kRevealUnit = 4;
+constexpr GLuint kAoDepthUnit = 5, kAoRawUnit = 6, kAoUnit = 7;
+
+// Ambient occlusion: the radius of the neighbourhood that occludes (world mm: a rib's depth,
+// the gap between a rib root and the hub), how strongly, and the blur's depth tolerance
+constexpr float kAoRadiusMm = 60.0f;
+constexpr float kAoStrength = 2.0f;
+constexpr float kAoBlurToleranceMm = 20.0f;
 
 // llvmpipe's indexed draws allocate and free large scratch buffers every frame; with glibc's
 // default thresholds those are trimmed or unmapped and faulted back in (about 10 us a page),
@@ -203,7 +215,42 @@ struct MeshUniforms {
   GLint shadow_map = -1;
   GLint T_SW = -1;
   GLint shadow_texel_mm = -1;
+  GLint knit_pitch_mm = -1;
+  GLint oit = -1;
+  GLint view_dir_W = -1;
+  GLint oit_depth_mm = -1;
 };
+
+// a program drawn as the full-screen triangle of background.vert
+ShaderProgram FullScreenProgram(const std::string& name) {
+  auto load = [](const std::string& path) {
+    const char* text = FindEmbeddedShader(path);
+    if (text == nullptr) throw SystemError(path, "shader was not embedded at build time");
+    return ShaderFile{path, text};
+  };
+  return ShaderProgram(load("shaders/common.glsl"), load("shaders/background.vert"),
+                       load("shaders/" + name + ".frag"));
+}
+
+// a texture made to be rendered into and read with texelFetch: one level, nearest
+GLuint RenderTexture(int w, int h, int samples, GLenum format) {
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  if (samples > 1) {
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
+    glTexStorage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, format, w, h, GL_TRUE);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, 0);
+  } else {
+    glBindTexture(GL_TEXTURE_2D, texture);
+    glTexStorage2D(GL_TEXTURE_2D, 1, format, w, h);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  return texture;
+}
 
 }  // namespace
 
@@ -217,10 +264,18 @@ struct Renderer::Impl {
   GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
   GLuint empty_vao_ = 0;
+  // weighted blended OIT: accumulation and revealage at the colour buffer's sample count, drawn
+  // with its depth buffer (test, no write)
+  GLuint oit_fbo_ = 0, oit_accum_ = 0, oit_reveal_ = 0;
+  // ambient occlusion: a single-sample copy of depth, the raw occlusion and its blur
+  GLuint ao_depth_fbo_ = 0, ao_depth_ = 0;
+  GLuint ao_raw_fbo_ = 0, ao_raw_ = 0;
+  GLuint ao_fbo_ = 0, ao_ = 0;
 
   ShaderProgram background_;
   ShaderProgram mesh_;
   ShaderProgram shadow_;
+  ShaderProgram ao_program_, ao_blur_program_, composite_program_;
   GLint bg_top_ = -1, bg_bottom_ = -1, bg_height_ = -1;
   GLint shadow_X_WM_ = -1, shadow_T_SW_ = -1;
   MeshUniforms mu_;
@@ -247,6 +302,14 @@ struct Renderer::Impl {
                        double* texel_mm);
   void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
   void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
+  // the view depth range (mm, along the camera's -z) of the translucent items' bounds, for the
+  // OIT weight; false when there is no translucent item
+  bool TranslucentDepthRange(const DrawList& list, const Eigen::Matrix4d& X_CW, float* near_mm,
+                             float* far_mm) const;
+  // the occlusion of the opaque depth now in the scene's framebuffer, blurred, into ao_
+  void DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC);
+  // occlusion and translucent layers over the opaque colour, in the scene's framebuffer
+  void Composite(bool oit, bool ao);
   // the feature lines of every opaque item, in world space, drawn over the opaque pass
   void DrawFeatureLines(const DrawList& list, const Eigen::Matrix4d& T_DW);
   void Delete(GpuMesh& gpu);
@@ -305,6 +368,42 @@ void Renderer::Impl::CreateFramebuffers() {
     check(msaa_fbo_, "multisampled");
   }
 
+  // OIT targets sharing the scene's depth: RGBA16F sums (weights are at most 100 times an
+  // opacity, so a few dozen layers stay far inside half floats) and R16F revealage (a product of
+  // factors, so float: 8-bit unorm would round after each layer and depend on their order)
+  oit_accum_ = RenderTexture(w, h, samples_, GL_RGBA16F);
+  oit_reveal_ = RenderTexture(w, h, samples_, GL_R16F);
+  const GLenum oit_target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+  glGenFramebuffers(1, &oit_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, oit_target, oit_accum_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, oit_target, oit_reveal_, 0);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            samples_ > 1 ? msaa_depth_ : final_depth_);
+  const GLenum oit_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, oit_buffers);
+  check(oit_fbo_, "transparency");
+
+  // ambient occlusion at one sample a pixel: depth copied out of the scene's, (occlusion, view
+  // depth) and the blurred occlusion
+  ao_depth_ = RenderTexture(w, h, 1, GL_DEPTH_COMPONENT24);
+  glGenFramebuffers(1, &ao_depth_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ao_depth_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, ao_depth_, 0);
+  glDrawBuffer(GL_NONE);
+  glReadBuffer(GL_NONE);
+  check(ao_depth_fbo_, "occlusion depth");
+  ao_raw_ = RenderTexture(w, h, 1, GL_RG32F);
+  glGenFramebuffers(1, &ao_raw_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ao_raw_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_raw_, 0);
+  check(ao_raw_fbo_, "occlusion");
+  ao_ = RenderTexture(w, h, 1, GL_R8);
+  glGenFramebuffers(1, &ao_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_, 0);
+  check(ao_fbo_, "blurred occlusion");
+
   // the key light's depth map, sampled with hardware depth comparison (2x2 PCF per tap)
   glGenTextures(1, &shadow_depth_);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
@@ -360,6 +459,25 @@ void Renderer::Impl::CreatePrograms() {
   mu_.shadow_map = mesh_.Uniform("u_shadow_map");
   mu_.T_SW = mesh_.Uniform("u_T_SW");
   mu_.shadow_texel_mm = mesh_.Uniform("u_shadow_texel_mm");
+  mu_.knit_pitch_mm = mesh_.Uniform("u_knit_pitch_mm");
+  mu_.oit = mesh_.Uniform("u_oit");
+  mu_.view_dir_W = mesh_.Uniform("u_view_dir_W");
+  mu_.oit_depth_mm = mesh_.Uniform("u_oit_depth_mm");
+  ao_program_ = FullScreenProgram("ao");
+  ao_blur_program_ = FullScreenProgram("ao_blur");
+  composite_program_ = FullScreenProgram("oit_composite");
+  // samplers never change unit
+  glUseProgram(ao_program_.id());
+  glUniform1i(ao_program_.Uniform("u_depth"), static_cast<GLint>(kAoDepthUnit));
+  glUseProgram(ao_blur_program_.id());
+  glUniform1i(ao_blur_program_.Uniform("u_ao_depth"), static_cast<GLint>(kAoRawUnit));
+  glUseProgram(composite_program_.id());
+  glUniform1i(composite_program_.Uniform("u_accum_ms"), static_cast<GLint>(kAccumMsUnit));
+  glUniform1i(composite_program_.Uniform("u_reveal_ms"), static_cast<GLint>(kRevealMsUnit));
+  glUniform1i(composite_program_.Uniform("u_accum"), static_cast<GLint>(kAccumUnit));
+  glUniform1i(composite_program_.Uniform("u_reveal"), static_cast<GLint>(kRevealUnit));
+  glUniform1i(composite_program_.Uniform("u_ao_map"), static_cast<GLint>(kAoUnit));
+  glUseProgram(0);
 }
 
 const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
@@ -532,8 +650,9 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   if (list.items.empty()) return;
 
   // per-frame uniforms: camera composed in double, lights normalised
-  const Eigen::Matrix4d T_DW =
-      ClipFromCamera(list.camera, static_cast<double>(w) / h) * CameraFromWorld(list.camera);
+  const Eigen::Matrix4d X_CW = CameraFromWorld(list.camera);
+  const Eigen::Matrix4d T_DC = ClipFromCamera(list.camera, static_cast<double>(w) / h);
+  const Eigen::Matrix4d T_DW = T_DC * X_CW;
   std::array<GLfloat, 3 * kMaxLights> l_W{};
   std::array<GLfloat, 3 * kMaxLights> radiance{};
   int light_count = 0;
@@ -566,31 +685,21 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glUniform1i(mu_.shadow_map, static_cast<GLint>(kShadowTextureUnit));
   glUniformMatrix4fv(mu_.T_SW, 1, GL_FALSE, T_SW_f.data());
   glUniform1f(mu_.shadow_texel_mm, static_cast<GLfloat>(texel_mm));
+  const Eigen::Vector3f view_dir_W = -X_CW.block<1, 3>(2, 0).transpose().cast<float>();
+  glUniform3fv(mu_.view_dir_W, 1, view_dir_W.data());
+  float oit_near_mm = 0.0f, oit_far_mm = 0.0f;
+  const bool oit = TranslucentDepthRange(list, X_CW, &oit_near_mm, &oit_far_mm);
+  const GLfloat oit_depth_mm[2] = {oit_near_mm, oit_far_mm};
+  glUniform2fv(mu_.oit_depth_mm, 1, oit_depth_mm);
+  glUniform1i(mu_.oit, 0);
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
 
-  // opaque meshes in list order, then the translucent ones blended over them without writing
-  // depth (one knit layer over another of the same material blends alike in either order);
-  // both faces drawn, since parts may be open shells
+  // opaque meshes in list order; both faces drawn, since parts may be open shells
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
-  for (const bool translucent : {false, true}) {
-    // with feature lines the opaque faces sit a little behind their edges' lines
-    if (!translucent && list.feature_lines) {
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(1.0f, 2.0f);
-    }
-    if (translucent) {
-      glDisable(GL_POLYGON_OFFSET_FILL);
-      if (list.feature_lines) {
-        DrawFeatureLines(list, T_DW);
-        glUseProgram(mesh_.id());
-      }
-      glEnable(GL_BLEND);
-      glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);  // premultiplied by the shader
-      glDepthMask(GL_FALSE);
-    }
+  auto draw_items = [&](bool translucent) {
     for (const DrawItem& item : list.items) {
       if (item.mesh == nullptr || (item.material.opacity < 1.0f) != translucent) continue;
       const GpuMesh& gpu = meshes_.at(item.mesh);
@@ -603,12 +712,137 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
       glUniform1f(mu_.opacity, translucent ? std::max(item.material.opacity, 0.0f) : 1.0f);
       glUniform1f(mu_.metallic, item.material.metallic);
       glUniform1f(mu_.roughness, item.material.roughness);
+      glUniform1f(mu_.knit_pitch_mm, translucent ? std::max(item.material.knit_pitch_mm, 0.0f) : 0.0f);
       glBindVertexArray(gpu.vao);
       glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
     }
+  };
+  // with feature lines the opaque faces sit a little behind their edges' lines
+  if (list.feature_lines) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(1.0f, 2.0f);
   }
+  draw_items(false);
+  glDisable(GL_POLYGON_OFFSET_FILL);
+  if (list.feature_lines) DrawFeatureLines(list, T_DW);
+
+  // the translucent ones in any order (weighted blended OIT): weighted premultiplied colour
+  // summed into the accumulation, revealage multiplied by (1 - opacity), against the opaque depth
+  // without writing it. They are composited after the occlusion, which sees opaque depth only.
+  if (oit) {
+    glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo_);
+    const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    const GLfloat one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+    glClearBufferfv(GL_COLOR, 0, zero);
+    glClearBufferfv(GL_COLOR, 1, one);
+    glUseProgram(mesh_.id());
+    glUniform1i(mu_.oit, 1);
+    glEnable(GL_BLEND);
+    glBlendFunci(0, GL_ONE, GL_ONE);
+    glBlendFunci(1, GL_ZERO, GL_ONE_MINUS_SRC_COLOR);
+    glDepthMask(GL_FALSE);
+    draw_items(true);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  }
+  if (list.ambient_occlusion) DrawAmbientOcclusion(list.camera, T_DC);
+  if (oit || list.ambient_occlusion) Composite(oit, list.ambient_occlusion);
+  glBindVertexArray(0);
+}
+
+bool Renderer::Impl::TranslucentDepthRange(const DrawList& list, const Eigen::Matrix4d& X_CW,
+                                           float* near_mm, float* far_mm) const {
+  double z_min = std::numeric_limits<double>::infinity();
+  double z_max = -z_min;
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr || !(item.material.opacity < 1.0f)) continue;
+    const GpuMesh& gpu = meshes_.at(item.mesh);
+    if (gpu.index_count == 0 || gpu.bounds_M.isEmpty()) continue;
+    const Eigen::Matrix4d X_CM = X_CW * item.X_WM.matrix();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector3d p_M =
+          gpu.bounds_M.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).cast<double>();
+      const double z = -(X_CM.block<1, 3>(2, 0).dot(p_M) + X_CM(2, 3));  // view depth
+      z_min = std::min(z_min, z);
+      z_max = std::max(z_max, z);
+    }
+  }
+  if (!(z_min <= z_max)) return false;
+  *near_mm = static_cast<float>(z_min);
+  *far_mm = static_cast<float>(z_max);
+  return true;
+}
+
+void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC) {
+  const int w = options_.width;
+  const int h = options_.height;
+  // one depth sample a pixel (the blit takes one of the samples, not an average)
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ao_depth_fbo_);
+  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
-  glDepthMask(GL_TRUE);
+  glBindVertexArray(empty_vao_);
+
+  // occlusion: the camera frame from the depth, the disc's radius in pixels from the projection
+  glBindFramebuffer(GL_FRAMEBUFFER, ao_raw_fbo_);
+  glUseProgram(ao_program_.id());
+  const Eigen::Matrix4d T_CD = T_DC.inverse();
+  const std::array<GLfloat, 16> T_CD_f = ToFloat(T_CD);
+  glUniformMatrix4fv(ao_program_.Uniform("u_T_CD"), 1, GL_FALSE, T_CD_f.data());
+  glUniform2f(ao_program_.Uniform("u_size_px"), static_cast<GLfloat>(w), static_cast<GLfloat>(h));
+  glUniform1f(ao_program_.Uniform("u_radius_mm"), kAoRadiusMm);
+  // T_DC(1, 1) is the NDC y per mm at depth 1 (perspective) or per mm (orthographic)
+  glUniform1f(ao_program_.Uniform("u_px_per_mm"), static_cast<GLfloat>(0.5 * h * T_DC(1, 1)));
+  glUniform1i(ao_program_.Uniform("u_orthographic"), camera.orthographic ? 1 : 0);
+  glUniform1f(ao_program_.Uniform("u_strength"), kAoStrength);
+  glActiveTexture(GL_TEXTURE0 + kAoDepthUnit);
+  glBindTexture(GL_TEXTURE_2D, ao_depth_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+
+  // the 4x4 depth-aware blur
+  glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo_);
+  glUseProgram(ao_blur_program_.id());
+  glUniform1f(ao_blur_program_.Uniform("u_tolerance_mm"), kAoBlurToleranceMm);
+  glActiveTexture(GL_TEXTURE0 + kAoRawUnit);
+  glBindTexture(GL_TEXTURE_2D, ao_raw_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+}
+
+void Renderer::Impl::Composite(bool oit, bool ao) {
+  // once a pixel, blended into every sample (see shaders/oit_composite.frag)
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_MULTISAMPLE);
+  glEnable(GL_BLEND);
+  // colour = src + dst * src.a; the frame's alpha stays 1
+  glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
+  glUseProgram(composite_program_.id());
+  glUniform1i(composite_program_.Uniform("u_oit"), oit ? 1 : 0);
+  glUniform1i(composite_program_.Uniform("u_multisampled"), samples_ > 1 ? 1 : 0);
+  glUniform1i(composite_program_.Uniform("u_samples"), samples_);
+  glUniform1i(composite_program_.Uniform("u_ao"), ao ? 1 : 0);
+  if (samples_ > 1) {
+    glActiveTexture(GL_TEXTURE0 + kAccumMsUnit);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, oit_accum_);
+    glActiveTexture(GL_TEXTURE0 + kRevealMsUnit);
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, oit_reveal_);
+  } else {
+    glActiveTexture(GL_TEXTURE0 + kAccumUnit);
+    glBindTexture(GL_TEXTURE_2D, oit_accum_);
+    glActiveTexture(GL_TEXTURE0 + kRevealUnit);
+    glBindTexture(GL_TEXTURE_2D, oit_reveal_);
+  }
+  glActiveTexture(GL_TEXTURE0 + kAoUnit);
+  glBindTexture(GL_TEXTURE_2D, ao_);
+  glBindVertexArray(empty_vao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_BLEND);
+  glEnable(GL_MULTISAMPLE);
+  glEnable(GL_DEPTH_TEST);
+  glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
 }
 
 void Renderer::Impl::DrawFeatureLines(const DrawList& list, const Eigen::Matrix4d& T_DW) {
@@ -692,11 +926,15 @@ void Renderer::Impl::Release() {
   mesh_ = ShaderProgram();
   shadow_ = ShaderProgram();
   line_ = ShaderProgram();
-  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_};
-  glDeleteFramebuffers(3, framebuffers);
+  ao_program_ = ShaderProgram();
+  ao_blur_program_ = ShaderProgram();
+  composite_program_ = ShaderProgram();
+  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_, oit_fbo_, ao_depth_fbo_, ao_raw_fbo_, ao_fbo_};
+  glDeleteFramebuffers(7, framebuffers);
   const GLuint renderbuffers[] = {msaa_color_, msaa_depth_, final_color_, final_depth_};
   glDeleteRenderbuffers(4, renderbuffers);
-  glDeleteTextures(1, &shadow_depth_);
+  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_, ao_depth_, ao_raw_, ao_};
+  glDeleteTextures(6, textures);
   glDeleteVertexArrays(1, &empty_vao_);
 }
 

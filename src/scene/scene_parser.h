@@ -11,9 +11,10 @@
 namespace unfurl {
 
 // The built-in material names a [[part]] may use, in the order they are documented.
-inline constexpr std::array<std::string_view, 9> kMaterialNames = {
-    "aluminium", "anodised_grey", "anodised_blue", "anodised_red", "honeycomb",
-    "steel",     "brass",         "rubber",        "gold_mesh"};
+inline constexpr std::array<std::string_view, 14> kMaterialNames = {
+    "aluminium",       "anodised_grey", "anodised_blue", "anodised_red", "honeycomb",
+    "steel",           "brass",         "rubber",        "gold_mesh",    "stainless_steel",
+    "bearing_steel",   "spring_steel",  "ptfe",          "cotton_rope"};
 
 // The bodies a [[part]] may ride on: the six-bar's (thesis Fig. 3.2; "bay" is the per-rib fixed
 // frame), and the seven-bar ring's, one set a loop (docs/seven-bar.md; they need a [ring] table).

@@ -470,7 +470,8 @@ TEST(SceneParserErrorTest, BadMaterial) {
   EXPECT_EQ(ErrorOf("[[part]]\nname = \"r\"\nfile = \"r.glb\"\nbody = \"hub\"\n"
                     "material = \"plastic\"\n"),
             "s.toml:5:12: error: unknown material 'plastic'; valid names: aluminium, "
-            "anodised_grey, anodised_blue, anodised_red, honeycomb, steel, brass, rubber, gold_mesh");
+            "anodised_grey, anodised_blue, anodised_red, honeycomb, steel, brass, rubber, gold_mesh, "
+            "stainless_steel, bearing_steel, spring_steel, ptfe, cotton_rope");
 }
 
 TEST(SceneParserErrorTest, MissingRequiredPartKey) {
