@@ -45,9 +45,16 @@ void main() {
   // normal from the neighbours on the side nearer in depth, so edges do not bend it
   vec3 x_plus = PositionAt(p + ivec2(1, 0)) - p_C, x_minus = p_C - PositionAt(p - ivec2(1, 0));
   vec3 y_plus = PositionAt(p + ivec2(0, 1)) - p_C, y_minus = p_C - PositionAt(p - ivec2(0, 1));
-  vec3 dx = abs(x_plus.z) < abs(x_minus.z) ? x_plus : x_minus;
-  vec3 dy = abs(y_plus.z) < abs(y_minus.z) ? y_plus : y_minus;
-  vec3 n_C = normalize(cross(dx, dy));
+  // (at the picture's border one side is the point itself: take the other)
+  ivec2 last = ivec2(u_size_px) - 1;
+  vec3 dx = (abs(x_plus.z) < abs(x_minus.z) && p.x < last.x) || p.x == 0 ? x_plus : x_minus;
+  vec3 dy = (abs(y_plus.z) < abs(y_minus.z) && p.y < last.y) || p.y == 0 ? y_plus : y_minus;
+  vec3 n_C = cross(dx, dy);
+  if (dot(n_C, n_C) < 1e-12) {
+    o_ao_depth = vec2(1.0, z_mm);
+    return;
+  }
+  n_C = normalize(n_C);
   vec3 to_eye = u_orthographic ? vec3(0.0, 0.0, 1.0) : -p_C;
   if (dot(n_C, to_eye) < 0.0) n_C = -n_C;
 

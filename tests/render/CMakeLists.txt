@@ -1,1 +1,2 @@
 unfurl_test(renderer_gl_test renderer_gl_test.cpp unfurl_render)
+unfurl_test(renderer_effects_gl_test renderer_effects_gl_test.cpp unfurl_render unfurl_animate)

@@ -390,7 +390,7 @@ TEST(RendererGl, AllShadersAreEmbedded) {
   for (const char* path :
        {"shaders/common.glsl", "shaders/mesh.vert", "shaders/mesh.frag", "shaders/background.vert",
         "shaders/background.frag", "shaders/shadow.vert", "shaders/shadow.frag", "shaders/line.vert",
-        "shaders/line.frag"}) {
+        "shaders/line.frag", "shaders/ao.frag", "shaders/ao_blur.frag", "shaders/oit_composite.frag"}) {
     const char* text = FindEmbeddedShader(path);
     ASSERT_NE(text, nullptr) << path;
     const std::string source = text;
