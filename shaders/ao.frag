@@ -1,13 +1,14 @@
-// Screen-space ambient occlusion from the opaque depth (one sample a pixel): the camera-frame
+// Screen-space ambient occlusion at half resolution from the opaque depth (one sample a pixel,
+// every other pixel read): the camera-frame
 // point and its normal, reconstructed from depth, and eight taps on a spiral disc of a fixed
 // world radius around it. A tap occludes when it stands above the point's tangent plane within
 // the radius (the cosine form of Alchemy AO, McGuire et al. 2011; falloff as in SAO, 2012). The
 // spiral turns by a fixed 4x4 pattern per pixel, which ao_blur.frag's 4x4 box removes:
 // deterministic, no time seed. Writes (visibility, view depth mm) for the blur.
 
-uniform sampler2D u_depth;     // window depth 0..1, 1 = nothing drawn
-uniform mat4 u_T_CD;           // clip (NDC) to camera frame C: the projection's inverse
-uniform vec2 u_size_px;
+uniform sampler2D u_depth;     // window depth 0..1 at full resolution, 1 = nothing drawn
+uniform vec4 u_projection;     // T_DC's (0,0), (1,1), (2,2), (2,3): NDC back to camera frame C
+uniform vec2 u_size_px;        // this pass's (half) size; the depth is twice it
 uniform float u_radius_mm;     // world radius of the occluding neighbourhood
 uniform float u_px_per_mm;     // screen pixels per mm at view depth 1 mm (perspective) or at any
 uniform bool u_orthographic;   // depth (orthographic)
@@ -19,16 +20,23 @@ const int kTaps = 8;
 const float kTurns = 3.0;  // spiral turns over the taps (7 is SAO's for 9; 3 spreads 8 well)
 const float kBias = 0.12;  // cosine below which a tap does not occlude: tessellation, flat floors
 
+// the camera-frame point at this pass's pixel p (the full-resolution pixel 2p + (0.5, 0.5))
 vec3 PositionAt(ivec2 p) {
-  float depth = texelFetch(u_depth, clamp(p, ivec2(0), ivec2(u_size_px) - 1), 0).r;
-  vec2 ndc = (vec2(p) + 0.5) / u_size_px * 2.0 - 1.0;
-  vec4 p_C = u_T_CD * vec4(ndc, depth * 2.0 - 1.0, 1.0);
-  return p_C.xyz / p_C.w;
+  ivec2 full = textureSize(u_depth, 0);
+  ivec2 q = clamp(2 * p, ivec2(0), full - 1);
+  float depth = texelFetch(u_depth, q, 0).r;
+  vec2 ndc = (vec2(q) + 0.5) / vec2(full) * 2.0 - 1.0;
+  float ndc_z = depth * 2.0 - 1.0;
+  if (u_orthographic) {
+    return vec3(ndc.x / u_projection.x, ndc.y / u_projection.y, (ndc_z - u_projection.w) / u_projection.z);
+  }
+  float z_C = -u_projection.w / (ndc_z + u_projection.z);
+  return vec3(ndc * (-z_C) / u_projection.xy, z_C);
 }
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
-  float depth = texelFetch(u_depth, p, 0).r;
+  float depth = texelFetch(u_depth, 2 * p, 0).r;
   if (depth >= 1.0) {
     o_ao_depth = vec2(1.0, 1e30);
     return;
@@ -40,7 +48,7 @@ void main() {
     o_ao_depth = vec2(1.0, z_mm);
     return;
   }
-  radius_px = min(radius_px, 48.0);  // bound the taps' spread (and cache misses) close up
+  radius_px = min(radius_px, 24.0);  // bound the taps' spread (and cache misses) close up
 
   // normal from the neighbours on the side nearer in depth, so edges do not bend it
   vec3 x_plus = PositionAt(p + ivec2(1, 0)) - p_C, x_minus = p_C - PositionAt(p - ivec2(1, 0));

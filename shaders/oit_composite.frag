@@ -17,7 +17,7 @@ uniform sampler2DMS u_reveal_ms; // product of (1 - opacity)
 uniform sampler2D u_accum;
 uniform sampler2D u_reveal;
 uniform bool u_ao;
-uniform sampler2D u_ao_map;      // visibility 0..1 from ao_blur.frag
+uniform sampler2D u_ao_map;      // visibility 0..1 from ao_blur.frag, half size, bilinear
 
 layout(location = 0) out vec4 o_color;
 
@@ -41,7 +41,7 @@ void main() {
     }
     color = accum.rgb / max(accum.a, 1e-6) * (1.0 - reveal);
   }
-  float ao = u_ao ? texelFetch(u_ao_map, p, 0).r : 1.0;
+  float ao = u_ao ? texture(u_ao_map, gl_FragCoord.xy / vec2(2 * textureSize(u_ao_map, 0))).r : 1.0;
   if (reveal >= 1.0 && ao >= 1.0) discard;  // nothing to change here
   o_color = vec4(color, ao * reveal);
 }

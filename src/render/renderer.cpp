@@ -384,8 +384,9 @@ void Renderer::Impl::CreateFramebuffers() {
   glDrawBuffers(2, oit_buffers);
   check(oit_fbo_, "transparency");
 
-  // ambient occlusion at one sample a pixel: depth copied out of the scene's, (occlusion, view
-  // depth) and the blurred occlusion
+  // ambient occlusion: depth copied out of the scene's (one sample a pixel), then at half size
+  // (a quarter of the pixels to shade: occlusion varies slowly) the raw (occlusion, view depth)
+  // and the blurred occlusion, which the composite reads with bilinear filtering
   ao_depth_ = RenderTexture(w, h, 1, GL_DEPTH_COMPONENT24);
   glGenFramebuffers(1, &ao_depth_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_depth_fbo_);
@@ -393,12 +394,17 @@ void Renderer::Impl::CreateFramebuffers() {
   glDrawBuffer(GL_NONE);
   glReadBuffer(GL_NONE);
   check(ao_depth_fbo_, "occlusion depth");
-  ao_raw_ = RenderTexture(w, h, 1, GL_RG32F);
+  const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
+  ao_raw_ = RenderTexture(ao_w, ao_h, 1, GL_RG32F);
   glGenFramebuffers(1, &ao_raw_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_raw_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_raw_, 0);
   check(ao_raw_fbo_, "occlusion");
-  ao_ = RenderTexture(w, h, 1, GL_R8);
+  ao_ = RenderTexture(ao_w, ao_h, 1, GL_R8);
+  glBindTexture(GL_TEXTURE_2D, ao_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glGenFramebuffers(1, &ao_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, ao_, 0);
@@ -785,16 +791,18 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   glDisable(GL_BLEND);
   glBindVertexArray(empty_vao_);
 
-  // occlusion: the camera frame from the depth, the disc's radius in pixels from the projection
+  // occlusion at half size: the camera frame from the depth, the disc's radius in pixels from
+  // the projection
+  const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
+  glViewport(0, 0, ao_w, ao_h);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_raw_fbo_);
   glUseProgram(ao_program_.id());
-  const Eigen::Matrix4d T_CD = T_DC.inverse();
-  const std::array<GLfloat, 16> T_CD_f = ToFloat(T_CD);
-  glUniformMatrix4fv(ao_program_.Uniform("u_T_CD"), 1, GL_FALSE, T_CD_f.data());
-  glUniform2f(ao_program_.Uniform("u_size_px"), static_cast<GLfloat>(w), static_cast<GLfloat>(h));
+  glUniform4f(ao_program_.Uniform("u_projection"), static_cast<GLfloat>(T_DC(0, 0)),
+              static_cast<GLfloat>(T_DC(1, 1)), static_cast<GLfloat>(T_DC(2, 2)), static_cast<GLfloat>(T_DC(2, 3)));
+  glUniform2f(ao_program_.Uniform("u_size_px"), static_cast<GLfloat>(ao_w), static_cast<GLfloat>(ao_h));
   glUniform1f(ao_program_.Uniform("u_radius_mm"), kAoRadiusMm);
   // T_DC(1, 1) is the NDC y per mm at depth 1 (perspective) or per mm (orthographic)
-  glUniform1f(ao_program_.Uniform("u_px_per_mm"), static_cast<GLfloat>(0.5 * h * T_DC(1, 1)));
+  glUniform1f(ao_program_.Uniform("u_px_per_mm"), static_cast<GLfloat>(0.5 * ao_h * T_DC(1, 1)));
   glUniform1i(ao_program_.Uniform("u_orthographic"), camera.orthographic ? 1 : 0);
   glUniform1f(ao_program_.Uniform("u_strength"), kAoStrength);
   glActiveTexture(GL_TEXTURE0 + kAoDepthUnit);
@@ -808,6 +816,7 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   glActiveTexture(GL_TEXTURE0 + kAoRawUnit);
   glBindTexture(GL_TEXTURE_2D, ao_raw_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glViewport(0, 0, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
 }
 
