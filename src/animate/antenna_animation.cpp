@@ -149,6 +149,7 @@ void AntennaAnimation::AddReflectorItem(double t_s, DrawList* list) const {
     item.material.opacity = 1.0f;
     item.material.metallic = 0.0f;
     item.material.unlit = true;
+    list->ambient_occlusion = false;  // occlusion would darken the colours off the colour bar
   }
   list->items.push_back(item);
 }
