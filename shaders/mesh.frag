@@ -117,10 +117,10 @@ float KeyLightVisibility(vec3 p_W, vec3 n_W, float n_dot_l) {
 // more than one behind it, over the depth range the translucent items really span (a 2.4 m dish
 // seen from a few metres: 1 to 2.5 m of depth, whatever the distance). So depth is normalised
 // to that range (from the items' bounds, on the CPU) and the weight falls as the cube of it from
-// 100 at the nearest to 1 at the farthest: two gold layers half the range apart weigh 8 : 1, near
+// 100 at the nearest to 1 at the farthest: two gold layers half the range apart weigh 7.5 : 1, near
 // the 3.3 : 1 that "over" gives layers of opacity 0.7, and the range bounds the sums well inside
 // half floats (McGuire and Bavoil's eq. 10 uses (1 - z_ndc)^3 the same way, but our perspective
-// depth buffer, near 0.25x and far 1.75x the distance, would spread it over the whole frustum).
+// depth between near and far planes well apart would spread it over the whole frustum).
 float OitWeight(float z_mm, float opacity) {
   float span = max(u_oit_depth_mm.y - u_oit_depth_mm.x, 1e-3);
   float d = Saturate((z_mm - u_oit_depth_mm.x) / span);

@@ -7,7 +7,7 @@
 // translucent sums are averaged over the pixel's samples first: avg(accum) / avg(accum.a) is the
 // pixel's weighted colour and 1 - avg(revealage) its coverage, so a layer over part of a pixel
 // contributes exactly its share, as a per-sample composite would; they differ only where the
-// layer's edge and an opaque edge cross in one pixel. A quarter of the cost of a per-sample pass.
+// layer's edge and an opaque edge cross in one pixel, and it shades a quarter of the fragments.
 
 uniform bool u_oit;             // translucent sums to composite
 uniform bool u_multisampled;    // read them from the multisample textures
