@@ -167,6 +167,7 @@ void AntennaAnimation::AddReflectorItem(double t_s, DrawList* list) const {
     item.material.opacity = 1.0f;
     item.material.metallic = 0.0f;
     item.material.unlit = true;
+    list->ambient_occlusion = false;  // occlusion would darken the colours off the colour bar
   }
   list->items.push_back(item);
 }
@@ -491,12 +492,7 @@ void AntennaAnimation::AddRingItems(const BoundPart& part, const std::vector<Sev
 }
 
 // the ropes' cotton cord: off-white and matte
-Material CottonRope() {
-  Material cotton;
-  cotton.base_color_linear = SrgbToLinear(Eigen::Vector3d(0.86, 0.81, 0.70));
-  cotton.roughness = 0.9f;
-  return cotton;
-}
+Material CottonRope() { return *BuiltinMaterial("cotton_rope"); }
 
 RopeLayout RopeLayoutOf(const SceneDesc& scene) {
   RopeLayout rope;

@@ -1,2 +1,3 @@
 unfurl_test(renderer_gl_test renderer_gl_test.cpp unfurl_render)
 unfurl_test(gl_context_gl_test gl_context_gl_test.cpp unfurl_render)
+unfurl_test(renderer_effects_gl_test renderer_effects_gl_test.cpp unfurl_render unfurl_animate)
