@@ -65,9 +65,14 @@ std::string MaterialDisplayName(const std::string& name) {
       {"anodised_blue", "aluminium, blue anodised"},
       {"anodised_red", "aluminium, red anodised"},
       {"honeycomb", "aluminium honeycomb panel"},
-      {"steel", "stainless steel"},
+      {"steel", "steel"},
+      {"stainless_steel", "stainless steel"},
+      {"bearing_steel", "bearing steel 52100"},
+      {"spring_steel", "spring steel, blued"},
       {"brass", "brass"},
-      {"rubber", "rubber / PTFE"},
+      {"rubber", "rubber"},
+      {"ptfe", "PTFE (Teflon)"},
+      {"cotton_rope", "cotton rope"},
       {"gold_mesh", "gold-plated Mo knit"},
   };
   for (const auto& [key, text] : kNames) {
