@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "core/warning.h"
 #include "render/embedded_shaders.h"
 #include "render/gl_api.h"
 #include "render/gl_context.h"
@@ -316,9 +317,24 @@ struct Renderer::Impl {
 void Renderer::Impl::CreateFramebuffers() {
   const int w = options_.width;
   const int h = options_.height;
+  // a size this context cannot hold is the user's to change, as a size beyond kMaxSize is
+  GLint max_renderbuffer = 0, max_texture = 0, max_viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_renderbuffer);
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_texture);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  const int max_side = std::min({max_renderbuffer, max_texture, max_viewport[0], max_viewport[1]});
+  if (max_side > 0 && (w > max_side || h > max_side)) {
+    throw InputError("--size " + std::to_string(w) + "x" + std::to_string(h) + ": this OpenGL context (" +
+                     description_ + ") draws at most " + std::to_string(max_side) + " pixels a side");
+  }
   GLint max_samples = 1;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const int wanted = std::min(options_.msaa, std::max(max_samples, 1));
+  // more samples than the context has: the most it has, said once
+  if (wanted < options_.msaa) {
+    Warn(SourceLoc{}, "msaa " + std::to_string(options_.msaa) + ": this OpenGL context supports at most " +
+                          std::to_string(wanted) + " samples a pixel; drawing with " + std::to_string(wanted));
+  }
 
   // bind, then edit (written when libOSMesa exported no direct-state-access entry points)
   auto check = [](GLuint fbo, const char* what) {

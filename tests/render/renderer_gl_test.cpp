@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "core/warning.h"
 #include "render/embedded_shaders.h"
 #include "render/renderer.h"
 #include "render/shader_program.h"
@@ -370,9 +371,17 @@ TEST(RendererGl, SampleCountOutOfRangeIsAnInputError) {
 }
 
 TEST(RendererGl, LargeSampleCountsAreClampedNotRefused) {
+  std::vector<std::string> warnings;
+  ScopedWarningSink sink([&](const std::string& line) { warnings.push_back(line); });
   Renderer renderer(RenderOptions{kW, kH, 16});
+  // llvmpipe has 4 (GL_MAX_SAMPLES); whatever it has, the fallback is said once, with the count
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_EQ(warnings[0].rfind("warning: msaa 16: this OpenGL context supports at most ", 0), 0u) << warnings[0];
+  const std::string most = warnings[0].substr(warnings[0].rfind(' ') + 1);
+  EXPECT_NE(warnings[0].find("samples a pixel; drawing with " + most), std::string::npos) << warnings[0];
   EXPECT_EQ(renderer.Render(DrawList{}).rgba,
-            Renderer(RenderOptions{kW, kH, 4}).Render(DrawList{}).rgba);
+            Renderer(RenderOptions{kW, kH, std::stoi(most)}).Render(DrawList{}).rgba);
+  EXPECT_EQ(warnings.size(), 1u);  // a supported count says nothing
 }
 
 TEST_F(RendererTest, BadMeshIsAnInputErrorNamingIt) {
