@@ -30,8 +30,6 @@ if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
 
-# benchmarks, where Google Benchmark is installed
+# benchmarks: the rendering benchmark's raw limit always, the Google Benchmark ones where it is installed
 find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_subdirectory(bench)
-endif()
+add_subdirectory(bench)

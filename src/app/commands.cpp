@@ -2,8 +2,11 @@
 // outputs through output/, so that bad input is found before any file is written.
 #include "app/commands.h"
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +17,7 @@
 #include "plot/overlay.h"
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
+#include "app/frame_pipeline.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
 #include "core/error.h"
@@ -36,6 +40,9 @@ namespace {
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const char kDefaultScene[] = "scenes/six_bar.toml";
+// frames that may wait for the writer thread behind the one it encodes: one is enough to keep
+// both cores busy, since a frame's encode is shorter than its render; each costs a frame of memory
+constexpr int kPipelineDepth = 1;
 
 bool WantsHelp(const ParsedArgs& parsed, const char* help) {
   if (!parsed.Has("--help")) return false;
@@ -143,39 +150,94 @@ std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
   return title.empty() ? std::string(when) : title + "\n" + when;
 }
 
+// wall time of the render loop's stages on the GL thread, summed over the frames it drew
+// (figures drawn again included), seconds
+struct StageTimes {
+  double solve_s = 0.0;  // the mechanism's solve and the draw list
+  double draw_s = 0.0;
+  double read_back_s = 0.0;
+  double overlay_s = 0.0;
+  int drawn = 0;
+};
+
+double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 // one frame of `view` as the renderer draws it, with the overlays `view` asks for and the colour
-// bar when the reflector is coloured
-Image RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
-                  const ViewDesc& view) {
+// bar when the reflector is coloured, into `image` (its buffer reused); adds its stages to `times`
+void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
+                 const ViewDesc& view, Image* image, StageTimes* times) {
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   DrawList list = animation.FrameAt(t_s, camera);
   list.feature_lines = view.feature_lines.value;
-  Image image = renderer.Render(list);
-  if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), &image);
-  if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), &image);
+  times->solve_s += SecondsSince(start);
+  renderer.Render(list, image);
+  times->draw_s += renderer.LastFrameTimes().draw_s;
+  times->read_back_s += renderer.LastFrameTimes().read_back_s;
+  const std::chrono::steady_clock::time_point overlays = std::chrono::steady_clock::now();
+  if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), image);
+  if (view.caption.value) DrawCaption(CaptionAt(animation, t_s), image);
   if (view.scale_bar.value) {
     // perspective: the scale holds at the target's depth only, nearer parts look longer;
     // orthographic: everywhere
     const double distance_mm = (camera.p_WEye - camera.p_WTarget).norm();
     const double mm_per_pixel =
-        camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image.height
-                            : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image.height;
-    DrawScaleBar(mm_per_pixel, &image);
+        camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image->height
+                            : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image->height;
+    DrawScaleBar(mm_per_pixel, image);
   }
-  return image;
+  times->overlay_s += SecondsSince(overlays);
+  ++times->drawn;
+}
+
+// the PNG settings: level 1 and no filter (the fastest), or the scene's [render] png_level,
+// overridden by --png-level
+PngOptions ReadPngOptions(const SceneDesc& scene, const ParsedArgs& parsed) {
+  PngOptions png;
+  png.compression_level = scene.render.png_level.value;
+  if (parsed.Has("--png-level")) png.compression_level = ParseInt("--png-level", parsed.Get("--png-level"), 0, 9);
+  return png;
+}
+
+// --stats: each stage's wall time summed over the frames, its share of all stages, frames per
+// second end to end and the peak resident memory, to stderr
+void PrintStats(const StageTimes& gl, const FramePipeline::Times& writer, int frames, double total_s,
+                double loop_s, bool pipelined) {
+  const std::pair<const char*, double> stages[] = {{"solve + draw list", gl.solve_s}, {"GL draw", gl.draw_s},
+                                                   {"read-back", gl.read_back_s},     {"overlays", gl.overlay_s},
+                                                   {"PNG encode", writer.encode_s},    {"write", writer.write_s}};
+  double sum = 0.0;
+  for (const auto& stage : stages) sum += stage.second;
+  std::fprintf(stderr, "stats: %d frames and %d drawn in all (figures included); %s\n", frames, gl.drawn,
+               pipelined ? "PNG encode and write on a second thread, beside the GL thread" : "one thread");
+  std::fprintf(stderr, "  %-18s %9s %9s %7s\n", "stage", "total s", "ms/frame", "share");
+  for (const auto& stage : stages) {
+    std::fprintf(stderr, "  %-18s %9.3f %9.2f %6.1f %%\n", stage.first, stage.second,
+                 gl.drawn > 0 ? 1000.0 * stage.second / gl.drawn : 0.0, sum > 0 ? 100.0 * stage.second / sum : 0.0);
+  }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::fprintf(stderr, "  end to end: %.3f s, %.2f frames/s (the frame loop alone: %.3f s, %.2f frames/s)\n",
+               total_s, frames / total_s, loop_s, frames / loop_s);
+  std::fprintf(stderr, "  peak memory: %.1f MiB (ru_maxrss)\n", usage.ru_maxrss / 1024.0);
 }
 
 const char kRenderHelp[] =
     "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
-    "                     [--deviation]\n"
+    "                     [--png-level L] [--deviation] [--stats]\n"
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
     "  figures/{stowed,half,deployed}_<view>.png\n"
     "  manifest.json                    every file written, with its size and SHA-256\n"
-    "SCENE defaults to scenes/six_bar.toml. --size, --frames and --msaa override the scene's\n"
-    "[render] table; --view renders one of its views only. --deviation colours the reflector by\n"
-    "its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
-    "peak or [reflector] deviation_range_mm).\n";
+    "SCENE defaults to scenes/six_bar.toml. --size, --frames, --msaa and --png-level override the\n"
+    "scene's [render] table; --view renders one of its views only. --deviation colours the reflector\n"
+    "by its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
+    "peak or [reflector] deviation_range_mm). --png-level 0..9 is the PNGs' zlib level (default 1,\n"
+    "the fastest; higher levels give smaller files, slower). --stats prints to stderr, after the run,\n"
+    "the wall time of each stage summed over the frames, their shares, frames per second and the\n"
+    "peak memory.\n";
 
 // the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
 // is blamed on the [rope] table with the instant
@@ -348,21 +410,30 @@ std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimat
 }  // namespace
 
 int RunRender(const std::vector<std::string>& args) {
+  const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
+  // --pipeline-depth is for tests and measurements, not in --help: 0 encodes and writes on the GL
+  // thread (the serial reference), 1 or more lets that many frames wait for the writer thread
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--out", true, ""},
                                        {"--size", true, ""},
                                        {"--frames", true, ""},
                                        {"--view", true, ""},
                                        {"--msaa", true, ""},
-                                       {"--deviation", false, ""}},
+                                       {"--png-level", true, ""},
+                                       {"--deviation", false, ""},
+                                       {"--stats", false, ""},
+                                       {"--pipeline-depth", true, ""}},
                                       "render");
   if (WantsHelp(parsed, kRenderHelp)) return 0;
 
   // every input is read and checked before the first file is written
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "render", true));
   const RenderOptions options = ReadRenderOptions(scene, parsed);
+  const PngOptions png = ReadPngOptions(scene, parsed);
   const int frames = parsed.Has("--frames") ? ParseInt("--frames", parsed.Get("--frames"), 1, 100000)
                                             : scene.render.frames.value;
+  const int depth = parsed.Has("--pipeline-depth") ? ParseInt("--pipeline-depth", parsed.Get("--pipeline-depth"), 0, 8)
+                                                   : kPipelineDepth;
   const std::vector<ViewDesc> views = SelectViews(scene, parsed);
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
@@ -372,6 +443,10 @@ int RunRender(const std::vector<std::string>& args) {
   OutputFolder out(out_dir);
   Renderer renderer(options);
   const double aspect = static_cast<double>(options.width) / options.height;
+  StageTimes times;
+  const std::chrono::steady_clock::time_point loop_start = std::chrono::steady_clock::now();
+  // the GL thread renders frame i + 1 while the writer thread encodes and writes frame i
+  FramePipeline pipeline(&out, png, depth);
   for (const ViewDesc& view : views) {
     const Camera camera = animation.FrameView(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
@@ -381,22 +456,29 @@ int RunRender(const std::vector<std::string>& args) {
     std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
     for (int i = 0; i < frames; ++i) {
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
-      const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
-      const std::vector<std::uint8_t> png = EncodePng(image);
-      out.Write("frames/" + FrameName(name, i), png);
+      Image image = pipeline.TakeImage();
+      RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view, &image, &times);
+      std::vector<std::vector<std::uint8_t>*> keep;
       for (std::size_t f = 0; f < std::size(figures); ++f) {
-        if (figures[f].second == fraction) figure_png[f] = png;
+        if (figures[f].second == fraction) keep.push_back(&figure_png[f]);
       }
+      pipeline.Submit(std::move(image), "frames/" + FrameName(name, i), std::move(keep));
     }
+    pipeline.Finish();
+    // the figures no frame gave are drawn and encoded; then all three are written, in order
+    for (std::size_t f = 0; f < std::size(figures); ++f) {
+      if (!figure_png[f].empty()) continue;
+      Image image = pipeline.TakeImage();
+      RenderFrame(renderer, animation, animation.TimeAt(figures[f].second), camera, view, &image, &times);
+      pipeline.Submit(std::move(image), "", {&figure_png[f]});
+    }
+    pipeline.Finish();
     out.RemoveStale("frames", name + "_");
     for (std::size_t f = 0; f < std::size(figures); ++f) {
-      if (figure_png[f].empty()) {
-        const double t = animation.TimeAt(figures[f].second);
-        figure_png[f] = EncodePng(RenderFrame(renderer, animation, t, camera, view));
-      }
       out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
     }
   }
+  const double loop_s = SecondsSince(loop_start);
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)},
                      {"scene", JsonString(scene.path)},
                      {"renderer", JsonString(renderer.Description())},
@@ -407,22 +489,28 @@ int RunRender(const std::vector<std::string>& args) {
   std::printf("%s: %d frames and 3 figures per view (%zu view%s, %dx%d) and manifest.json\n",
               out.root().c_str(), frames, views.size(), views.size() == 1 ? "" : "s",
               options.width, options.height);
+  if (parsed.Has("--stats")) {
+    PrintStats(times, pipeline.times(), frames * static_cast<int>(views.size()), SecondsSince(started), loop_s,
+               depth > 0);
+  }
   return 0;
 }
 
 int RunStill(const std::vector<std::string>& args) {
   static const char kHelp[] =
-      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] [--deviation]\n"
-      "                    -o FILE.png\n"
+      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] [--png-level L]\n"
+      "                    [--deviation] -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
       "1 deployed) from the scene's first view, or the one --view names. --deviation colours the\n"
-      "reflector by its axial deviation, with a colour bar.\n";
+      "reflector by its axial deviation, with a colour bar. --png-level 0..9 is the PNG's zlib level\n"
+      "(default 1, the fastest; higher levels give smaller files, slower).\n";
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--at", true, ""},
                                        {"--view", true, ""},
                                        {"--size", true, ""},
                                        {"--msaa", true, ""},
+                                       {"--png-level", true, ""},
                                        {"--deviation", false, ""},
                                        {"--output", true, "-o"}},
                                       "still");
@@ -434,16 +522,19 @@ int RunStill(const std::vector<std::string>& args) {
 
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "still", false));
   const RenderOptions options = ReadRenderOptions(scene, parsed);
+  const PngOptions png = ReadPngOptions(scene, parsed);
   const ViewDesc view = SelectViews(scene, parsed).front();
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
   Renderer renderer(options);
   const Camera camera = animation.FrameView(view, static_cast<double>(options.width) / options.height,
                                             ColorBarReserve(animation, options));
-  const Image image = RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view);
+  Image image;
+  StageTimes times;
+  RenderFrame(renderer, animation, animation.TimeAt(fraction), camera, view, &image, &times);
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
-  WriteFileAtomically(path, EncodePng(image));
+  WriteFileAtomically(path, EncodePng(image, png));
   std::printf("%s: %s at %.3f (t = %.3f s)\n", path.c_str(), view.name.value.c_str(), fraction,
               animation.TimeAt(fraction));
   return 0;

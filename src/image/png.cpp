@@ -54,6 +54,12 @@ void OnWarning(png_structp, png_const_charp) {}
 
 std::vector<std::uint8_t> EncodePng(const Image& image, const PngOptions& options) {
   std::vector<std::uint8_t> out;
+  EncodePng(image, options, &out);
+  return out;
+}
+
+void EncodePng(const Image& image, const PngOptions& options, std::vector<std::uint8_t>* out) {
+  out->clear();
   ErrorState error;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &error, OnError, OnWarning);
   if (png == nullptr) throw SystemError("libpng", "cannot create a PNG writer");
@@ -67,7 +73,7 @@ std::vector<std::uint8_t> EncodePng(const Image& image, const PngOptions& option
     png_destroy_write_struct(&png, &info);
     throw SystemError("libpng", std::string("PNG encoding failed: ") + error.message);
   }
-  WriteState state{&out};
+  WriteState state{out};
   png_set_write_fn(png, &state, WriteToVector, FlushNothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
                static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB_ALPHA,
@@ -82,7 +88,6 @@ std::vector<std::uint8_t> EncodePng(const Image& image, const PngOptions& option
   png_set_rows(png, info, rows.data());
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
   png_destroy_write_struct(&png, &info);
-  return out;
 }
 
 Image DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name) {

@@ -10,8 +10,9 @@
 namespace unfurl {
 
 struct PngOptions {
-  // zlib level 0..9 and libpng's "none" filter: level 1 with no filter encodes 1080p about 4.5x
-  // faster than libpng's defaults for 1.5x the bytes (../shared/perf-notes.md)
+  // zlib level 0..9 (--png-level, [render] png_level) and libpng's "none" filter: level 1 with no
+  // filter encodes 1080p about 4.5x faster than libpng's defaults for 1.5x the bytes
+  // (../shared/perf-notes.md)
   int compression_level = 1;
   bool filter_none = true;
 };
@@ -19,6 +20,9 @@ struct PngOptions {
 // Encodes to PNG bytes; no time stamp or text chunks, so the bytes depend on the pixels alone.
 // Throws SystemError if libpng fails (memory).
 std::vector<std::uint8_t> EncodePng(const Image& image, const PngOptions& options = {});
+// The same into `out`, replacing what it held and reusing its capacity (a frame loop that keeps one
+// vector allocates nothing once it has grown to a frame's size).
+void EncodePng(const Image& image, const PngOptions& options, std::vector<std::uint8_t>* out);
 
 // Decodes any PNG libpng reads (grey, palette, 16-bit, with or without alpha) to 8-bit RGBA.
 // `name` is used in messages. Throws InputError "<name>: error: not a PNG file" or

@@ -23,6 +23,11 @@ void ToCairo(const Image& image, unsigned char* data, int stride) {
     for (int x = 0; x < image.width; ++x) {
       const std::uint8_t* p = image.Pixel(x, y);
       const std::uint32_t a = p[3];
+      // opaque (every rendered frame): premultiplying is the identity, spare the divisions
+      if (a == 255) {
+        row[x] = 0xff000000u | (std::uint32_t{p[0]} << 16) | (std::uint32_t{p[1]} << 8) | p[2];
+        continue;
+      }
       auto pre = [&](std::uint8_t c) { return static_cast<std::uint32_t>((c * a + 127) / 255); };
       row[x] = (a << 24) | (pre(p[0]) << 16) | (pre(p[1]) << 8) | pre(p[2]);
     }
@@ -35,10 +40,18 @@ void FromCairo(const unsigned char* data, int stride, Image* image) {
     for (int x = 0; x < image->width; ++x) {
       const std::uint32_t v = row[x];
       const std::uint32_t a = v >> 24;
+      std::uint8_t* p = image->Pixel(x, y);
+      // opaque: un-premultiplying is the identity (the same bytes as below, without the divisions)
+      if (a == 255) {
+        p[0] = static_cast<std::uint8_t>(v >> 16);
+        p[1] = static_cast<std::uint8_t>(v >> 8);
+        p[2] = static_cast<std::uint8_t>(v);
+        p[3] = 255;
+        continue;
+      }
       auto un = [&](std::uint32_t c) {
         return static_cast<std::uint8_t>(a == 0 ? 0 : std::min<std::uint32_t>(255, (c * 255 + a / 2) / a));
       };
-      std::uint8_t* p = image->Pixel(x, y);
       p[0] = un((v >> 16) & 0xff);
       p[1] = un((v >> 8) & 0xff);
       p[2] = un(v & 0xff);

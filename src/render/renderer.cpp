@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -231,6 +232,8 @@ struct Renderer::Impl {
   GLint line_T_DW_ = -1, line_color_ = -1;
   std::vector<std::uint8_t> readback_;
   std::string description_;
+  RenderTimes last_times_;
+  int pack_invert_ = -1;  // GL_MESA_pack_invert: -1 not asked yet, 0 absent, 1 present
 
   void MakeCurrent() {
     if (!OSMesaMakeCurrent(context_, dummy_pixel_.data(), GL_UNSIGNED_BYTE, 1, 1)) {
@@ -760,6 +763,13 @@ Renderer::~Renderer() {
 }
 
 Image Renderer::Render(const DrawList& list) {
+  Image image;
+  Render(list, &image);
+  return image;
+}
+
+void Renderer::Render(const DrawList& list, Image* image) {
+  const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   Impl& im = *impl_;
   im.MakeCurrent();
   if (static_cast<int>(list.lights.size()) > kMaxLights) {
@@ -799,28 +809,54 @@ Image Renderer::Render(const DrawList& list) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, im.final_fbo_);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
-  // read the stored sRGB bytes as they are (no decode on the way out)
+  // read the stored sRGB bytes as they are (no decode on the way out); the draw is timed to its
+  // end (glFinish changes no pixel), the read-back from there
+  glFinish();
+  const std::chrono::steady_clock::time_point drawn = std::chrono::steady_clock::now();
   glDisable(GL_FRAMEBUFFER_SRGB);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, im.final_fbo_);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.readback_.data());
+  if (image->width != w || image->height != h || image->rgba.size() != static_cast<std::size_t>(w) * h * 4) {
+    *image = Image(w, h);
+  }
+  // GL rows run bottom to top, Image rows top to bottom: Mesa's pack-invert extension reads them
+  // in that order straight into the Image, which spares a copy and a flip of the whole frame;
+  // without it, read into readback_ and flip row by row
+  if (im.pack_invert_ < 0) {
+    im.pack_invert_ = 0;
+    GLint count = 0;
+    glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+    for (GLint i = 0; i < count; ++i) {
+      const char* name = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i)));
+      if (name != nullptr && std::string(name) == "GL_MESA_pack_invert") im.pack_invert_ = 1;
+    }
+  }
+  if (im.pack_invert_ == 1) {
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_TRUE);
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, image->rgba.data());
+    glPixelStorei(GL_PACK_INVERT_MESA, GL_FALSE);
+  } else {
+    glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, im.readback_.data());
+  }
   GLenum error = glGetError();
   if (error != GL_NO_ERROR) {
     std::string codes = Hex(error);
     while ((error = glGetError()) != GL_NO_ERROR) codes += ", " + Hex(error);
     throw SystemError("OpenGL", "error " + codes + " while rendering a frame");
   }
-
-  // GL rows run bottom to top; Image rows top to bottom
-  Image image(w, h);
-  const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* from =
-        im.readback_.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
-    std::copy(from, from + row_bytes, image.rgba.data() + static_cast<std::size_t>(y) * row_bytes);
+  if (im.pack_invert_ != 1) {
+    const std::size_t row_bytes = static_cast<std::size_t>(w) * 4;
+    for (int y = 0; y < h; ++y) {
+      const std::uint8_t* from = im.readback_.data() + static_cast<std::size_t>(h - 1 - y) * row_bytes;
+      std::copy(from, from + row_bytes, image->rgba.data() + static_cast<std::size_t>(y) * row_bytes);
+    }
   }
-  return image;
+  const std::chrono::steady_clock::time_point read = std::chrono::steady_clock::now();
+  im.last_times_.draw_s = std::chrono::duration<double>(drawn - start).count();
+  im.last_times_.read_back_s = std::chrono::duration<double>(read - drawn).count();
 }
+
+RenderTimes Renderer::LastFrameTimes() const { return impl_->last_times_; }
 
 std::string Renderer::Description() const { return impl_->description_; }
 

@@ -10,6 +10,13 @@
 
 namespace unfurl {
 
+// Wall time of one Render() call's stages, seconds: uploading and drawing until glFinish returns
+// (shadow map, scene, MSAA resolve), then reading the pixels back into the Image.
+struct RenderTimes {
+  double draw_s = 0.0;
+  double read_back_s = 0.0;
+};
+
 struct RenderOptions {
   int width = 960;
   int height = 540;
@@ -29,6 +36,12 @@ class Renderer {
   // must not change while the renderer lives, unless the item holds it as its frame_mesh, which is
   // uploaded for this frame alone. Deterministic for the same inputs.
   Image Render(const DrawList& list);
+  // The same into `image`, whose buffer is reused when it already has the renderer's size (so a
+  // frame loop allocates nothing); the same bytes as Render(list).
+  void Render(const DrawList& list, Image* image);
+
+  // the stages of the last Render() call that drew a frame
+  RenderTimes LastFrameTimes() const;
 
   // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6"
   std::string Description() const;

@@ -192,6 +192,7 @@ struct RenderDesc {
   Param<int> height;
   Param<int> frames;
   Param<int> msaa;
+  Param<int> png_level;  // zlib level of the PNG frames, 0..9 (1, no filter: the fastest)
   Param<Eigen::Vector3d> background_top;     // sRGB 0..1
   Param<Eigen::Vector3d> background_bottom;  // sRGB 0..1
   SourceLoc loc;

@@ -694,7 +694,7 @@ class SceneParser {
   RenderDesc ParseRender(const toml::table& root) const {
     TableReader r =
         Section(root, "render",
-                {"width", "height", "frames", "msaa", "background_top", "background_bottom"});
+                {"width", "height", "frames", "msaa", "png_level", "background_top", "background_bottom"});
     r.RejectUnknownKeys();
     RenderDesc d;
     d.loc = r.loc();
@@ -706,6 +706,7 @@ class SceneParser {
       Fail(msaa.loc, "'msaa' must be 1, 2, 4 or 8, got " + std::to_string(msaa.value));
     }
     d.msaa = {static_cast<int>(msaa.value), msaa.loc};
+    d.png_level = r.Integer("png_level", 1, 0, 9);
     d.background_top = r.Vector3("background_top", Eigen::Vector3d(0.32, 0.40, 0.52), true);
     d.background_bottom = r.Vector3("background_bottom", Eigen::Vector3d(0.86, 0.88, 0.90), true);
     return d;

@@ -83,6 +83,12 @@ TEST(CliTest, BadSizeAndFrames) {
   r = RunUnfurl("render --frames 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "error: --frames: must be in 1..100000, got 0\n");
+  r = RunUnfurl("render --png-level 10");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --png-level: must be in 0..9, got 10\n");
+  r = RunUnfurl("still scenes/six_bar.toml --at 1 --png-level x -o /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --png-level: expected a whole number, got 'x'\n");
   r = RunUnfurl("still scenes/six_bar.toml --at 1.5 -o /tmp/x.png");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "error: --at: must be in 0..1, got 1.5\n");

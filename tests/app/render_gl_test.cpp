@@ -149,17 +149,143 @@ TEST_F(RenderTest, PlotAfterRenderKeepsTheFramesInTheManifest) {
 TEST_F(RenderTest, RerunIsByteIdenticalWhateverTheThreadCount) {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
   const fs::path again = ScratchDir("render_small_again_" + std::to_string(::getpid()));
-  // the first run used llvmpipe's default threads; this one a single rasteriser thread
-  const RunResult r = RunUnfurl("render scenes/six_bar.toml --out " + again.string() +
-                                " --size 320x180 --frames 4", "LP_NUM_THREADS=1");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  // same files, same sizes, same hashes: the manifests are equal byte for byte
-  EXPECT_EQ(ReadText(*dir_ / "manifest.json"), ReadText(again / "manifest.json"));
+  // the first run used llvmpipe's default threads and the writer thread; these one and two
+  // rasteriser threads, and the serial reference (encode and write on the GL thread), and a
+  // deeper queue
+  const std::pair<std::string, std::string> runs[] = {{"", "LP_NUM_THREADS=1"},
+                                                      {"", "LP_NUM_THREADS=2"},
+                                                      {" --pipeline-depth 0", "LP_NUM_THREADS=1"},
+                                                      {" --pipeline-depth 3", "LP_NUM_THREADS=2"}};
+  for (std::size_t k = 0; k < std::size(runs); ++k) {
+    const std::string& flags = runs[k].first;
+    const std::string& env = runs[k].second;
+    const fs::path dir = ScratchDir("render_small_again_" + std::to_string(::getpid()) + "_" + std::to_string(k));
+    const RunResult r = RunUnfurl("render scenes/six_bar.toml --out " + dir.string() +
+                                  " --size 320x180 --frames 4" + flags, env);
+    ASSERT_EQ(r.exit_code, 0) << env << flags << ": " << r.err;
+    // same files, same sizes, same hashes: the manifests are equal byte for byte, and so is every file
+    EXPECT_EQ(ReadText(*dir_ / "manifest.json"), ReadText(dir / "manifest.json")) << env << flags;
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+      if (!e.is_regular_file()) continue;
+      EXPECT_EQ(Bytes(e.path()), Bytes(*dir_ / fs::relative(e.path(), dir))) << env << flags << ": " << e.path();
+    }
+  }
   // and `still` draws the same half figure as `render`
   const RunResult one = RunUnfurl("still scenes/six_bar.toml --at 0.5 --size 320x180 -o " +
                                   (again / "half_still.png").string());
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(Bytes(*dir_ / "figures/half_iso.png"), Bytes(again / "half_still.png"));
+}
+
+// --png-level trades speed for size and never changes a pixel: level 0 stores, level 9 is smaller
+// than the default level 1; [render] png_level is the scene's default for it
+TEST(PngLevelTest, LevelsChangeTheSizeNotThePixels) {
+  const fs::path dir = ScratchDir("png_level");
+  const std::string common = "still scenes/six_bar.toml --at 0.5 --size 320x180 -o ";
+  RunResult r = RunUnfurl(common + (dir / "default.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunUnfurl(common + (dir / "zero.png").string() + " --png-level 0");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunUnfurl(common + (dir / "nine.png").string() + " --png-level 9");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto size = [&](const char* name) { return fs::file_size(dir / name); };
+  EXPECT_GT(size("zero.png"), 320u * 180u * 4u);  // stored: every byte and some
+  EXPECT_LT(size("nine.png"), size("default.png"));
+  const Image reference = ReadPng((dir / "default.png").string());
+  EXPECT_EQ(ReadPng((dir / "zero.png").string()).rgba, reference.rgba);
+  EXPECT_EQ(ReadPng((dir / "nine.png").string()).rgba, reference.rgba);
+
+  // the scene's key gives the same bytes as the flag, and `render` takes both
+  std::string text = ReadText(fs::path(UNFURL_SOURCE_DIR) / "scenes/six_bar.toml");
+  for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../", at)) {
+    text.replace(at + 1, 2, UNFURL_SOURCE_DIR "/scenes/..");
+  }
+  const std::size_t msaa = text.find("msaa = 4\n");
+  ASSERT_NE(msaa, std::string::npos);
+  text.insert(msaa, "png_level = 9\n");
+  const std::string scene = WriteText(dir / "nine.toml", text);
+  r = RunUnfurl("still " + scene + " --at 0.5 --size 320x180 -o " + (dir / "scene_nine.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Bytes(dir / "scene_nine.png"), Bytes(dir / "nine.png"));
+  r = RunUnfurl("render " + scene + " --size 320x180 --frames 3 --png-level 1 --out " + (dir / "r").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Bytes(dir / "r/figures/half_iso.png"), Bytes(dir / "default.png"));
+}
+
+// --stats: after the run, on stderr, every stage with its time and share, frames per second and
+// the peak memory; standard output as without it
+TEST(StatsTest, RenderPrintsTheStagesAfterTheRun) {
+  const fs::path dir = ScratchDir("stats");
+  const RunResult r = RunUnfurl("render scenes/six_bar.toml --size 320x180 --frames 3 --stats --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind(dir.string() + ": 3 frames and 3 figures per view", 0), 0u) << r.out;
+  EXPECT_NE(r.err.find("stats: 3 frames and 3 drawn in all"), std::string::npos) << r.err;
+  for (const char* stage : {"solve + draw list", "GL draw", "read-back", "overlays", "PNG encode", "write"}) {
+    EXPECT_TRUE(std::regex_search(r.err, std::regex(std::string("\n  ") + stage +
+                                                    " +[0-9]+\\.[0-9]{3} +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9] %\n")))
+        << stage << " in\n" << r.err;
+  }
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("end to end: [0-9.]+ s, [0-9.]+ frames/s"))) << r.err;
+  EXPECT_TRUE(std::regex_search(r.err, std::regex("peak memory: [0-9.]+ MiB \\(ru_maxrss\\)"))) << r.err;
+}
+
+// A disk that fills while the writer thread writes frame 2 (its temporary is /dev/full): exit 3
+// with the same message as the serial run, no partial file, no temporary, nothing written after
+// it, and no hang. The temporary's name carries the pid: the shell that creates it execs unfurl.
+RunResult RunUnfurlAfter(const std::string& setup, const std::string& args) {
+  const fs::path stem = fs::path(UNFURL_BINARY_DIR) / "test_scratch" / ("after" + std::to_string(::getpid()));
+  const std::string command = std::string("cd '" UNFURL_SOURCE_DIR "' && sh -c '") + setup +
+                              " && exec \"$0\" \"$@\"' '" UNFURL_BINARY_DIR "/unfurl' " + args + " >'" +
+                              stem.string() + ".out' 2>'" + stem.string() + ".err'";
+  const int status = std::system(command.c_str());
+  RunResult result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  result.out = ReadText(stem.string() + ".out");
+  result.err = ReadText(stem.string() + ".err");
+  return result;
+}
+
+TEST(PipelineErrorTest, DiskFullInTheWriterThreadExitsThreeAsSerial) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  for (const char* depth : {"0", "1", "3"}) {
+    const fs::path dir = ScratchDir(std::string("disk_full_") + depth);
+    fs::create_directories(dir / "frames");
+    const std::string frame = (dir / "frames/iso_00002.png").string();
+    const RunResult r = RunUnfurlAfter("ln -s /dev/full " + frame + ".tmp-$$",
+                                       "render scenes/six_bar.toml --size 160x90 --frames 6 --pipeline-depth " +
+                                           std::string(depth) + " --out " + dir.string());
+    EXPECT_EQ(r.exit_code, 3) << depth << ": " << r.err;
+    EXPECT_EQ(r.err, frame + ": error: No space left on device\n") << depth;
+    EXPECT_TRUE(fs::exists(dir / "frames/iso_00001.png")) << depth;
+    EXPECT_FALSE(fs::exists(frame)) << depth;
+    for (int i = 3; i < 6; ++i) {
+      EXPECT_FALSE(fs::exists(dir / ("frames/iso_0000" + std::to_string(i) + ".png"))) << depth << " " << i;
+    }
+    EXPECT_FALSE(fs::exists(dir / "manifest.json")) << depth;
+    for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
+      EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+    }
+  }
+}
+
+// An output folder the writer thread cannot make (a file where frames/ should be) is bad input:
+// exit 2 and the message of the serial run, naming the folder
+TEST(PipelineErrorTest, FramesFolderBlockedExitsTwoAsSerial) {
+  std::string serial_err;
+  for (const char* depth : {"0", "1"}) {
+    const fs::path dir = ScratchDir(std::string("frames_blocked_") + depth);
+    WriteText(dir / "frames", "in the way");
+    const RunResult r = RunUnfurl("render scenes/six_bar.toml --size 160x90 --frames 3 --pipeline-depth " +
+                                  std::string(depth) + " --out " + dir.string());
+    EXPECT_EQ(r.exit_code, 2) << depth << ": " << r.err;
+    EXPECT_EQ(r.err.rfind((dir / "frames").string() + ": error: cannot create output folder: ", 0), 0u) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "manifest.json"));
+    if (serial_err.empty()) {
+      serial_err = r.err.substr(r.err.find(": error: "));
+    } else {
+      EXPECT_EQ(r.err.substr(r.err.find(": error: ")), serial_err);
+    }
+  }
 }
 
 TEST(StillTest, OneThreadAndTwoThreadsGiveTheSameBytes) {

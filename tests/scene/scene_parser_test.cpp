@@ -48,6 +48,7 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
   EXPECT_EQ(scene.render.width.value, 960);
   EXPECT_EQ(scene.render.height.value, 540);
   EXPECT_EQ(scene.render.msaa.value, 4);
+  EXPECT_EQ(scene.render.png_level.value, 1);  // the fastest, with no filter
   EXPECT_EQ(scene.render.background_top.value, Eigen::Vector3d(0.32, 0.40, 0.52));
   ASSERT_EQ(scene.views.size(), 1u);
   EXPECT_EQ(scene.views[0].name.value, "iso");
@@ -434,6 +435,15 @@ TEST(SceneParserErrorTest, BadMsaa) {
             "s.toml:2:8: error: 'msaa' must be 1, 2, 4 or 8, got 3");
   EXPECT_EQ(ErrorOf("[render]\nmsaa = 16\n"),
             "s.toml:2:8: error: 'msaa' must be 1, 2, 4 or 8, got 16");
+}
+
+TEST(SceneParserErrorTest, PngLevel) {
+  EXPECT_EQ(ErrorOf("[render]\npng_level = 10\n"),
+            "s.toml:2:13: error: 'png_level' must be in [0, 9], got 10");
+  EXPECT_EQ(ErrorOf("[render]\npng_level = -1\n"),
+            "s.toml:2:13: error: 'png_level' must be in [0, 9], got -1");
+  EXPECT_EQ(ErrorOf("[render]\npng_levl = 3\n"),
+            "s.toml:2:1: error: unknown key 'png_levl' in [render]; did you mean 'png_level'?");
 }
 
 TEST(SceneParserErrorTest, EndNotAfterStart) {
