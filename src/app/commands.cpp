@@ -41,7 +41,11 @@ namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const char kDefaultScene[] = "scenes/six_bar.toml";
 // frames that may wait for the writer thread behind the one it encodes: one is enough to keep
-// both cores busy, since a frame's encode is shorter than its render; each costs a frame of memory
+// both cores busy, since a frame's encode is shorter than its render; each costs a frame of memory.
+// llvmpipe's rasteriser threads (LP_NUM_THREADS, the core count by default) are left as they are:
+// beside the writer thread, one rasteriser thread on 2 cores was slower than two (default scene,
+// 12 frames, three paired runs on a loaded 2-core machine: wall 1.15x, CPU 1.04x, median), since
+// the fragment shaders are most of a frame and the encoder a few per cent of it
 constexpr int kPipelineDepth = 1;
 
 bool WantsHelp(const ParsedArgs& parsed, const char* help) {

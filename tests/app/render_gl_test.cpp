@@ -220,7 +220,7 @@ TEST(StatsTest, RenderPrintsTheStagesAfterTheRun) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind(dir.string() + ": 3 frames and 3 figures per view", 0), 0u) << r.out;
   EXPECT_NE(r.err.find("stats: 3 frames and 3 drawn in all"), std::string::npos) << r.err;
-  for (const char* stage : {"solve + draw list", "GL draw", "read-back", "overlays", "PNG encode", "write"}) {
+  for (const char* stage : {"solve \\+ draw list", "GL draw", "read-back", "overlays", "PNG encode", "write"}) {
     EXPECT_TRUE(std::regex_search(r.err, std::regex(std::string("\n  ") + stage +
                                                     " +[0-9]+\\.[0-9]{3} +[0-9]+\\.[0-9]{2} +[0-9]+\\.[0-9] %\n")))
         << stage << " in\n" << r.err;
