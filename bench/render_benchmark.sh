@@ -26,12 +26,15 @@ for setting in "1920x1080 4" "1280x720 1"; do
     >/dev/null 2>"$out/stats.txt"
   cat "$out/stats.txt"
   "$build/render_raw_bench" "$scene" --size "$size" --msaa "$msaa" --frames "$frames" | tee "$out/raw.txt"
-  # end to end (the frame loop, figures included) against the raw draw + read-back of the frames
+  # end to end (the frame loop a picture drawn: a figure no frame gives is drawn too) against the
+  # raw draw + read-back of a frame
+  drawn="$(sed -n 's/.* and \([0-9]*\) drawn in all.*/\1/p' "$out/stats.txt")"
   loop_s="$(sed -n 's/.*the frame loop alone: \([0-9.]*\) s.*/\1/p' "$out/stats.txt")"
   total_s="$(sed -n 's/.*end to end: \([0-9.]*\) s.*/\1/p' "$out/stats.txt")"
   raw_s="$(sed -n 's/.*Renderer::Render \([0-9.]*\) s.*/\1/p' "$out/raw.txt")"
-  awk -v loop="$loop_s" -v total="$total_s" -v raw="$raw_s" 'BEGIN {
-    printf "ratio: end to end / raw limit = %.2f (the whole command, start-up included: %.2f)\n", loop / raw, total / raw }'
+  awk -v loop="$loop_s" -v total="$total_s" -v raw="$raw_s" -v drawn="$drawn" -v frames="$frames" 'BEGIN {
+    printf "ratio: end to end / raw limit = %.2f a picture drawn (the whole command, start-up included: %.2f)\n",
+           (loop / drawn) / (raw / frames), (total / drawn) / (raw / frames) }'
   rm -rf "$out/run"
   echo
 done
