@@ -42,10 +42,13 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 const char kDefaultScene[] = "scenes/six_bar.toml";
 // frames that may wait for the writer thread behind the one it encodes: one is enough to keep
 // both cores busy, since a frame's encode is shorter than its render; each costs a frame of memory.
-// llvmpipe's rasteriser threads (LP_NUM_THREADS, the core count by default) are left as they are:
-// beside the writer thread, one rasteriser thread on 2 cores was slower than two (default scene,
-// 12 frames, three paired runs on a loaded 2-core machine: wall 1.15x, CPU 1.04x, median), since
-// the fragment shaders are most of a frame and the encoder a few per cent of it
+// llvmpipe's rasteriser threads (LP_NUM_THREADS, the core count by default) are left as they are,
+// though with the writer thread that makes three busy threads on 2 cores: measured (paired runs,
+// medians, 2 cores), one rasteriser thread beside the writer took 1.47x the wall time of two
+// (antenna_48.toml, 1280x720, no MSAA, 31 frames: 12.76 s against 8.74 s; the default scene under
+// load: 1.15x), since llvmpipe's fragment shading is over 90 % of a frame and the encoder about
+// 4 %. Lowering the writer thread's priority (nice 10) changed nothing measurable (0.99x), and the
+// pipeline against the serial run (--pipeline-depth 0) took 0.96x the wall time there.
 constexpr int kPipelineDepth = 1;
 
 bool WantsHelp(const ParsedArgs& parsed, const char* help) {
