@@ -6,3 +6,8 @@
 #include <GL/glcorearb.h>
 
 #include "render/gl_functions.h"
+
+// GL_MESA_pack_invert (Mesa's extension, not in glcorearb.h): glReadPixels rows top to bottom
+#ifndef GL_PACK_INVERT_MESA
+#define GL_PACK_INVERT_MESA 0x8758
+#endif
