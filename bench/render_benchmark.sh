@@ -2,7 +2,7 @@
 # The rendering benchmark (not a test): `unfurl render --stats` on the 48-rib scene at 1920x1080
 # with 4x MSAA and at 1280x720 without, then the raw llvmpipe limit of the same frames (their draw
 # and read-back alone, build/render_raw_bench), and the ratio of the two. Builds nothing: build
-# first (README). Usage: bench/render_benchmark.sh [FRAMES (default 120)] [BUILD (default build)]
+# first (README). The scene's "iso" view (its "review" view orbits). Usage: bench/render_benchmark.sh [FRAMES (default 120)] [BUILD (default build)]
 set -euo pipefail
 frames="${1:-120}"
 build="${2:-build}"
@@ -22,10 +22,10 @@ for setting in "1920x1080 4" "1280x720 1"; do
   set -- $setting
   size="$1" msaa="$2"
   echo "== $scene, $frames frames, $size, msaa $msaa"
-  "$build/unfurl" render "$scene" --size "$size" --msaa "$msaa" --frames "$frames" --out "$out/run" --stats \
+  "$build/unfurl" render "$scene" --view iso --size "$size" --msaa "$msaa" --frames "$frames" --out "$out/run" --stats \
     >/dev/null 2>"$out/stats.txt"
   cat "$out/stats.txt"
-  "$build/render_raw_bench" "$scene" --size "$size" --msaa "$msaa" --frames "$frames" | tee "$out/raw.txt"
+  "$build/render_raw_bench" "$scene" --view iso --size "$size" --msaa "$msaa" --frames "$frames" | tee "$out/raw.txt"
   # end to end (the frame loop a picture drawn: a figure no frame gives is drawn too) against the
   # raw draw + read-back of a frame
   drawn="$(sed -n 's/.* and \([0-9]*\) drawn in all.*/\1/p' "$out/stats.txt")"
