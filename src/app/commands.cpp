@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
+#include "plot/diagram.h"
 #include "plot/plot.h"
 #include "render/renderer.h"
 #include "scene/scene_parser.h"
@@ -836,9 +838,231 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
   return plots;
 }
 
+// --- the thesis's mechanism diagrams (Figs 3.1, 3.2, A.1, A.2), drawn from the solved geometry
+
+// the direction (rad) halfway across the widest gap between the lines that meet at a joint, rounded
+// to 45 degrees when that stays in the gap: where its ground symbol crosses none of them
+double FreeDirection(std::vector<double> directions_rad) {
+  const double kTurn = 2 * 3.14159265358979323846;
+  for (double& d : directions_rad) d = std::fmod(std::fmod(d, kTurn) + kTurn, kTurn);
+  std::sort(directions_rad.begin(), directions_rad.end());
+  double best_from = 0, best_gap = -1;
+  for (std::size_t i = 0; i < directions_rad.size(); ++i) {
+    const double from = directions_rad[i];
+    const double to = i + 1 < directions_rad.size() ? directions_rad[i + 1] : directions_rad[0] + kTurn;
+    if (to - from > best_gap) best_gap = to - from, best_from = from;
+  }
+  const double mid = best_from + best_gap / 2;
+  const double rounded = std::round(mid / (kTurn / 8)) * (kTurn / 8);
+  return std::abs(rounded - mid) < best_gap / 2 - 0.7 ? rounded : mid;
+}
+
+double DirectionOf(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
+
+// Figs 3.1 and 3.2: the six-bar at `pose` in the thesis frame (p1 at the origin, slider on +x, mm);
+// the slider's guide spans the slider's travel over the drive. With `dimensioned`, every link length
+// and C1, C2, C4 as dimension lines with their values and the angles with theirs (Fig. 3.2); without,
+// the links and lengths named by their symbols only (Fig. 3.1).
+DiagramSpec SixBarDiagram(const SixBarGeometry& g, const SixBarPose& pose, double p3x_min_mm,
+                          double p3x_max_mm, bool dimensioned) {
+  using Eigen::Vector2d;
+  const SixBarPose& p = pose;
+  const double block_length = 30, block_height = 16;
+  DiagramSpec spec;
+  spec.title = dimensioned ? "Link lengths and angles of the six-bar (thesis Fig. 3.2)"
+                           : "Configuration of the six-bar deployment mechanism (thesis Fig. 3.1)";
+  spec.width_px = 960;
+  spec.height_px = 900;
+  spec.margin_px = 48;
+  auto mm = [](double v) { return FormatShortest(std::round(v * 100) / 100) + " mm"; };
+  auto deg = [](double rad) { return Fixed(rad / kDeg, 1) + "°"; };
+  auto named = [&](const std::string& symbol, const std::string& value) {
+    return dimensioned ? symbol + " = " + value : symbol;
+  };
+
+  // the bell crank is one rigid link: its two arms on a plate
+  spec.plates.push_back({{p.p1_mm, p.p2_mm, p.p4_mm}});
+  // construction: the ground link p1 p6, p6's foot p7 and the reference ray of theta0
+  const double theta0_ref = g.gamma_rad - 3.14159265358979323846;  // theta0 = rocker + pi - gamma
+  spec.lines.push_back({p.p1_mm, p.p6_mm, DiagramStroke::kDashed, ""});
+  spec.lines.push_back({p.p7_mm, p.p6_mm, DiagramStroke::kDashed, ""});
+  spec.lines.push_back({p.p6_mm, p.p6_mm + 55 * Vector2d(std::cos(theta0_ref), std::sin(theta0_ref)),
+                        DiagramStroke::kDashed, ""});
+  // the links, named on the configuration diagram (the dimensioned one names them on its dimensions)
+  auto link = [&](const Vector2d& a, const Vector2d& b, const std::string& symbol) {
+    spec.lines.push_back({a, b, DiagramStroke::kLink, dimensioned ? "" : symbol});
+  };
+  link(p.p1_mm, p.p2_mm, "L₀");
+  link(p.p1_mm, p.p4_mm, "L₁");
+  link(p.p2_mm, p.p3_mm, "L₂");
+  link(p.p4_mm, p.p5_mm, "L₄");
+  link(p.p6_mm, p.p5_mm, "L₅");
+  // the slider on its guide, the guide's top along the slider line's underside
+  DiagramSlider slider;
+  slider.p_mm = p.p3_mm;
+  slider.length_mm = block_length;
+  slider.height_mm = block_height;
+  slider.guide_a_mm = Vector2d(p3x_min_mm - block_length, -block_height / 2);
+  slider.guide_b_mm = Vector2d(std::max(p3x_max_mm, p.p7_mm.x()) + block_length, -block_height / 2);
+  spec.sliders.push_back(slider);
+
+  // joints; p1 and p6 are fixed to the hub
+  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0});
+  const double ground_p6 = FreeDirection({p.rocker_rad, DirectionOf(p.p6_mm, p.p1_mm), -1.5707963267948966, theta0_ref});
+  spec.joints.push_back({p.p1_mm, "p₁", true, ground_p1});
+  spec.joints.push_back({p.p2_mm, "p₂", false, 0});
+  spec.joints.push_back({p.p3_mm, "p₃", false, 0});
+  spec.joints.push_back({p.p4_mm, "p₄", false, 0});
+  spec.joints.push_back({p.p5_mm, "p₅", false, 0});
+  spec.joints.push_back({p.p6_mm, "p₆", true, ground_p6});
+  spec.joints.push_back({p.p7_mm, "p₇", false, 0});
+
+  // angles: theta1 from the slider line, gamma between the arms, theta3 from the ground line,
+  // theta2 at the slider, theta0 at the rib hinge from its reference ray (App. A.3's definition)
+  spec.angles.push_back({p.p1_mm, 0, p.theta1_rad, 24, named("θ₁", deg(p.theta1_rad))});
+  spec.angles.push_back({p.p1_mm, p.theta1_rad, p.theta1_rad + g.gamma_rad, 40, named("γ", deg(g.gamma_rad))});
+  spec.angles.push_back({p.p1_mm, g.phi_rad(), g.phi_rad() + p.theta3_rad, 72, named("θ₃", deg(p.theta3_rad))});
+  if (!dimensioned) {
+    spec.angles.push_back({p.p3_mm, 3.14159265358979323846 - p.theta2_rad, 3.14159265358979323846, 30, "θ₂"});
+  }
+  spec.angles.push_back({p.p6_mm, theta0_ref, theta0_ref + p.theta0_rad, 28, named("θ₀", deg(p.theta0_rad))});
+
+  // lengths: along the slider line C2 then C1 (p1 to p7), C4 up to p6, x from p7 back to p3
+  const Vector2d c2_end(g.C2_mm, 0);
+  const double below = -block_height / 2 - 26;
+  spec.dimensions.push_back({p.p1_mm, c2_end, below, named("C₂", mm(g.C2_mm))});
+  spec.dimensions.push_back({c2_end, p.p7_mm, below, named("C₁", mm(g.C1_mm))});
+  spec.dimensions.push_back({p.p7_mm, p.p6_mm, -(block_length / 2 + 22), named("C₄", mm(g.C4_mm))});
+  if (!dimensioned) {
+    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x"});
+  } else {
+    // each link's dimension outside the linkage: L0 below its arm, clear of theta1's arc, L2 above
+    // the rod (the slider is below it), the long links on their outer sides
+    spec.dimensions.push_back({p.p1_mm, p.p2_mm, -22, "L₀ = " + mm(g.L0_mm)});
+    spec.dimensions.push_back({p.p1_mm, p.p4_mm, 16, "L₁ = " + mm(g.L1_mm)});
+    spec.dimensions.push_back({p.p2_mm, p.p3_mm, 16, "L₂ = " + mm(g.L2_mm)});
+    spec.dimensions.push_back({p.p4_mm, p.p5_mm, 16, "L₄ = " + mm(g.L4_mm)});
+    spec.dimensions.push_back({p.p6_mm, p.p5_mm, -16, "L₅ = " + mm(g.L5_mm)});
+    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x = " + mm(p.x_mm)});
+  }
+  return spec;
+}
+
+// the rope's wrap on each pulley as arcs, counter-clockwise from the smaller angle (world xy, mm)
+void AddRope(const RopeState& rope, DiagramSpec* spec) {
+  const std::size_t n = rope.pulleys.size();
+  for (const RopeSpan& span : rope.spans) {
+    spec->lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, ""});
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const RopePulley& pulley = rope.pulleys[j];
+    const RopeSpan& in = rope.spans[(j + n - 1) % n];
+    const RopeSpan& out = rope.spans[j];
+    double a_in = DirectionOf(pulley.p_WC_mm, in.p_W_arrive_mm);
+    double a_out = DirectionOf(pulley.p_WC_mm, out.p_W_leave_mm);
+    if (pulley.sense == WrapSense::kClockwise) std::swap(a_in, a_out);
+    while (a_out < a_in) a_out += 2 * 3.14159265358979323846;
+    spec->arcs.push_back({pulley.p_WC_mm, pulley.radius_mm, a_in, a_out, DiagramStroke::kRope});
+  }
+}
+
+std::string PulleyLabel(const RopePulley& pulley) {
+  static const char* const kSub[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string digits;
+  for (char c : std::to_string(pulley.index)) digits += kSub[c - '0'];
+  if (pulley.kind == PulleyKind::kSlider) return "S" + digits;
+  return pulley.kind == PulleyKind::kDrum ? "F" + digits + " (drum)" : "F" + digits;
+}
+
+// Fig. A.1: the whole rope loop seen from +z at `rope`'s state (world xy, mm), the ribs' radial
+// lines dashed.
+DiagramSpec RopeLoopDiagram(const RopeLayout& layout, const RopeState& rope, double r_s_mm) {
+  DiagramSpec spec;
+  spec.title = "Rope and pulley base seen from above, r_s = " + Fixed(r_s_mm, 1) + " mm (thesis Fig. A.1)";
+  spec.width_px = 900;
+  spec.height_px = 900;
+  const double reach = layout.fixed_radius_mm + layout.fixed_pulley_radius_mm + 12;
+  for (int k = 0; k < layout.ribs; ++k) {
+    const double a = layout.azimuth0_rad + 2 * 3.14159265358979323846 * k / layout.ribs;
+    spec.lines.push_back({Eigen::Vector2d::Zero(), reach * Eigen::Vector2d(std::cos(a), std::sin(a)),
+                          DiagramStroke::kDashed, ""});
+  }
+  spec.circles.push_back({Eigen::Vector2d::Zero(), layout.fixed_radius_mm, DiagramStroke::kDashed, "", false});
+  for (const RopePulley& pulley : rope.pulleys) {
+    spec.circles.push_back({pulley.p_WC_mm, pulley.radius_mm, DiagramStroke::kThin, PulleyLabel(pulley), true});
+  }
+  AddRope(rope, &spec);
+  spec.joints.push_back({Eigen::Vector2d::Zero(), "O", false, 0});
+  return spec;
+}
+
+// Fig. A.2: one span, slider pulley S0 to fixed pulley F0, with the lengths and angles of App. A.2
+// as docs/rope-pulley.md corrects them: R1 the slider pulley's distance from the axis, R2 the fixed
+// pulley's, theta1 between them, L the centre distance, D the free span, r1 and r2 the radii,
+// alpha half the slider pulley's wrap.
+DiagramSpec RopeSpanDiagram(const RopeState& rope) {
+  using Eigen::Vector2d;
+  const RopePulley& s = rope.pulleys[0];
+  const RopePulley& f = rope.pulleys[1];
+  const RopeSpan& span = rope.spans[0];
+  DiagramSpec spec;
+  spec.title = "Angles and lengths between two pulleys (thesis Fig. A.2)";
+  spec.width_px = 960;
+  spec.height_px = 640;
+  spec.circles.push_back({s.p_WC_mm, s.radius_mm, DiagramStroke::kThin, "", true});
+  spec.circles.push_back({f.p_WC_mm, f.radius_mm, DiagramStroke::kThin, "", true});
+  const Vector2d o = Vector2d::Zero();
+  spec.lines.push_back({o, s.p_WC_mm, DiagramStroke::kDashed, "R₁"});
+  spec.lines.push_back({o, f.p_WC_mm, DiagramStroke::kDashed, "R₂"});
+  spec.lines.push_back({s.p_WC_mm, f.p_WC_mm, DiagramStroke::kDashed, "L"});
+  spec.lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, "D"});
+  spec.lines.push_back({s.p_WC_mm, span.p_W_leave_mm, DiagramStroke::kThin, "r₂"});
+  spec.lines.push_back({f.p_WC_mm, span.p_W_arrive_mm, DiagramStroke::kThin, "r₁"});
+  // the rope's wrap on both pulleys
+  DiagramSpec loop;
+  AddRope(rope, &loop);
+  spec.arcs.push_back(loop.arcs[0]);
+  spec.arcs.push_back(loop.arcs[1]);
+  spec.joints.push_back({o, "O", false, 0});
+  const double a_s = DirectionOf(o, s.p_WC_mm), a_f = DirectionOf(o, f.p_WC_mm);
+  spec.angles.push_back({o, std::min(a_s, a_f), std::max(a_s, a_f), 60, "θ₁"});
+  // alpha: from the slider pulley's inward radial line to its tangent point on this span
+  const double inward = DirectionOf(s.p_WC_mm, o);
+  double tangent = DirectionOf(s.p_WC_mm, span.p_W_leave_mm);
+  while (tangent < inward) tangent += 2 * 3.14159265358979323846;
+  if (tangent - inward > 3.14159265358979323846) tangent -= 2 * 3.14159265358979323846;
+  spec.angles.push_back({s.p_WC_mm, std::min(inward, tangent), std::max(inward, tangent), s.radius_mm * 2.2, "α"});
+  spec.texts.push_back({s.p_WC_mm + Vector2d(0, -s.radius_mm * 1.6), "S₀"});
+  spec.texts.push_back({f.p_WC_mm + Vector2d(f.radius_mm * 1.3, f.radius_mm * 0.6), PulleyLabel(f)});
+  return spec;
+}
+
+// the diagrams of a six-bar scene, drawn at the drive's midpoint (where every angle is open)
+std::vector<std::pair<std::string, DiagramSpec>> SixBarDiagrams(const SceneDesc& scene,
+                                                                const AntennaAnimation& animation) {
+  const SixBarPose start = animation.PoseAt(animation.TimeAt(0)), end = animation.PoseAt(animation.TimeAt(1));
+  const SixBarPose mid = animation.PoseAt(animation.TimeAt(0.5));
+  const double p3x_min = std::min({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
+  const double p3x_max = std::max({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
+  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
+  diagrams.push_back({"fig3_1_configuration", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, false)});
+  diagrams.push_back({"fig3_2_dimensions", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, true)});
+  if (scene.rope.present) {
+    const double t_mid = animation.TimeAt(0.5);
+    const RopeState rope = RopeStateAt(scene, animation, t_mid);
+    const double r_s = SliderPinRadius(mid, scene.layout.p1_radius_mm.value);
+    diagrams.push_back({"figA_1_rope_pulley", RopeLoopDiagram(RopeLayoutOf(scene), rope, r_s)});
+    diagrams.push_back({"figA_2_pulley_angles", RopeSpanDiagram(rope)});
+  }
+  return diagrams;
+}
+
 // every plot is drawn before the first file is written, then PNG, SVG and CSV of each
 int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
-               const std::vector<std::pair<std::string, PlotSpec>>& plots) {
+               const std::vector<std::pair<std::string, PlotSpec>>& plots,
+               const std::vector<std::pair<std::string, DiagramSpec>>& diagrams = {}) {
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
   for (const auto& [name, spec] : plots) {
     const std::string svg = RenderPlotSvg(spec);
@@ -847,11 +1071,19 @@ int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
     files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
     files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
   }
+  // the diagrams beside them, their data the labelled points
+  for (const auto& [name, spec] : diagrams) {
+    const std::string svg = RenderDiagramSvg(spec);
+    const std::string csv = DiagramCsv(spec);
+    files.push_back({"plots/" + name + ".png", RenderDiagramPng(spec)});
+    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
+    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
+  }
   OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
   for (const auto& [path, bytes] : files) out.Write(path, bytes);
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
   std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
-              plots.size());
+              plots.size() + diagrams.size());
   return 0;
 }
 
@@ -866,18 +1098,22 @@ int RunPlot(const std::vector<std::string>& args) {
       "data/<name>.csv, and updates manifest.json. Plots: x against theta0 (thesis Fig. 3.3), the\n"
       "MATLAB listing's velocity, link-length and acceleration plots (App. A.3), the crank torque\n"
       "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
-      "(Figs 4.5, 4.6), with a [rope] the rope's speed.\n";
+      "(Figs 4.5, 4.6), with a [rope] the rope's speed. Diagrams of the six-bar at the drive's\n"
+      "midpoint: its configuration (Fig. 3.1) and its dimensions (Fig. 3.2), and with a [rope] the\n"
+      "rope loop (Fig. A.1) and one span's angles and lengths (Fig. A.2), their points as CSV.\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
   const AntennaAnimation animation(scene);
   std::vector<std::pair<std::string, PlotSpec>> plots;
+  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
   if (animation.release()) {
     plots = ReleasePlots(*animation.release());
   } else {
     plots = SixBarPlots(scene, animation);
+    diagrams = SixBarDiagrams(scene, animation);
   }
-  return WritePlots(parsed, scene, plots);
+  return WritePlots(parsed, scene, plots, diagrams);
 }
 
 int RunDiff(const std::vector<std::string>& args) {

@@ -1,9 +1,12 @@
-// Text settings shared by plots and overlays (cairo_text.h).
+// Text settings shared by plots, overlays and diagrams, and their SVGs' stable ids (cairo_text.h).
 #include "plot/cairo_text.h"
 
 #include <fontconfig/fontconfig.h>
 
+#include <algorithm>
 #include <mutex>
+#include <utility>
+#include <vector>
 
 #include "core/warning.h"
 
@@ -72,6 +75,32 @@ double TextWidth(cairo_t* cr, const std::string& text) {
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.c_str(), &e);
   return e.x_advance;
+}
+
+std::string RenumberSvgSurfaceIds(const std::string& svg) {
+  static const std::string kPrefix = "surface";
+  std::vector<std::pair<std::string, int>> seen;
+  std::string out;
+  out.reserve(svg.size());
+  std::size_t pos = 0;
+  for (;;) {
+    const std::size_t hit = svg.find(kPrefix, pos);
+    if (hit == std::string::npos) break;
+    std::size_t end = hit + kPrefix.size();
+    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
+    out.append(svg, pos, hit - pos);
+    if (end == hit + kPrefix.size()) {
+      out += kPrefix;
+    } else {
+      const std::string id = svg.substr(hit + kPrefix.size(), end - hit - kPrefix.size());
+      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == id; });
+      if (it == seen.end()) it = seen.insert(seen.end(), {id, static_cast<int>(seen.size()) + 1});
+      out += kPrefix + std::to_string(it->second);
+    }
+    pos = end;
+  }
+  out.append(svg, pos, std::string::npos);
+  return out;
 }
 
 }  // namespace unfurl

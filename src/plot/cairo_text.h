@@ -28,4 +28,8 @@ FontLine LineOf(cairo_t* cr);
 // the advance of `text` (UTF-8) in the current font
 double TextWidth(cairo_t* cr, const std::string& text);
 
+// Cairo names each drawn surface of an SVG "surface<N>" from a counter global to the process, so a
+// second render would differ from the first: numbers them in order of appearance instead
+std::string RenumberSvgSurfaceIds(const std::string& svg);
+
 }  // namespace unfurl

@@ -516,34 +516,6 @@ std::string XmlEscape(const std::string& text) {
   return out;
 }
 
-// Cairo names each drawn surface "surface<N>" from a counter global to the process, so a second
-// render would differ from the first; number them in order of appearance instead
-std::string RenumberSurfaceIds(const std::string& svg) {
-  static const std::string kPrefix = "surface";
-  std::vector<std::pair<std::string, int>> seen;
-  std::string out;
-  out.reserve(svg.size());
-  std::size_t pos = 0;
-  for (;;) {
-    const std::size_t hit = svg.find(kPrefix, pos);
-    if (hit == std::string::npos) break;
-    std::size_t end = hit + kPrefix.size();
-    while (end < svg.size() && svg[end] >= '0' && svg[end] <= '9') ++end;
-    out.append(svg, pos, hit - pos);
-    if (end == hit + kPrefix.size()) {
-      out += kPrefix;
-    } else {
-      const std::string id = svg.substr(hit + kPrefix.size(), end - hit - kPrefix.size());
-      auto it = std::find_if(seen.begin(), seen.end(), [&](const auto& e) { return e.first == id; });
-      if (it == seen.end()) it = seen.insert(seen.end(), {id, static_cast<int>(seen.size()) + 1});
-      out += kPrefix + std::to_string(it->second);
-    }
-    pos = end;
-  }
-  out.append(svg, pos, std::string::npos);
-  return out;
-}
-
 }  // namespace
 
 Rgb PaletteColour(int index) {
@@ -606,7 +578,7 @@ std::string RenderPlotSvg(const PlotSpec& spec) {
       CairoFail(spec, cairo_surface_status(surface.get()));
     }
   }
-  svg = RenumberSurfaceIds(svg);
+  svg = RenumberSvgSurfaceIds(svg);
 
   // the title as text too, for search and screen readers: Cairo draws text as glyph outlines
   const std::size_t svg_tag = svg.find("<svg");
