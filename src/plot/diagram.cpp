@@ -309,7 +309,7 @@ struct LabelJob {
 // candidates around `anchor`: along each of `dirs` (unit, pixels), the box's near edge `gap` away
 std::vector<Vec2> Around(const Vec2& anchor, const std::vector<Vec2>& dirs, double gap, double w, double h) {
   std::vector<Vec2> out;
-  for (double extra : {0.0, 5.0, 12.0, 22.0}) {
+  for (double extra : {0.0, 5.0, 12.0, 22.0, 34.0, 48.0}) {
     for (const Vec2& u : dirs) {
       const double half = std::abs(u.x()) * w / 2 + std::abs(u.y()) * h / 2;
       out.push_back(anchor + u * (gap + extra + half));
