@@ -22,7 +22,7 @@ for setting in "1920x1080 4" "1280x720 1"; do
   set -- $setting
   size="$1" msaa="$2"
   echo "== $scene, $frames frames, $size, msaa $msaa"
-  "$build/unfurl" render "$scene" --view iso --size "$size" --msaa "$msaa" --frames "$frames" --out "$out/run" --stats \
+  "$build/unfurl" render "$scene" --view iso --size "$size" --msaa "$msaa" --frames "$frames" --video none --out "$out/run" --stats \
     >/dev/null 2>"$out/stats.txt"
   cat "$out/stats.txt"
   "$build/render_raw_bench" "$scene" --view iso --size "$size" --msaa "$msaa" --frames "$frames" | tee "$out/raw.txt"

@@ -17,6 +17,8 @@ packages=(
   libtomlplusplus-dev        # toml++: scene files
   libgtest-dev               # GoogleTest: the test suite
   libbenchmark-dev           # Google Benchmark: build/mechanism_bench
+  ffmpeg                     # ffmpeg: the MP4 and GIF videos (optional at run time: without it, frames only)
+  parallel                   # GNU parallel: the test that renders shards side by side and assembles them
 )
 
 missing=()

@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <csignal>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -28,6 +30,11 @@
 #include "mechanism/seven_bar_ring.h"
 #include "mechanism/six_bar_statics.h"
 #include "output/file_writer.h"
+#include "output/progress.h"
+#include "output/sha256.h"
+#include "output/video.h"
+#include "core/warning.h"
+#include "plot/diagram.h"
 #include "plot/plot.h"
 #include "render/renderer.h"
 #include "scene/scene_parser.h"
@@ -468,6 +475,146 @@ std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimat
 
 }  // namespace
 
+namespace {
+
+std::string JsonNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.9g", std::abs(value) < 5e-13 ? 0.0 : value);
+  return text;
+}
+
+}  // namespace
+
+namespace {
+
+// One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg, then the
+// manifest again with them. No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
+// message, exit 3, the frames and their manifest kept.
+void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, int frames, double fps,
+                VideoFormat format, const std::vector<std::pair<std::string, std::string>>& fields) {
+  const std::string ffmpeg = FindFfmpeg();
+  if (ffmpeg.empty()) {
+    Warn(SourceLoc{}, "ffmpeg is not installed (Debian: ffmpeg): no video made; the frames are in " + out->root() +
+                          "/frames");
+    return;
+  }
+  const std::string dir = (fs::path(out->root()) / "video").string();
+  CreateDirectories(dir);
+  for (const std::string& name : view_names) {
+    VideoJob job;
+    job.frame_pattern = (fs::path(out->root()) / "frames" / (name + "_%05d.png")).string();
+    job.frame_count = frames;
+    job.fps = fps;
+    job.format = format;
+    const std::vector<std::uint8_t> bytes = EncodeVideo(ffmpeg, job, dir);
+    const std::string path = "video/" + name + "." + Extension(format);
+    out->Write(path, bytes,
+               JsonFields({{"kind", JsonString("video")}, {"view", JsonString(name)},
+                           {"frames", std::to_string(frames)}, {"fps", JsonNumber(fps)}}));
+    std::printf("%s/%s: %d frames at %s frames/s\n", out->root().c_str(), path.c_str(), frames, JsonNumber(fps).c_str());
+  }
+  out->WriteManifest(fields);
+}
+
+}  // namespace
+
+namespace {
+
+// Which of a view's N frames this run renders: a range [first, end) (--frames A:B) and every
+// shards-th frame from shard (--shard K/N, 0-based). The whole animation by default.
+struct FrameSelection {
+  int count = 1;
+  int first = 0, end = 1;
+  int shard = 0, shards = 1;
+  std::string spec;  // as given, for the manifest and messages; empty for the whole animation
+
+  bool Has(int i) const { return i >= first && i < end && i % shards == shard; }
+  bool whole() const { return first == 0 && end == count && shards == 1; }
+  // the figures, the video and the removal of stale frames belong to the run that has frame 0
+  bool owns_figures() const { return Has(0) || (first == 0 && shard == 0); }
+  int selected() const {
+    int n = 0;
+    for (int i = first; i < end; ++i) n += Has(i) ? 1 : 0;
+    return n;
+  }
+};
+
+// "--frames A:B" (half-open, either end may be left out: "A:" to the end, ":B" from the start)
+void ParseFrameRange(const std::string& text, FrameSelection* sel) {
+  const std::size_t colon = text.find(':');
+  const std::string a = text.substr(0, colon), b = text.substr(colon + 1);
+  const int n = sel->count;
+  sel->first = a.empty() ? 0 : ParseInt("--frames " + text + ": A", a, 0, std::max(n - 1, 0));
+  sel->end = b.empty() ? n : ParseInt("--frames " + text + ": B", b, 0, n);
+  if (sel->end <= sel->first) {
+    throw InputError("--frames " + text + ": the range A:B holds frames A to B - 1, so B must be greater than A");
+  }
+}
+
+// "--shard K/N": every N-th frame from frame K, K in 0..N-1
+void ParseShard(const std::string& text, FrameSelection* sel) {
+  const std::size_t slash = text.find('/');
+  auto whole_number = [](const std::string& t) {
+    return !t.empty() && t.size() < 9 && t.find_first_not_of("0123456789") == std::string::npos;
+  };
+  const std::string k = slash == std::string::npos ? "" : text.substr(0, slash);
+  const std::string n = slash == std::string::npos ? "" : text.substr(slash + 1);
+  if (!whole_number(k) || !whole_number(n)) {
+    throw InputError("--shard " + text + ": must be K/N, two whole numbers (shard K of N, K from 0)");
+  }
+  sel->shard = std::stoi(k);
+  sel->shards = std::stoi(n);
+  if (sel->shards < 1) throw InputError("--shard " + text + ": N must be at least 1");
+  if (sel->shard >= sel->shards) {
+    throw InputError("--shard " + text + ": K must be within 0.." + std::to_string(sel->shards - 1) +
+                     " (shards count from 0, as Kubernetes' JOB_COMPLETION_INDEX and `seq 0 $((N - 1))`)");
+  }
+}
+
+// Ctrl-C (SIGINT) and SIGTERM during a render: the frame being drawn is finished and written,
+// then the run stops with every written frame complete and listed in the manifest.
+volatile std::sig_atomic_t g_stop_requested = 0;
+extern "C" void RequestStop(int) { g_stop_requested = 1; }
+
+class StopOnSignal {
+ public:
+  StopOnSignal() {
+    g_stop_requested = 0;
+    struct sigaction action {};
+    action.sa_handler = RequestStop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~StopOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+  }
+  StopOnSignal(const StopOnSignal&) = delete;
+  StopOnSignal& operator=(const StopOnSignal&) = delete;
+  bool requested() const { return g_stop_requested != 0; }
+
+ private:
+  struct sigaction old_int_ {}, old_term_ {};
+};
+
+// the files an earlier run's manifest lists that are still on disk as it says (size and hash)
+std::vector<OutputFolder::Entry> VerifiedEarlierFiles(const Manifest& manifest, const std::string& root) {
+  std::vector<OutputFolder::Entry> good;
+  for (const OutputFolder::Entry& e : manifest.files) {
+    const fs::path full = fs::path(root) / e.path;
+    std::error_code ec;
+    if (e.path.find("..") != std::string::npos || !fs::is_regular_file(full, ec) ||
+        fs::file_size(full, ec) != e.bytes) {
+      continue;
+    }
+    if (Sha256Hex(ReadFileBytes(full.string())) == e.sha256) good.push_back(e);
+  }
+  return good;
+}
+
+}  // namespace
+
 int RunRender(const std::vector<std::string>& args) {
   const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   // --pipeline-depth is for tests and measurements, not in --help: 0 encodes and writes on the GL
@@ -476,6 +623,11 @@ int RunRender(const std::vector<std::string>& args) {
                                       {{"--out", true, ""},
                                        {"--size", true, ""},
                                        {"--frames", true, ""},
+                                       {"--fps", true, ""},
+                                       {"--shard", true, ""},
+                                       {"--resume", false, ""},
+                                       {"--quiet", false, ""},
+                                       {"--video", true, ""},
                                        {"--view", true, ""},
                                        {"--msaa", true, ""},
                                        {"--png-level", true, ""},
@@ -490,8 +642,6 @@ int RunRender(const std::vector<std::string>& args) {
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "render", true));
   const RenderOptions options = ReadRenderOptions(scene, parsed);
   const PngOptions png = ReadPngOptions(scene, parsed);
-  const int frames = parsed.Has("--frames") ? ParseInt("--frames", parsed.Get("--frames"), 1, 100000)
-                                            : scene.render.frames.value;
   const int depth = parsed.Has("--pipeline-depth") ? ParseInt("--pipeline-depth", parsed.Get("--pipeline-depth"), 0, 8)
                                                    : kPipelineDepth;
   const std::vector<ViewDesc> views = SelectViews(scene, parsed);
@@ -500,60 +650,175 @@ int RunRender(const std::vector<std::string>& args) {
   const std::string out_dir =
       parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string();
 
+  // the timeline: N frames evenly spaced from stowed to deployed; with an fps, as many as the
+  // duration holds at that rate (and the video plays at it), else [render] frames
+  const double duration_s = animation.TimeAt(1.0) - animation.TimeAt(0.0);
+  const double fps = parsed.Has("--fps") ? ParseDouble("--fps", parsed.Get("--fps"), 1e-3, 1000.0) : scene.render.fps.value;
+  const std::string frames_arg = parsed.Get("--frames", "");
+  const bool frames_is_range = frames_arg.find(':') != std::string::npos;
+  FrameSelection sel;
+  if (parsed.Has("--frames") && !frames_is_range) {
+    sel.count = ParseInt("--frames", frames_arg, 1, 100000);
+  } else if (fps > 0) {
+    sel.count = static_cast<int>(std::min(100000.0, std::round(duration_s * fps) + 1));
+  } else {
+    sel.count = scene.render.frames.value;
+  }
+  sel.end = sel.count;
+  if (frames_is_range) {
+    ParseFrameRange(frames_arg, &sel);
+    sel.spec = "--frames " + frames_arg;
+  }
+  if (parsed.Has("--shard")) {
+    ParseShard(parsed.Get("--shard"), &sel);
+    sel.spec += (sel.spec.empty() ? "" : " ") + std::string("--shard ") + parsed.Get("--shard");
+  }
+  const int frames = sel.count;
+  const double video_fps = fps > 0 ? fps : (duration_s > 0 && frames > 1 ? (frames - 1) / duration_s : 24.0);
+  const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : scene.render.video.value;
+  const bool want_video = video_name != "none";
+  const VideoFormat video_format = want_video ? ParseVideoFormat("--video", video_name) : VideoFormat::kMp4;
+  const std::string scene_sha256 = Sha256Hex(ReadFileBytes(scene.path));
+  const std::string size_text = std::to_string(options.width) + "x" + std::to_string(options.height);
+
+  // --resume: what an earlier run of the same render left, checked file by file
+  std::vector<OutputFolder::Entry> done_files;
+  if (parsed.Has("--resume")) {
+    const std::string earlier = (fs::path(out_dir) / "manifest.json").string();
+    std::error_code ec;
+    if (fs::exists(earlier, ec)) {
+      const Manifest m = ReadManifest(earlier);
+      const std::pair<const char*, std::string> same[] = {
+          {"scene_sha256", JsonString(scene_sha256)}, {"size", JsonString(size_text)},
+          {"msaa", std::to_string(options.msaa)}, {"frames", std::to_string(frames)}};
+      for (const auto& [key, value] : same) {
+        if (m.Field(key) != value) {
+          throw InputError(SourceLoc{earlier, 0, 0}, std::string("--resume: made with ") + key + " " + m.Field(key) +
+                                                         ", this render has " + value +
+                                                         "; render without --resume to start again");
+        }
+      }
+      done_files = VerifiedEarlierFiles(m, out_dir);
+    }
+  }
   OutputFolder out(out_dir);
+  // a file --resume found whole is kept as it is, and listed again
+  auto already_done = [&](const std::string& path) {
+    for (const OutputFolder::Entry& e : done_files) {
+      if (e.path != path) continue;
+      out.Record(e);
+      return true;
+    }
+    return false;
+  };
   Renderer renderer(options);
   const double aspect = static_cast<double>(options.width) / options.height;
   StageTimes times;
+  StopOnSignal stop;
+  // a test's stand-in for Ctrl-C: the run stops itself after this many frames
+  const char* stop_after_env = std::getenv("UNFURL_TEST_STOP_AFTER_FRAMES");
+  const int stop_after = stop_after_env != nullptr ? std::atoi(stop_after_env) : -1;
+  const int selected = sel.selected() * static_cast<int>(views.size());
+  Progress progress(out.root(), selected, parsed.Has("--quiet") ? ProgressMode::kQuiet : ProgressMode::kAuto);
+  int submitted = 0, written_new = 0;
   const std::chrono::steady_clock::time_point loop_start = std::chrono::steady_clock::now();
   // the GL thread renders frame i + 1 while the writer thread encodes and writes frame i
   FramePipeline pipeline(&out, png, depth);
   for (const ViewDesc& view : views) {
+    if (stop.requested()) break;
     const ViewCamera cameras = animation.CameraFor(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
+    auto meta = [&](const char* kind, double t, int frame, const char* state) {
+      std::vector<std::pair<std::string, std::string>> fields = {{"kind", JsonString(kind)}, {"view", JsonString(name)}};
+      if (frame >= 0) fields.emplace_back("frame", std::to_string(frame));
+      if (state != nullptr) fields.emplace_back("state", JsonString(state));
+      fields.emplace_back("t_s", JsonNumber(t));
+      fields.emplace_back("deployed", JsonNumber(animation.DeployedFraction(t)));
+      return JsonFields(fields);
+    };
     // a figure whose instant is also a frame's (stowed is frame 0, deployed the last, half the
     // middle one of an odd count) reuses that frame's bytes instead of drawing it again
     const std::pair<const char*, double> figures[] = {{"stowed", 0.0}, {"half", 0.5}, {"deployed", 1.0}};
+    const bool figures_here = sel.owns_figures();
     std::vector<std::vector<std::uint8_t>> figure_png(std::size(figures));
-    for (int i = 0; i < frames; ++i) {
+    for (int i = 0; i < frames && !stop.requested(); ++i) {
+      if (!sel.Has(i)) continue;
       const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
       const double t = animation.TimeAt(fraction);
+      const std::string path = "frames/" + FrameName(name, i);
+      if (already_done(path)) {
+        progress.FrameDone(true);
+        continue;
+      }
       Image image = pipeline.TakeImage();
       RenderFrame(renderer, animation, t, cameras.At(t), view, &image, &times);
       std::vector<std::vector<std::uint8_t>*> keep;
-      for (std::size_t f = 0; f < std::size(figures); ++f) {
+      for (std::size_t f = 0; f < std::size(figures) && figures_here; ++f) {
         if (figures[f].second == fraction) keep.push_back(&figure_png[f]);
       }
-      pipeline.Submit(std::move(image), "frames/" + FrameName(name, i), std::move(keep));
+      pipeline.Submit(std::move(image), path, std::move(keep), meta("frame", t, i, nullptr));
+      progress.FrameDone();
+      ++written_new;
+      if (++submitted == stop_after) std::raise(SIGINT);
     }
     pipeline.Finish();
+    if (stop.requested()) break;
+    if (!figures_here) continue;
     // the figures no frame gave are drawn and encoded; then all three are written, in order
     for (std::size_t f = 0; f < std::size(figures); ++f) {
-      if (!figure_png[f].empty()) continue;
+      const std::string path = std::string("figures/") + figures[f].first + "_" + name + ".png";
+      if (!figure_png[f].empty() || already_done(path)) continue;
       Image image = pipeline.TakeImage();
       const double t = animation.TimeAt(figures[f].second);
       RenderFrame(renderer, animation, t, cameras.At(t), view, &image, &times);
       pipeline.Submit(std::move(image), "", {&figure_png[f]});
     }
     pipeline.Finish();
-    out.RemoveStale("frames", name + "_");
+    if (sel.whole()) out.RemoveStale("frames", name + "_");
     for (std::size_t f = 0; f < std::size(figures); ++f) {
-      out.Write(std::string("figures/") + figures[f].first + "_" + name + ".png", figure_png[f]);
+      const std::string path = std::string("figures/") + figures[f].first + "_" + name + ".png";
+      if (figure_png[f].empty()) continue;  // already done, as --resume found it
+      const double t = animation.TimeAt(figures[f].second);
+      out.Write(path, figure_png[f], meta("figure", t, -1, figures[f].first));
     }
   }
   const double loop_s = SecondsSince(loop_start);
-  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)},
-                     {"scene", JsonString(scene.path)},
-                     {"renderer", JsonString(renderer.Description())},
-                     {"size", JsonString(std::to_string(options.width) + "x" +
-                                         std::to_string(options.height))},
-                     {"msaa", std::to_string(options.msaa)},
-                     {"frames", std::to_string(frames)}});
-  std::printf("%s: %d frames and 3 figures per view (%zu view%s, %dx%d) and manifest.json\n",
-              out.root().c_str(), frames, views.size(), views.size() == 1 ? "" : "s",
-              options.width, options.height);
+  progress.Finish();
+  std::vector<std::pair<std::string, std::string>> fields = {{"unfurl", JsonString(UNFURL_VERSION)},
+                                                             {"scene", JsonString(scene.path)},
+                                                             {"scene_sha256", JsonString(scene_sha256)},
+                                                             {"renderer", JsonString(renderer.Description())},
+                                                             {"size", JsonString(size_text)},
+                                                             {"msaa", std::to_string(options.msaa)},
+                                                             {"frames", std::to_string(frames)},
+                                                             {"fps", JsonNumber(video_fps)},
+                                                             {"video", JsonString(video_name)}};
+  if (!sel.whole()) fields.emplace_back("selection", JsonString(sel.spec));
+  out.WriteManifest(fields);
+  if (stop.requested()) {
+    std::fprintf(stderr,
+                 "%s: stopped: %d frames written this run, each complete and in manifest.json; add --resume to the "
+                 "same command to finish\n",
+                 out.root().c_str(), written_new);
+    return 130;  // 128 + SIGINT, as shells report an interrupted command
+  }
+  if (sel.whole()) {
+    std::printf("%s: %d frames and 3 figures per view (%zu view%s, %s) and manifest.json\n", out.root().c_str(), frames,
+                views.size(), views.size() == 1 ? "" : "s", size_text.c_str());
+  } else {
+    std::printf("%s: %d of %d frames per view (%s; %zu view%s, %s)%s and manifest.json\n", out.root().c_str(),
+                sel.selected(), frames, sel.spec.c_str(), views.size(), views.size() == 1 ? "" : "s", size_text.c_str(),
+                sel.owns_figures() ? ", 3 figures per view" : "");
+  }
   if (parsed.Has("--stats")) {
-    PrintStats(times, pipeline.times(), frames * static_cast<int>(views.size()), SecondsSince(started), loop_s,
+    PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(views.size()), SecondsSince(started), loop_s,
                depth > 0);
+  }
+  // the videos, from the frames on disk, once the whole animation is there
+  if (sel.whole() && want_video && frames > 1) {
+    std::vector<std::string> names;
+    for (const ViewDesc& view : views) names.push_back(view.name.value);
+    MakeVideos(&out, names, frames, video_fps, video_format, fields);
   }
   return 0;
 }
@@ -935,9 +1200,231 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
   return plots;
 }
 
+// --- the thesis's mechanism diagrams (Figs 3.1, 3.2, A.1, A.2), drawn from the solved geometry
+
+// the direction (rad) halfway across the widest gap between the lines that meet at a joint, rounded
+// to 45 degrees when that stays in the gap: where its ground symbol crosses none of them
+double FreeDirection(std::vector<double> directions_rad) {
+  const double kTurn = 2 * 3.14159265358979323846;
+  for (double& d : directions_rad) d = std::fmod(std::fmod(d, kTurn) + kTurn, kTurn);
+  std::sort(directions_rad.begin(), directions_rad.end());
+  double best_from = 0, best_gap = -1;
+  for (std::size_t i = 0; i < directions_rad.size(); ++i) {
+    const double from = directions_rad[i];
+    const double to = i + 1 < directions_rad.size() ? directions_rad[i + 1] : directions_rad[0] + kTurn;
+    if (to - from > best_gap) best_gap = to - from, best_from = from;
+  }
+  const double mid = best_from + best_gap / 2;
+  const double rounded = std::round(mid / (kTurn / 8)) * (kTurn / 8);
+  return std::abs(rounded - mid) < best_gap / 2 - 0.7 ? rounded : mid;
+}
+
+double DirectionOf(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
+  return std::atan2(to.y() - from.y(), to.x() - from.x());
+}
+
+// Figs 3.1 and 3.2: the six-bar at `pose` in the thesis frame (p1 at the origin, slider on +x, mm);
+// the slider's guide spans the slider's travel over the drive. With `dimensioned`, every link length
+// and C1, C2, C4 as dimension lines with their values and the angles with theirs (Fig. 3.2); without,
+// the links and lengths named by their symbols only (Fig. 3.1).
+DiagramSpec SixBarDiagram(const SixBarGeometry& g, const SixBarPose& pose, double p3x_min_mm,
+                          double p3x_max_mm, bool dimensioned) {
+  using Eigen::Vector2d;
+  const SixBarPose& p = pose;
+  const double block_length = 30, block_height = 16;
+  DiagramSpec spec;
+  spec.title = dimensioned ? "Link lengths and angles of the six-bar (thesis Fig. 3.2)"
+                           : "Configuration of the six-bar deployment mechanism (thesis Fig. 3.1)";
+  spec.width_px = 960;
+  spec.height_px = 900;
+  spec.margin_px = 48;
+  auto mm = [](double v) { return FormatShortest(std::round(v * 100) / 100) + " mm"; };
+  auto deg = [](double rad) { return Fixed(rad / kDeg, 1) + "°"; };
+  auto named = [&](const std::string& symbol, const std::string& value) {
+    return dimensioned ? symbol + " = " + value : symbol;
+  };
+
+  // the bell crank is one rigid link: its two arms on a plate
+  spec.plates.push_back({{p.p1_mm, p.p2_mm, p.p4_mm}});
+  // construction: the ground link p1 p6, p6's foot p7 and the reference ray of theta0
+  const double theta0_ref = g.gamma_rad - 3.14159265358979323846;  // theta0 = rocker + pi - gamma
+  spec.lines.push_back({p.p1_mm, p.p6_mm, DiagramStroke::kDashed, ""});
+  spec.lines.push_back({p.p7_mm, p.p6_mm, DiagramStroke::kDashed, ""});
+  spec.lines.push_back({p.p6_mm, p.p6_mm + 55 * Vector2d(std::cos(theta0_ref), std::sin(theta0_ref)),
+                        DiagramStroke::kDashed, ""});
+  // the links, named on the configuration diagram (the dimensioned one names them on its dimensions)
+  auto link = [&](const Vector2d& a, const Vector2d& b, const std::string& symbol) {
+    spec.lines.push_back({a, b, DiagramStroke::kLink, dimensioned ? "" : symbol});
+  };
+  link(p.p1_mm, p.p2_mm, "L₀");
+  link(p.p1_mm, p.p4_mm, "L₁");
+  link(p.p2_mm, p.p3_mm, "L₂");
+  link(p.p4_mm, p.p5_mm, "L₄");
+  link(p.p6_mm, p.p5_mm, "L₅");
+  // the slider on its guide, the guide's top along the slider line's underside
+  DiagramSlider slider;
+  slider.p_mm = p.p3_mm;
+  slider.length_mm = block_length;
+  slider.height_mm = block_height;
+  slider.guide_a_mm = Vector2d(p3x_min_mm - block_length, -block_height / 2);
+  slider.guide_b_mm = Vector2d(std::max(p3x_max_mm, p.p7_mm.x()) + block_length, -block_height / 2);
+  spec.sliders.push_back(slider);
+
+  // joints; p1 and p6 are fixed to the hub
+  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0});
+  const double ground_p6 = FreeDirection({p.rocker_rad, DirectionOf(p.p6_mm, p.p1_mm), -1.5707963267948966, theta0_ref});
+  spec.joints.push_back({p.p1_mm, "p₁", true, ground_p1});
+  spec.joints.push_back({p.p2_mm, "p₂", false, 0});
+  spec.joints.push_back({p.p3_mm, "p₃", false, 0});
+  spec.joints.push_back({p.p4_mm, "p₄", false, 0});
+  spec.joints.push_back({p.p5_mm, "p₅", false, 0});
+  spec.joints.push_back({p.p6_mm, "p₆", true, ground_p6});
+  spec.joints.push_back({p.p7_mm, "p₇", false, 0});
+
+  // angles: theta1 from the slider line, gamma between the arms, theta3 from the ground line,
+  // theta2 at the slider, theta0 at the rib hinge from its reference ray (App. A.3's definition)
+  spec.angles.push_back({p.p1_mm, 0, p.theta1_rad, 24, named("θ₁", deg(p.theta1_rad))});
+  spec.angles.push_back({p.p1_mm, p.theta1_rad, p.theta1_rad + g.gamma_rad, 40, named("γ", deg(g.gamma_rad))});
+  spec.angles.push_back({p.p1_mm, g.phi_rad(), g.phi_rad() + p.theta3_rad, 72, named("θ₃", deg(p.theta3_rad))});
+  if (!dimensioned) {
+    spec.angles.push_back({p.p3_mm, 3.14159265358979323846 - p.theta2_rad, 3.14159265358979323846, 30, "θ₂"});
+  }
+  spec.angles.push_back({p.p6_mm, theta0_ref, theta0_ref + p.theta0_rad, 28, named("θ₀", deg(p.theta0_rad))});
+
+  // lengths: along the slider line C2 then C1 (p1 to p7), C4 up to p6, x from p7 back to p3
+  const Vector2d c2_end(g.C2_mm, 0);
+  const double below = -block_height / 2 - 26;
+  spec.dimensions.push_back({p.p1_mm, c2_end, below, named("C₂", mm(g.C2_mm))});
+  spec.dimensions.push_back({c2_end, p.p7_mm, below, named("C₁", mm(g.C1_mm))});
+  spec.dimensions.push_back({p.p7_mm, p.p6_mm, -(block_length / 2 + 22), named("C₄", mm(g.C4_mm))});
+  if (!dimensioned) {
+    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x"});
+  } else {
+    // each link's dimension outside the linkage: L0 below its arm, clear of theta1's arc, L2 above
+    // the rod (the slider is below it), the long links on their outer sides
+    spec.dimensions.push_back({p.p1_mm, p.p2_mm, -22, "L₀ = " + mm(g.L0_mm)});
+    spec.dimensions.push_back({p.p1_mm, p.p4_mm, 16, "L₁ = " + mm(g.L1_mm)});
+    spec.dimensions.push_back({p.p2_mm, p.p3_mm, 16, "L₂ = " + mm(g.L2_mm)});
+    spec.dimensions.push_back({p.p4_mm, p.p5_mm, 16, "L₄ = " + mm(g.L4_mm)});
+    spec.dimensions.push_back({p.p6_mm, p.p5_mm, -16, "L₅ = " + mm(g.L5_mm)});
+    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x = " + mm(p.x_mm)});
+  }
+  return spec;
+}
+
+// the rope's wrap on each pulley as arcs, counter-clockwise from the smaller angle (world xy, mm)
+void AddRope(const RopeState& rope, DiagramSpec* spec) {
+  const std::size_t n = rope.pulleys.size();
+  for (const RopeSpan& span : rope.spans) {
+    spec->lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, ""});
+  }
+  for (std::size_t j = 0; j < n; ++j) {
+    const RopePulley& pulley = rope.pulleys[j];
+    const RopeSpan& in = rope.spans[(j + n - 1) % n];
+    const RopeSpan& out = rope.spans[j];
+    double a_in = DirectionOf(pulley.p_WC_mm, in.p_W_arrive_mm);
+    double a_out = DirectionOf(pulley.p_WC_mm, out.p_W_leave_mm);
+    if (pulley.sense == WrapSense::kClockwise) std::swap(a_in, a_out);
+    while (a_out < a_in) a_out += 2 * 3.14159265358979323846;
+    spec->arcs.push_back({pulley.p_WC_mm, pulley.radius_mm, a_in, a_out, DiagramStroke::kRope});
+  }
+}
+
+std::string PulleyLabel(const RopePulley& pulley) {
+  static const char* const kSub[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
+  std::string digits;
+  for (char c : std::to_string(pulley.index)) digits += kSub[c - '0'];
+  if (pulley.kind == PulleyKind::kSlider) return "S" + digits;
+  return pulley.kind == PulleyKind::kDrum ? "F" + digits + " (drum)" : "F" + digits;
+}
+
+// Fig. A.1: the whole rope loop seen from +z at `rope`'s state (world xy, mm), the ribs' radial
+// lines dashed.
+DiagramSpec RopeLoopDiagram(const RopeLayout& layout, const RopeState& rope, double r_s_mm) {
+  DiagramSpec spec;
+  spec.title = "Rope and pulley base seen from above, r_s = " + Fixed(r_s_mm, 1) + " mm (thesis Fig. A.1)";
+  spec.width_px = 900;
+  spec.height_px = 900;
+  const double reach = layout.fixed_radius_mm + layout.fixed_pulley_radius_mm + 12;
+  for (int k = 0; k < layout.ribs; ++k) {
+    const double a = layout.azimuth0_rad + 2 * 3.14159265358979323846 * k / layout.ribs;
+    spec.lines.push_back({Eigen::Vector2d::Zero(), reach * Eigen::Vector2d(std::cos(a), std::sin(a)),
+                          DiagramStroke::kDashed, ""});
+  }
+  spec.circles.push_back({Eigen::Vector2d::Zero(), layout.fixed_radius_mm, DiagramStroke::kDashed, "", false});
+  for (const RopePulley& pulley : rope.pulleys) {
+    spec.circles.push_back({pulley.p_WC_mm, pulley.radius_mm, DiagramStroke::kThin, PulleyLabel(pulley), true});
+  }
+  AddRope(rope, &spec);
+  spec.joints.push_back({Eigen::Vector2d::Zero(), "O", false, 0});
+  return spec;
+}
+
+// Fig. A.2: one span, slider pulley S0 to fixed pulley F0, with the lengths and angles of App. A.2
+// as docs/rope-pulley.md corrects them: R1 the slider pulley's distance from the axis, R2 the fixed
+// pulley's, theta1 between them, L the centre distance, D the free span, r1 and r2 the radii,
+// alpha half the slider pulley's wrap.
+DiagramSpec RopeSpanDiagram(const RopeState& rope) {
+  using Eigen::Vector2d;
+  const RopePulley& s = rope.pulleys[0];
+  const RopePulley& f = rope.pulleys[1];
+  const RopeSpan& span = rope.spans[0];
+  DiagramSpec spec;
+  spec.title = "Angles and lengths between two pulleys (thesis Fig. A.2)";
+  spec.width_px = 960;
+  spec.height_px = 640;
+  spec.circles.push_back({s.p_WC_mm, s.radius_mm, DiagramStroke::kThin, "", true});
+  spec.circles.push_back({f.p_WC_mm, f.radius_mm, DiagramStroke::kThin, "", true});
+  const Vector2d o = Vector2d::Zero();
+  spec.lines.push_back({o, s.p_WC_mm, DiagramStroke::kDashed, "R₁"});
+  spec.lines.push_back({o, f.p_WC_mm, DiagramStroke::kDashed, "R₂"});
+  spec.lines.push_back({s.p_WC_mm, f.p_WC_mm, DiagramStroke::kDashed, "L"});
+  spec.lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, "D"});
+  spec.lines.push_back({s.p_WC_mm, span.p_W_leave_mm, DiagramStroke::kThin, "r₂"});
+  spec.lines.push_back({f.p_WC_mm, span.p_W_arrive_mm, DiagramStroke::kThin, "r₁"});
+  // the rope's wrap on both pulleys
+  DiagramSpec loop;
+  AddRope(rope, &loop);
+  spec.arcs.push_back(loop.arcs[0]);
+  spec.arcs.push_back(loop.arcs[1]);
+  spec.joints.push_back({o, "O", false, 0});
+  const double a_s = DirectionOf(o, s.p_WC_mm), a_f = DirectionOf(o, f.p_WC_mm);
+  spec.angles.push_back({o, std::min(a_s, a_f), std::max(a_s, a_f), 60, "θ₁"});
+  // alpha: from the slider pulley's inward radial line to its tangent point on this span
+  const double inward = DirectionOf(s.p_WC_mm, o);
+  double tangent = DirectionOf(s.p_WC_mm, span.p_W_leave_mm);
+  while (tangent < inward) tangent += 2 * 3.14159265358979323846;
+  if (tangent - inward > 3.14159265358979323846) tangent -= 2 * 3.14159265358979323846;
+  spec.angles.push_back({s.p_WC_mm, std::min(inward, tangent), std::max(inward, tangent), s.radius_mm * 2.2, "α"});
+  spec.texts.push_back({s.p_WC_mm + Vector2d(0, -s.radius_mm * 1.6), "S₀"});
+  spec.texts.push_back({f.p_WC_mm + Vector2d(f.radius_mm * 1.3, f.radius_mm * 0.6), PulleyLabel(f)});
+  return spec;
+}
+
+// the diagrams of a six-bar scene, drawn at the drive's midpoint (where every angle is open)
+std::vector<std::pair<std::string, DiagramSpec>> SixBarDiagrams(const SceneDesc& scene,
+                                                                const AntennaAnimation& animation) {
+  const SixBarPose start = animation.PoseAt(animation.TimeAt(0)), end = animation.PoseAt(animation.TimeAt(1));
+  const SixBarPose mid = animation.PoseAt(animation.TimeAt(0.5));
+  const double p3x_min = std::min({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
+  const double p3x_max = std::max({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
+  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
+  diagrams.push_back({"fig3_1_configuration", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, false)});
+  diagrams.push_back({"fig3_2_dimensions", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, true)});
+  if (scene.rope.present) {
+    const double t_mid = animation.TimeAt(0.5);
+    const RopeState rope = RopeStateAt(scene, animation, t_mid);
+    const double r_s = SliderPinRadius(mid, scene.layout.p1_radius_mm.value);
+    diagrams.push_back({"figA_1_rope_pulley", RopeLoopDiagram(RopeLayoutOf(scene), rope, r_s)});
+    diagrams.push_back({"figA_2_pulley_angles", RopeSpanDiagram(rope)});
+  }
+  return diagrams;
+}
+
 // every plot is drawn before the first file is written, then PNG, SVG and CSV of each
 int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
-               const std::vector<std::pair<std::string, PlotSpec>>& plots) {
+               const std::vector<std::pair<std::string, PlotSpec>>& plots,
+               const std::vector<std::pair<std::string, DiagramSpec>>& diagrams = {}) {
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
   for (const auto& [name, spec] : plots) {
     const std::string svg = RenderPlotSvg(spec);
@@ -946,11 +1433,19 @@ int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
     files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
     files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
   }
+  // the diagrams beside them, their data the labelled points
+  for (const auto& [name, spec] : diagrams) {
+    const std::string svg = RenderDiagramSvg(spec);
+    const std::string csv = DiagramCsv(spec);
+    files.push_back({"plots/" + name + ".png", RenderDiagramPng(spec)});
+    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
+    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
+  }
   OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
   for (const auto& [path, bytes] : files) out.Write(path, bytes);
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
   std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
-              plots.size());
+              plots.size() + diagrams.size());
   return 0;
 }
 
@@ -965,18 +1460,22 @@ int RunPlot(const std::vector<std::string>& args) {
       "data/<name>.csv, and updates manifest.json. Plots: x against theta0 (thesis Fig. 3.3), the\n"
       "MATLAB listing's velocity, link-length and acceleration plots (App. A.3), the crank torque\n"
       "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
-      "(Figs 4.5, 4.6), with a [rope] the rope's speed.\n";
+      "(Figs 4.5, 4.6), with a [rope] the rope's speed. Diagrams of the six-bar at the drive's\n"
+      "midpoint: its configuration (Fig. 3.1) and its dimensions (Fig. 3.2), and with a [rope] the\n"
+      "rope loop (Fig. A.1) and one span's angles and lengths (Fig. A.2), their points as CSV.\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
   const AntennaAnimation animation(scene);
   std::vector<std::pair<std::string, PlotSpec>> plots;
+  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
   if (animation.release()) {
     plots = ReleasePlots(*animation.release());
   } else {
     plots = SixBarPlots(scene, animation);
+    diagrams = SixBarDiagrams(scene, animation);
   }
-  return WritePlots(parsed, scene, plots);
+  return WritePlots(parsed, scene, plots, diagrams);
 }
 
 int RunDiff(const std::vector<std::string>& args) {
@@ -1036,6 +1535,120 @@ int RunAssets(const std::vector<std::string>& args) {
     WriteFileAtomically(path, bytes);
     std::printf("%s: %zu triangles, %zu bytes (body %s)\n", path.c_str(), part.mesh.triangle_count(),
                 bytes.size(), part.body.c_str());
+  }
+  return 0;
+}
+
+int RunAssemble(const std::vector<std::string>& args) {
+  static const char kHelp[] =
+      "usage: unfurl assemble DIR... --out DIR [--video mp4|gif|none]\n"
+      "\n"
+      "Merges the output folders of one render split across jobs (`unfurl render --shard K/N` or\n"
+      "--frames A:B) into one: every file each folder's manifest.json lists, checked against its\n"
+      "size and SHA-256, then the manifest and, when every frame is there, the video (the render's\n"
+      "own setting unless --video says otherwise). The folders must come from the same scene, size,\n"
+      "samples and renderer; a frame missing from all of them, or two different files of one name,\n"
+      "is an error.\n";
+  const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}, {"--video", true, ""}}, "assemble");
+  if (WantsHelp(parsed, kHelp)) return 0;
+  if (parsed.positional.empty()) throw InputError("'unfurl assemble' needs the render folders to merge");
+  if (!parsed.Has("--out")) throw InputError("'unfurl assemble' needs --out DIR");
+  const std::string out_dir = parsed.Get("--out");
+
+  struct Part {
+    std::string dir;
+    Manifest manifest;
+  };
+  std::vector<Part> parts;
+  for (const std::string& dir : parsed.positional) {
+    const fs::path manifest = fs::path(dir) / "manifest.json";
+    std::error_code ec;
+    if (!fs::is_regular_file(manifest, ec)) {
+      throw InputError(SourceLoc{dir, 0, 0}, "no manifest.json: not the output folder of an unfurl render");
+    }
+    parts.push_back({dir, ReadManifest(manifest.string())});
+  }
+  // one render: the same scene, settings and renderer in every part
+  const Manifest& first = parts.front().manifest;
+  for (const char* key : {"unfurl", "scene_sha256", "renderer", "size", "msaa", "frames", "fps"}) {
+    if (first.Field(key).empty()) {
+      throw InputError(SourceLoc{(fs::path(parts.front().dir) / "manifest.json").string(), 0, 0},
+                       std::string("no \"") + key + "\": not the manifest of an unfurl render");
+    }
+    for (const Part& part : parts) {
+      if (part.manifest.Field(key) != first.Field(key)) {
+        throw InputError(SourceLoc{(fs::path(part.dir) / "manifest.json").string(), 0, 0},
+                         std::string("\"") + key + "\" is " + part.manifest.Field(key) + ", " + parts.front().dir +
+                             " has " + first.Field(key) + ": not parts of one render");
+      }
+    }
+  }
+  const int frames = std::atoi(first.Field("frames").c_str());
+
+  // every file as its manifest says, one file a name
+  struct Source {
+    std::string dir;
+    OutputFolder::Entry entry;
+  };
+  std::vector<Source> sources;
+  for (const Part& part : parts) {
+    for (const OutputFolder::Entry& e : part.manifest.files) {
+      if (e.path.rfind("video/", 0) == 0) continue;  // made again from the merged frames
+      if (e.path.find("..") != std::string::npos) {
+        throw InputError(SourceLoc{(fs::path(part.dir) / "manifest.json").string(), 0, 0}, "path '" + e.path + "' leaves the folder");
+      }
+      bool seen = false;
+      for (const Source& s : sources) {
+        if (s.entry.path != e.path) continue;
+        seen = true;
+        if (s.entry.sha256 != e.sha256) {
+          throw InputError(SourceLoc{(fs::path(part.dir) / e.path).string(), 0, 0},
+                           "differs from " + (fs::path(s.dir) / e.path).string() + ": not parts of one render");
+        }
+      }
+      if (!seen) sources.push_back({part.dir, e});
+    }
+  }
+  // a frame of every view at every index
+  std::vector<std::string> views;
+  for (const Source& s : sources) {
+    if (JsonStringField(s.entry.meta, "kind") != "frame") continue;
+    const std::string view = JsonStringField(s.entry.meta, "view");
+    if (std::find(views.begin(), views.end(), view) == views.end()) views.push_back(view);
+  }
+  std::sort(views.begin(), views.end());
+  for (const std::string& view : views) {
+    for (int i = 0; i < frames; ++i) {
+      const std::string path = "frames/" + FrameName(view, i);
+      const bool found = std::any_of(sources.begin(), sources.end(), [&](const Source& s) { return s.entry.path == path; });
+      if (!found) {
+        throw InputError(path + " is in none of the " + std::to_string(parts.size()) +
+                         " folders: a shard or range is missing (each view has " + std::to_string(frames) + " frames)");
+      }
+    }
+  }
+
+  OutputFolder out(out_dir);
+  for (const Source& s : sources) {
+    const fs::path from = fs::path(s.dir) / s.entry.path;
+    const std::vector<std::uint8_t> bytes = ReadFileBytes(from.string());
+    if (bytes.size() != s.entry.bytes || Sha256Hex(bytes) != s.entry.sha256) {
+      throw InputError(SourceLoc{from.string(), 0, 0}, "does not match its manifest's size and SHA-256: damaged, or changed since");
+    }
+    out.Write(s.entry.path, bytes, s.entry.meta);
+  }
+  std::vector<std::pair<std::string, std::string>> fields;
+  for (const auto& field : first.fields) {
+    if (field.first != "selection") fields.push_back(field);
+  }
+  out.WriteManifest(fields);
+  std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
+              sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
+  const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
+  const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);
+  if (video_name != "none" && frames > 1) {
+    const VideoFormat format = ParseVideoFormat("--video", video_name);
+    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format, fields);
   }
   return 0;
 }

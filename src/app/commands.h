@@ -14,5 +14,6 @@ int RunSolve(const std::vector<std::string>& args);
 int RunPlot(const std::vector<std::string>& args);
 int RunDiff(const std::vector<std::string>& args);
 int RunAssets(const std::vector<std::string>& args);
+int RunAssemble(const std::vector<std::string>& args);
 
 }  // namespace unfurl

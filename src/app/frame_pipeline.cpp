@@ -38,8 +38,9 @@ Image FramePipeline::TakeImage() {
   return image;
 }
 
-void FramePipeline::Submit(Image image, std::string relative_path, std::vector<std::vector<std::uint8_t>*> keep) {
-  Job job{std::move(image), std::move(relative_path), std::move(keep)};
+void FramePipeline::Submit(Image image, std::string relative_path, std::vector<std::vector<std::uint8_t>*> keep,
+                           std::string meta) {
+  Job job{std::move(image), std::move(relative_path), std::move(keep), std::move(meta)};
   if (depth_ == 0) {
     Process(job, &times_);
     free_.push_back(std::move(job.image));
@@ -71,7 +72,7 @@ void FramePipeline::Process(const Job& job, Times* times) {
   EncodePng(job.image, png_options_, &png_);
   const double encode_s = SecondsSince(start);
   const auto written = std::chrono::steady_clock::now();
-  if (!job.path.empty()) out_->Write(job.path, png_);
+  if (!job.path.empty()) out_->Write(job.path, png_, job.meta);
   for (std::vector<std::uint8_t>* keep : job.keep) *keep = png_;
   times->encode_s += encode_s;
   times->write_s += SecondsSince(written);

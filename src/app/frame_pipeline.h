@@ -41,9 +41,11 @@ class FramePipeline {
 
   // Queues `image` to be encoded and written to `relative_path` under the output folder (no file
   // when the path is empty); the PNG bytes are also copied to each of `keep`, which the caller may
-  // read after Finish(). Blocks while `depth` frames wait. Rethrows, with its own type and text,
-  // the first error of an earlier frame's encode or write; after one nothing more is written.
-  void Submit(Image image, std::string relative_path, std::vector<std::vector<std::uint8_t>*> keep = {});
+  // read after Finish(); `meta` goes into its manifest entry (OutputFolder::Write). Blocks while
+  // `depth` frames wait. Rethrows, with its own type and text, the first error of an earlier
+  // frame's encode or write; after one nothing more is written.
+  void Submit(Image image, std::string relative_path, std::vector<std::vector<std::uint8_t>*> keep = {},
+              std::string meta = "");
 
   // Waits until every queued frame is written; rethrows the first error as Submit does.
   void Finish();
@@ -56,6 +58,7 @@ class FramePipeline {
     Image image;
     std::string path;
     std::vector<std::vector<std::uint8_t>*> keep;
+    std::string meta;
   };
 
   // encodes and writes one frame into png_ (reused from frame to frame); throws as Submit says

@@ -23,6 +23,7 @@ const char kUsage[] =
     "  unfurl check  SCENE\n"
     "  unfurl diff   A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
     "  unfurl assets [--out DIR]\n"
+    "  unfurl assemble DIR... --out DIR [--video mp4|gif|none]\n"
     "  unfurl --help | --version\n"
     "\n"
     "Each command takes --help. Exit codes: 0 success, 1 diff found differences,\n"
@@ -53,9 +54,10 @@ int Dispatch(const std::vector<std::string>& words) {
   if (command == "plot") return unfurl::RunPlot(args);
   if (command == "diff") return unfurl::RunDiff(args);
   if (command == "assets") return unfurl::RunAssets(args);
+  if (command == "assemble") return unfurl::RunAssemble(args);
   throw unfurl::InputError(
       "unknown command '" + command + "'" +
-      unfurl::DidYouMean(command, {"render", "still", "check", "solve", "plot", "diff", "assets"}) +
+      unfurl::DidYouMean(command, {"render", "still", "check", "solve", "plot", "diff", "assets", "assemble"}) +
       " (unfurl --help lists them)");
 }
 

@@ -68,6 +68,18 @@ void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t
   }
 }
 
+std::vector<std::uint8_t> ReadFileBytes(const std::string& path) {
+  std::FILE* file = std::fopen(path.c_str(), "rb");
+  if (file == nullptr) throw InputError(SourceLoc{path, 0, 0}, std::string("cannot read: ") + std::strerror(errno));
+  std::vector<std::uint8_t> bytes;
+  std::uint8_t buffer[65536];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), file)) > 0;) bytes.insert(bytes.end(), buffer, buffer + n);
+  const bool failed = std::ferror(file) != 0;
+  std::fclose(file);
+  if (failed) throw InputError(SourceLoc{path, 0, 0}, "cannot read: read error");
+  return bytes;
+}
+
 OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) { CreateDirectories(root_); }
 
 void OutputFolder::Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes,
@@ -79,6 +91,12 @@ void OutputFolder::Write(const std::string& relative_path, const std::vector<std
                                 [&](const Entry& e) { return e.path == relative_path; }),
                  entries_.end());
   entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta});
+}
+
+void OutputFolder::Record(const Entry& entry) {
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.path == entry.path; }),
+                 entries_.end());
+  entries_.push_back(entry);
 }
 
 void OutputFolder::RemoveStale(const std::string& folder, const std::string& prefix) {

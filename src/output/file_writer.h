@@ -17,6 +17,9 @@ void CreateDirectories(const std::string& dir);
 // InputError; a disk that fills (ENOSPC, EDQUOT, EIO) a SystemError "<path>: error: <strerror>".
 void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
+// The whole file. Throws InputError "<path>: error: cannot read: <why>".
+std::vector<std::uint8_t> ReadFileBytes(const std::string& path);
+
 // Collects what a command wrote under one output folder, then writes manifest.json there.
 class OutputFolder {
  public:
@@ -40,6 +43,10 @@ class OutputFolder {
     std::string sha256;
     std::string meta;  // more fields of the entry, already JSON, no braces; may be empty
   };
+  // records a file already under root, as an earlier run wrote it and its manifest listed it (the
+  // caller has checked its size and hash), so that this run's manifest keeps it and RemoveStale
+  // spares it
+  void Record(const Entry& entry);
   const std::vector<Entry>& entries() const { return entries_; }
 
  private:

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <exception>
 
 namespace unfurl {
 
@@ -18,9 +19,19 @@ Progress::Progress(std::string what, int total, ProgressMode mode, std::FILE* st
   }
   if (mode_ == ProgressMode::kAuto) mode_ = ::isatty(::fileno(stream_)) ? ProgressMode::kTerminal : ProgressMode::kLines;
   start_s_ = clock_();
+  // plain lines start once a run has lasted kLineEvery_s: a short run says only its closing line
+  last_report_s_ = mode_ == ProgressMode::kLines ? start_s_ : -1e300;
 }
 
-Progress::~Progress() { Finish(); }
+Progress::~Progress() {
+  if (std::uncaught_exceptions() > uncaught_) {
+    // unwinding from an error: no closing line, only an end to a bar drawn in place, so that the
+    // error's one line starts a line of its own
+    if (mode_ == ProgressMode::kTerminal && done_ > 0 && !finished_) std::fputc('\n', stream_);
+    return;
+  }
+  Finish();
+}
 
 std::string Progress::Duration(double seconds) {
   const long s = std::lround(std::max(seconds, 0.0));
@@ -39,7 +50,7 @@ void Progress::FrameDone(bool skipped) {
   if (mode_ == ProgressMode::kQuiet || finished_) return;
   const double now = clock_();
   const double every = mode_ == ProgressMode::kTerminal ? kRedrawEvery_s : kLineEvery_s;
-  if (now - last_report_s_ >= every || done_ == total_) {
+  if (now - last_report_s_ >= every || (mode_ == ProgressMode::kTerminal && done_ == total_)) {
     last_report_s_ = now;
     Report(false);
   }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <string>
 
@@ -24,7 +25,8 @@ class Progress {
 
   // one more frame done (skipped ones, as --resume finds them, count too but not in the rate)
   void FrameDone(bool skipped = false);
-  // the closing line: frames, time and rate; called once, also by the destructor
+  // the closing line: frames, time and rate; called once, also by the destructor unless it runs
+  // while an exception unwinds (a failed run ends with its error, not a summary)
   void Finish();
 
   // "1:05" style for seconds left
@@ -48,6 +50,7 @@ class Progress {
   int done_ = 0;
   int skipped_ = 0;
   bool finished_ = false;
+  int uncaught_ = std::uncaught_exceptions();  // the destructor tells unwinding from a normal end
 };
 
 }  // namespace unfurl

@@ -239,6 +239,8 @@ struct RenderDesc {
   Param<int> frames;
   Param<int> msaa;
   Param<int> png_level;  // zlib level of the PNG frames, 0..9 (1, no filter: the fastest)
+  Param<double> fps;          // > 0: frames from the timeline's duration at this rate; 0: `frames`
+  Param<std::string> video;   // "mp4", "gif" or "none"
   Param<Eigen::Vector3d> background_top;     // sRGB 0..1
   Param<Eigen::Vector3d> background_bottom;  // sRGB 0..1
   SourceLoc loc;

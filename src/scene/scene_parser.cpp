@@ -735,7 +735,8 @@ class SceneParser {
   RenderDesc ParseRender(const toml::table& root) const {
     TableReader r =
         Section(root, "render",
-                {"width", "height", "frames", "msaa", "png_level", "background_top", "background_bottom"});
+                {"width", "height", "frames", "fps", "video", "msaa", "png_level", "background_top",
+                 "background_bottom"});
     r.RejectUnknownKeys();
     RenderDesc d;
     d.loc = r.loc();
@@ -748,6 +749,17 @@ class SceneParser {
     }
     d.msaa = {static_cast<int>(msaa.value), msaa.loc};
     d.png_level = r.Integer("png_level", 1, 0, 9);
+    d.fps = r.Number("fps", 0.0);
+    if (r.Has("fps") && !(d.fps.value > 0.0 && d.fps.value <= 1000.0)) {
+      Fail(d.fps.loc, "'fps' must be within (0, 1000], got " + FormatNumber(d.fps.value));
+    }
+    if (r.Has("fps") && r.Has("frames")) {
+      Fail(d.fps.loc, "give 'frames' or 'fps', not both: with 'fps' the frames are as many as the timeline holds at it");
+    }
+    d.video = r.String("video", "mp4");
+    if (d.video.value != "mp4" && d.video.value != "gif" && d.video.value != "none") {
+      Fail(d.video.loc, "'video' must be 'mp4', 'gif' or 'none', got '" + d.video.value + "'");
+    }
     d.background_top = r.Vector3("background_top", Eigen::Vector3d(0.32, 0.40, 0.52), true);
     d.background_bottom = r.Vector3("background_bottom", Eigen::Vector3d(0.86, 0.88, 0.90), true);
     return d;

@@ -17,3 +17,6 @@ target_sources(frame_pipeline_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/frame_p
 target_include_directories(frame_pipeline_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 find_package(Threads REQUIRED)
 target_link_libraries(frame_pipeline_test PRIVATE Threads::Threads)
+# long renders: progress, shards and assemble, --frames A:B, resume, video
+unfurl_test(long_render_gl_test long_render_gl_test.cpp unfurl_output)
+add_dependencies(long_render_gl_test unfurl)

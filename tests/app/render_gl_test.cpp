@@ -94,7 +94,7 @@ TEST_F(RenderTest, WritesFramesFiguresAndManifest) {
 TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
   ASSERT_EQ(result_->exit_code, 0) << result_->err;
   const std::string manifest = ReadText(*dir_ / "manifest.json");
-  const std::regex entry("\\{\"path\": \"([^\"]+)\", \"bytes\": ([0-9]+), \"sha256\": \"([0-9a-f]{64})\"\\}");
+  const std::regex entry("\\{\"path\": \"([^\"]+)\", \"bytes\": ([0-9]+), \"sha256\": \"([0-9a-f]{64})\"[,}]");
   int count = 0;
   for (std::sregex_iterator it(manifest.begin(), manifest.end(), entry), end; it != end; ++it) {
     const fs::path file = *dir_ / (*it)[1].str();
@@ -103,7 +103,7 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
     EXPECT_EQ(Sha256Hex(bytes), (*it)[3].str()) << file;
     ++count;
   }
-  EXPECT_EQ(count, 14);  // 4 frames and 3 figures of each of the two views (iso, review)
+  EXPECT_EQ(count, 16);  // 4 frames, 3 figures and a video of each of the two views (iso, review)
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
 }
 

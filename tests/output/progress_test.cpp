@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <stdexcept>
 #include <string>
 
 namespace unfurl {
@@ -36,12 +37,11 @@ TEST(ProgressTest, PlainLinesEveryFiveSecondsAndAClosingLine) {
       p.FrameDone();
     }
   }
-  // first frame reports at once, then every 5 s (frames 4, 7, 10 at t = 8, 14, 20), then the close
+  // a line once 5 s have passed, then every 5 s (frames 3, 6, 9 at t = 6, 12, 18), then the close
   EXPECT_EQ(c.text(),
-            "out/six_bar: 1/10 frames (10 %), 0.50 frames/s, 0:18 left\n"
-            "out/six_bar: 4/10 frames (40 %), 0.50 frames/s, 0:12 left\n"
-            "out/six_bar: 7/10 frames (70 %), 0.50 frames/s, 0:06 left\n"
-            "out/six_bar: 10/10 frames (100 %), 0.50 frames/s\n"
+            "out/six_bar: 3/10 frames (30 %), 0.50 frames/s, 0:14 left\n"
+            "out/six_bar: 6/10 frames (60 %), 0.50 frames/s, 0:08 left\n"
+            "out/six_bar: 9/10 frames (90 %), 0.50 frames/s, 0:02 left\n"
             "out/six_bar: 10/10 frames in 0:20 (0.50 frames/s)\n");
 }
 
@@ -75,6 +75,18 @@ TEST(ProgressTest, TerminalRedrawsOneLineInPlace) {
   EXPECT_NE(text.find("\rx [#######.....................] 1/4 frames, 1.00 frames/s, 0:03 left\033[K"), std::string::npos)
       << text;
   EXPECT_NE(text.find("\rx [############################] 4/4 frames, 1.00 frames/s\033[K\n"), std::string::npos) << text;
+}
+
+// A run that fails ends with its error: no closing line when the destructor runs while unwinding.
+TEST(ProgressTest, NoClosingLineWhenUnwinding) {
+  Capture c;
+  try {
+    Progress p("u", 5, ProgressMode::kLines, c.file, c.clock());
+    p.FrameDone();
+    throw std::runtime_error("disk full");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(c.text(), "");
 }
 
 TEST(ProgressTest, QuietSaysNothing) {

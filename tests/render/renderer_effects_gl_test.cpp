@@ -285,5 +285,55 @@ TEST(RendererEffectsGl, MaterialsUnderAKnownLight) {
 
 }
 
+// Shadows: a box floating above a floor plate under a known key light casts its shadow where the
+// light's ray through the box's centre meets the floor; that floor is darker than the floor the
+// light reaches, and the shadow's edge is filtered: the step spreads over more than one pixel.
+TEST(RendererEffectsGl, ShadowFallsWhereTheLightSaysWithAFilteredEdge) {
+  const TriangleMesh floor = Box({-1000, -1000, -20}, {1000, 1000, 0});
+  const TriangleMesh box = Box({-100, -100, 300}, {100, 100, 400});
+  DrawList list;
+  list.camera.p_WEye = {0, 0, 3000};  // straight down, +y up in the picture
+  list.camera.p_WTarget = {0, 0, 0};
+  list.camera.up_W = {0, 1, 0};
+  list.camera.near_mm = 100;
+  list.camera.far_mm = 6000;
+  list.ambient_occlusion = false;
+  DirectionalLight key;
+  key.direction_W = Eigen::Vector3f(0.8f, 0.0f, 1.0f).normalized();  // from +x, 51 degrees up
+  list.lights.push_back(key);
+  for (const TriangleMesh* m : {&floor, &box}) {
+    DrawItem item;
+    item.mesh = m;
+    list.items.push_back(item);
+  }
+  const int w = 160, h = 120;
+  Renderer renderer(RenderOptions{w, h, 4});
+  const Image image = renderer.Render(list);
+  auto pixel = [&](double x_mm, double y_mm) {
+    const double t = std::tan(list.camera.fov_y_deg * M_PI / 360.0);
+    const double d = 3000.0;
+    return Eigen::Vector2i(static_cast<int>((x_mm / d / (t * w / h) + 1) * 0.5 * w),
+                           static_cast<int>((1 - y_mm / d / t) * 0.5 * h));
+  };
+  // the box's centre (0, 0, 350) along -l meets the floor at x = -350 * 0.8 = -280 mm
+  const Eigen::Vector2i shadow = pixel(-280, 0);
+  const Eigen::Vector2i lit = pixel(-280, 450);  // the same floor, beside the shadow
+  const float in_shadow = Luma(image.Pixel(shadow.x(), shadow.y()));
+  const float in_light = Luma(image.Pixel(lit.x(), lit.y()));
+  EXPECT_LT(in_shadow, 0.75f * in_light) << in_shadow << " vs " << in_light;
+  // mirrored to +x, beyond the box, the floor is lit: the shadow is on the side away from the light
+  const Eigen::Vector2i mirror = pixel(280, 0);
+  EXPECT_NEAR(Luma(image.Pixel(mirror.x(), mirror.y())), in_light, 4.0f);
+  // along y through the shadow: the shadow's edge at y = 100 mm; between the shadow's floor and the
+  // lit floor some pixels lie in between (filtered), and the step takes more than one pixel
+  int between = 0;
+  for (int y = pixel(-280, 160).y(); y <= pixel(-280, 40).y(); ++y) {
+    const float v = Luma(image.Pixel(shadow.x(), y));
+    if (v > in_shadow + 0.15f * (in_light - in_shadow) && v < in_light - 0.15f * (in_light - in_shadow)) ++between;
+  }
+  EXPECT_GE(between, 1);
+  EXPECT_LE(between, 6);  // filtered, not blurred away
+}
+
 }  // namespace
 }  // namespace unfurl
