@@ -244,13 +244,16 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   const double mm_per_pixel =
       camera.orthographic ? 2.0 * camera.ortho_half_height_mm / image->height
                           : 2.0 * distance_mm * std::tan(0.5 * camera.fov_y_deg * kDeg) / image->height;
-  const std::string caption = view.caption.value ? CaptionAt(animation, t_s) : "";
+  // a thumbnail (under kMinLabelledHeightPx tall) is the picture alone: at the overlays' smallest
+  // text the caption and scale bar would cover half of it, as labels and legend would
+  const bool room = image->height >= kMinLabelledHeightPx;
+  const bool scale_bar = room && view.scale_bar.value;
+  const std::string caption = room && view.caption.value ? CaptionAt(animation, t_s) : "";
   const std::vector<LegendEntry> legend = view.legend.value ? LegendEntries(animation) : std::vector<LegendEntry>{};
   const std::string legend_title = animation.scene().legend.empty() ? "Materials" : "";
-  DrawViewLabels(animation, list, view, t_s, caption, view.scale_bar.value ? mm_per_pixel : 0.0, legend_title, legend,
-                 image);
+  DrawViewLabels(animation, list, view, t_s, caption, scale_bar ? mm_per_pixel : 0.0, legend_title, legend, image);
   DrawCaption(caption, image);
-  if (view.scale_bar.value) DrawScaleBar(mm_per_pixel, image);
+  if (scale_bar) DrawScaleBar(mm_per_pixel, image);
   DrawLegend(legend_title, legend, image);
   times->overlay_s += SecondsSince(overlays);
   ++times->drawn;

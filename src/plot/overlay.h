@@ -59,8 +59,8 @@ OverlayBox ScaleBarBox(double mm_per_pixel, int width, int height);
 // `mm_per_pixel` that is not finite and positive, SystemError when Cairo fails.
 void DrawScaleBar(double mm_per_pixel, Image* image);
 
-// Pictures less tall than this (thumbnails) get no labels and no legend: at the overlays' smallest
-// text (9 px) they would cover the antenna they name.
+// Pictures less tall than this (thumbnails) get no labels, legend, caption or scale bar: at the
+// overlays' smallest text (9 px) they would cover the antenna they name.
 inline constexpr int kMinLabelledHeightPx = 200;
 
 // One part label: its text and where its anchor lands in the picture, px.

@@ -382,9 +382,9 @@ TEST(OverlayRenderTest, CaptionIsDrawnWhereTheViewAsksForIt) {
   ASSERT_NE(fov, std::string::npos);
   text.insert(fov, "caption = true\n");
   const std::string scene = WriteText(dir / "captioned.toml", text);
-  RunResult r = RunUnfurl("still " + plain_scene + " --at 0.5 --size 320x180 -o " + (dir / "plain.png").string());
+  RunResult r = RunUnfurl("still " + plain_scene + " --at 0.5 --size 360x200 -o " + (dir / "plain.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  r = RunUnfurl("still " + scene + " --at 0.5 --size 320x180 -o " + (dir / "captioned.png").string());
+  r = RunUnfurl("still " + scene + " --at 0.5 --size 360x200 -o " + (dir / "captioned.png").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const Image plain = ReadPng((dir / "plain.png").string());
   const Image captioned = ReadPng((dir / "captioned.png").string());
@@ -403,6 +403,12 @@ TEST(OverlayRenderTest, CaptionIsDrawnWhereTheViewAsksForIt) {
   const std::size_t top = static_cast<std::size_t>(plain.width) * (plain.height * 3 / 4) * 4;
   ASSERT_EQ(plain.rgba.size(), captioned.rgba.size());
   EXPECT_TRUE(std::equal(plain.rgba.begin(), plain.rgba.begin() + top, captioned.rgba.begin()));
+  // a thumbnail, under 200 px tall, is the picture alone: no caption
+  r = RunUnfurl("still " + scene + " --at 0.5 --size 320x180 -o " + (dir / "thumb.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = RunUnfurl("still " + plain_scene + " --at 0.5 --size 320x180 -o " + (dir / "thumb_plain.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(ReadPng((dir / "thumb.png").string()).rgba, ReadPng((dir / "thumb_plain.png").string()).rgba);
 }
 
 // A machine that cannot give an OpenGL 4.5 core context is a failure of the machine: exit 3, the
