@@ -700,8 +700,58 @@ std::vector<Eigen::Vector3d> AntennaAnimation::FramingPoints() const {
   return points;
 }
 
+namespace {
+
+// Whether p_M lies inside the closed triangle mesh m: the parity of the crossings of a ray from it
+// along a fixed, slightly skew direction (no edge or vertex hit exactly in practice).
+bool InsideMesh(const TriangleMesh& m, const Eigen::Vector3f& p_M) {
+  const Eigen::AlignedBox3f box = m.Bounds();
+  if (box.isEmpty() || !box.contains(p_M)) return false;
+  const Eigen::Vector3f d = Eigen::Vector3f(1.0f, 0.0123f, 0.0071f).normalized();
+  int crossings = 0;
+  for (std::size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+    const Eigen::Vector3f& a = m.positions_mm[m.indices[t]];
+    const Eigen::Vector3f e1 = m.positions_mm[m.indices[t + 1]] - a, e2 = m.positions_mm[m.indices[t + 2]] - a;
+    const Eigen::Vector3f h = d.cross(e2);
+    const float det = e1.dot(h);
+    if (std::abs(det) < 1e-12f) continue;
+    const Eigen::Vector3f s = p_M - a;
+    const float u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3f q = s.cross(e1);
+    const float v = d.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(q) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
+}
+
+}  // namespace
+
 ViewCamera AntennaAnimation::CameraFor(const ViewDesc& view, double aspect, double reserve_right) const {
-  if (!HasCameraPath(view)) return ViewCamera(FrameView(view, aspect, reserve_right));
+  if (!HasCameraPath(view)) {
+    // a camera placed by hand must not sit inside a part (its picture would be the part's inside)
+    // at stowed, half or deployed; a close-up among the parts is fine
+    if (view.has_position && view.projection.value != "orthographic") {
+      for (const double fraction : {0.0, 0.5, 1.0}) {
+        const double t = TimeAt(fraction);
+        for (const DrawItem& item : FrameAt(t, Camera{}).items) {
+          if (item.mesh == nullptr || item.frame_mesh != nullptr || item.part < 0 ||
+              static_cast<std::size_t>(item.part) >= scene_.parts.size()) {
+            continue;
+          }
+          const Eigen::Vector3f p_M = (item.X_WM.inverse() * view.position_mm.value).cast<float>();
+          if (!InsideMesh(*item.mesh, p_M)) continue;
+          char when[48];
+          std::snprintf(when, sizeof when, "%.3f", t);
+          throw InputError(view.position_mm.loc, "view '" + view.name.value + "': the camera is inside part '" +
+                                                     scene_.parts[static_cast<std::size_t>(item.part)].name.value +
+                                                     "' at t = " + when + " s; move position_mm out of it");
+        }
+      }
+    }
+    return ViewCamera(FrameView(view, aspect, reserve_right));
+  }
   return ViewCamera(view, TimeAt(0.0), TimeAt(1.0), FramingPoints(), aspect, reserve_right);
 }
 

@@ -446,3 +446,36 @@ TEST(GoldenTest, DeployedFigureMatchesTheReference) {
 
 }  // namespace
 }  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+// A camera placed by hand inside a part is refused, naming the view's position_mm line and the
+// part; one among the parts (inside the antenna's bounds, outside every part) draws.
+TEST(PlacedCameraTest, InsideAPartIsRefusedAmongThePartsIsFine) {
+  const fs::path dir = ScratchDir("placed_inside");
+  std::string text = ReadText(fs::path(UNFURL_SOURCE_DIR) / "scenes/six_bar.toml");
+  for (std::size_t at = text.find("\"../"); at != std::string::npos; at = text.find("\"../", at)) {
+    text.replace(at + 1, 2, UNFURL_SOURCE_DIR "/scenes/..");
+  }
+  auto with_eye = [&](const std::string& eye) {
+    std::string t = text;
+    const std::size_t at = t.find("name = \"iso\"");
+    t.insert(at, "name = \"close\"\nposition_mm = " + eye + "\ntarget_mm = [1000.0, 0.0, 100.0]\n[[view]]\n");
+    return WriteText(dir / "s.toml", t);
+  };
+  const std::string inside = with_eye("[0.0, 0.0, 100.0]");
+  RunResult r = RunUnfurl("still " + inside + " --view close --at 0 --size 64x64 -o " + (dir / "in.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("name = \"iso\"")), '\n')) + 1;
+  EXPECT_EQ(r.err, inside + ":" + std::to_string(line) +
+                       ":15: error: view 'close': the camera is inside part 'central hub' at t = 0.000 s; move "
+                       "position_mm out of it\n");
+  EXPECT_FALSE(fs::exists(dir / "in.png"));
+  const std::string among = with_eye("[-600.0, 0.0, 100.0]");
+  r = RunUnfurl("still " + among + " --view close --at 0 --size 64x64 -o " + (dir / "among.png").string());
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace unfurl
