@@ -4,7 +4,9 @@
 
 #include <cairo.h>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace unfurl {
 
@@ -31,5 +33,13 @@ double TextWidth(cairo_t* cr, const std::string& text);
 // Cairo names each drawn surface of an SVG "surface<N>" from a counter global to the process, so a
 // second render would differ from the first: numbers them in order of appearance instead
 std::string RenumberSvgSurfaceIds(const std::string& svg);
+
+// cairo write callbacks (cairo_surface_write_to_png_stream, cairo_svg_surface_create_for_stream)
+// appending to a std::vector<std::uint8_t> or a std::string passed as the closure
+cairo_status_t AppendBytes(void* closure, const unsigned char* data, unsigned int length);
+cairo_status_t AppendChars(void* closure, const unsigned char* data, unsigned int length);
+
+// text made safe inside XML (an SVG's <title> or <desc>)
+std::string XmlEscape(const std::string& text);
 
 }  // namespace unfurl
