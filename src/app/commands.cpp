@@ -292,12 +292,15 @@ void PrintStats(const StageTimes& gl, const FramePipeline::Times& writer, int fr
 }
 
 const char kRenderHelp[] =
-    "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
+    "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N | A:B] [--fps F] [--shard K/N]\n"
+    "                     [--resume] [--quiet] [--video mp4|gif|none] [--view NAME] [--msaa S]\n"
     "                     [--png-level L] [--deviation] [--stats] [--gl osmesa|egl]\n"
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
     "  figures/{stowed,half,deployed}_<view>.png\n"
+    "  plots/<name>.png|.svg, data/<name>.csv   the plots and diagrams `unfurl plot` writes\n"
+    "  video/<view>.mp4                 with ffmpeg, once every frame is there (--video gif|none)\n"
     "  manifest.json                    every file written, with its size and SHA-256\n"
     "SCENE defaults to scenes/six_bar.toml. --size, --frames, --msaa and --png-level override the\n"
     "scene's [render] table; --view renders one of its views only. --deviation colours the reflector\n"
@@ -306,7 +309,11 @@ const char kRenderHelp[] =
     "the fastest; higher levels give smaller files, slower). --stats prints to stderr, after the run,\n"
     "the wall time of each stage summed over the frames, their shares, frames per second and the\n"
     "peak memory. --gl egl renders through EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL\n"
-    "also reaches a GPU).\n";
+    "also reaches a GPU). --fps F: as many frames as the timeline holds at F, and the video's rate.\n"
+    "Long renders: progress on stderr (--quiet: none); Ctrl-C stops with every written frame whole,\n"
+    "and --resume keeps the frames the manifest vouches for and draws the rest. --frames A:B draws\n"
+    "frames A..B-1 of N, --shard K/N every N-th from K (K from 0); `unfurl assemble` merges the\n"
+    "parts. Exit 130 when stopped.\n";
 
 // the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
 // is blamed on the [rope] table with the instant
@@ -522,6 +529,14 @@ void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, i
 }  // namespace
 
 namespace {
+
+// A scene's plots and diagrams as files (defined with the plots, below)
+struct PlotFile {
+  std::string path;
+  std::vector<std::uint8_t> bytes;
+  std::string meta;
+};
+std::vector<PlotFile> PlotFiles(const SceneDesc& scene, const AntennaAnimation& animation, std::size_t* count);
 
 // Which of a view's N frames this run renders: a range [first, end) (--frames A:B) and every
 // shards-th frame from shard (--shard K/N, 0-based). The whole animation by default.
@@ -787,6 +802,11 @@ int RunRender(const std::vector<std::string>& args) {
   }
   const double loop_s = SecondsSince(loop_start);
   progress.Finish();
+  // the plots and their data beside the pictures, by the run that draws the figures
+  if (sel.owns_figures() && !stop.requested()) {
+    std::size_t count = 0;
+    for (const PlotFile& f : PlotFiles(scene, animation, &count)) out.Write(f.path, f.bytes, f.meta);
+  }
   std::vector<std::pair<std::string, std::string>> fields = {{"unfurl", JsonString(UNFURL_VERSION)},
                                                              {"scene", JsonString(scene.path)},
                                                              {"scene_sha256", JsonString(scene_sha256)},
@@ -1424,32 +1444,33 @@ std::vector<std::pair<std::string, DiagramSpec>> SixBarDiagrams(const SceneDesc&
   return diagrams;
 }
 
-// every plot is drawn before the first file is written, then PNG, SVG and CSV of each
-int WritePlots(const ParsedArgs& parsed, const SceneDesc& scene,
-               const std::vector<std::pair<std::string, PlotSpec>>& plots,
-               const std::vector<std::pair<std::string, DiagramSpec>>& diagrams = {}) {
-  std::vector<std::pair<std::string, std::vector<std::uint8_t>>> files;
-  for (const auto& [name, spec] : plots) {
-    const std::string svg = RenderPlotSvg(spec);
-    const std::string csv = SeriesCsv(spec);
-    files.push_back({"plots/" + name + ".png", RenderPlotPng(spec)});
-    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
-    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
+// A scene's plots and diagrams as files, plots/<name>.png|.svg and data/<name>.csv, each with its
+// manifest meta; `count` is how many plots and diagrams
+std::vector<PlotFile> PlotFiles(const SceneDesc& scene, const AntennaAnimation& animation, std::size_t* count) {
+  std::vector<std::pair<std::string, PlotSpec>> plots;
+  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
+  if (animation.release()) {
+    plots = ReleasePlots(*animation.release());
+  } else {
+    plots = SixBarPlots(scene, animation);
+    diagrams = SixBarDiagrams(scene, animation);
   }
+  std::vector<PlotFile> files;
+  auto add = [&files](const std::string& name, const char* kind, std::vector<std::uint8_t> png, const std::string& svg,
+                      const std::string& csv) {
+    const std::string meta = JsonFields({{"kind", JsonString(kind)}, {"name", JsonString(name)}});
+    const std::string data = JsonFields({{"kind", JsonString("data")}, {"name", JsonString(name)}});
+    files.push_back({"plots/" + name + ".png", std::move(png), meta});
+    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end()), meta});
+    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end()), data});
+  };
+  for (const auto& [name, spec] : plots) add(name, "plot", RenderPlotPng(spec), RenderPlotSvg(spec), SeriesCsv(spec));
   // the diagrams beside them, their data the labelled points
   for (const auto& [name, spec] : diagrams) {
-    const std::string svg = RenderDiagramSvg(spec);
-    const std::string csv = DiagramCsv(spec);
-    files.push_back({"plots/" + name + ".png", RenderDiagramPng(spec)});
-    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end())});
-    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end())});
+    add(name, "diagram", RenderDiagramPng(spec), RenderDiagramSvg(spec), DiagramCsv(spec));
   }
-  OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
-  for (const auto& [path, bytes] : files) out.Write(path, bytes);
-  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
-  std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
-              plots.size() + diagrams.size());
-  return 0;
+  *count = plots.size() + diagrams.size();
+  return files;
 }
 
 }  // namespace
@@ -1470,15 +1491,13 @@ int RunPlot(const std::vector<std::string>& args) {
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));
   const AntennaAnimation animation(scene);
-  std::vector<std::pair<std::string, PlotSpec>> plots;
-  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
-  if (animation.release()) {
-    plots = ReleasePlots(*animation.release());
-  } else {
-    plots = SixBarPlots(scene, animation);
-    diagrams = SixBarDiagrams(scene, animation);
-  }
-  return WritePlots(parsed, scene, plots, diagrams);
+  std::size_t count = 0;
+  const std::vector<PlotFile> files = PlotFiles(scene, animation, &count);
+  OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
+  for (const PlotFile& f : files) out.Write(f.path, f.bytes, f.meta);
+  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
+  std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(), count);
+  return 0;
 }
 
 int RunDiff(const std::vector<std::string>& args) {

@@ -16,7 +16,8 @@ const char kUsage[] =
     "unfurl " UNFURL_VERSION " - renders deployable prime-focus antennas in motion\n"
     "\n"
     "usage:\n"
-    "  unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N] [--view NAME] [--msaa S]\n"
+    "  unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N | A:B] [--fps F] [--shard K/N]\n"
+    "                [--resume] [--quiet] [--video mp4|gif|none] [--view NAME] [--msaa S] ...\n"
     "  unfurl still  SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] -o FILE.png\n"
     "  unfurl solve  SCENE [--csv FILE] [--samples N]\n"
     "  unfurl plot   SCENE [--out DIR]\n"
@@ -27,7 +28,8 @@ const char kUsage[] =
     "  unfurl --help | --version\n"
     "\n"
     "Each command takes --help. Exit codes: 0 success, 1 diff found differences,\n"
-    "2 bad input (arguments, scene, mesh, a linkage that cannot close), 3 failure of the machine.\n";
+    "2 bad input (arguments, scene, mesh, a linkage that cannot close), 3 failure of the machine,\n"
+    "130 a render stopped by Ctrl-C (every written frame whole; --resume finishes it).\n";
 
 int Dispatch(const std::vector<std::string>& words) {
   if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {

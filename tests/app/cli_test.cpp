@@ -51,7 +51,7 @@ TEST(CliTest, HelpAndVersion) {
   r = RunUnfurl("--version");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_TRUE(std::regex_match(r.out, std::regex("unfurl [0-9]+\\.[0-9]+\\.[0-9]+\n"))) << r.out;
-  for (const char* command : {"render", "still", "solve", "plot", "check", "diff", "assets"}) {
+  for (const char* command : {"render", "still", "solve", "plot", "check", "diff", "assets", "assemble"}) {
     r = RunUnfurl(std::string(command) + " --help");
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_EQ(r.out.rfind(std::string("usage: unfurl ") + command, 0), 0u) << r.out;

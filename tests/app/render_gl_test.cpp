@@ -103,7 +103,11 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
     EXPECT_EQ(Sha256Hex(bytes), (*it)[3].str()) << file;
     ++count;
   }
-  EXPECT_EQ(count, 16);  // 4 frames, 3 figures and a video of each of the two views (iso, review)
+  // 4 frames, 3 figures and a video of each of the two views (iso, review), and the PNG, SVG and CSV
+  // of the six-bar's 7 plots and 4 diagrams, as `unfurl plot` writes them
+  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4));
+  EXPECT_NE(manifest.find("{\"path\": \"plots/fig3_1_configuration.svg\", "), std::string::npos);
+  EXPECT_NE(manifest.find("\"kind\": \"data\", \"name\": \"fig3_3_displacement\"}"), std::string::npos);
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
 }
 
