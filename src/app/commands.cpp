@@ -800,6 +800,27 @@ int RunRender(const std::vector<std::string>& args) {
       out.Write(path, figure_png[f], meta("figure", t, -1, figures[f].first));
     }
   }
+  // the scene's named figures ([[figure]]), by the run that draws the figures
+  if (sel.owns_figures() && !stop.requested()) {
+    for (const FigureDesc& figure : scene.figures) {
+      const auto view = std::find_if(views.begin(), views.end(),
+                                     [&](const ViewDesc& v) { return v.name.value == figure.view.value; });
+      const std::string path = "figures/" + figure.name.value + ".png";
+      if (view == views.end() || already_done(path)) continue;  // --view chose another view
+      const ViewCamera cameras = animation.CameraFor(*view, aspect, ColorBarReserve(animation, options));
+      const double t = animation.TimeAt(figure.at.value);
+      Image image = pipeline.TakeImage();
+      RenderFrame(renderer, animation, t, cameras.At(t), *view, &image, &times);
+      std::vector<std::pair<std::string, std::string>> meta = {{"kind", JsonString("figure")},
+                                                               {"name", JsonString(figure.name.value)},
+                                                               {"view", JsonString(figure.view.value)}};
+      if (!figure.title.value.empty()) meta.emplace_back("title", JsonString(figure.title.value));
+      meta.emplace_back("t_s", JsonNumber(t));
+      meta.emplace_back("deployed", JsonNumber(animation.DeployedFraction(t)));
+      pipeline.Submit(std::move(image), path, {}, JsonFields(meta));
+    }
+    pipeline.Finish();
+  }
   const double loop_s = SecondsSince(loop_start);
   progress.Finish();
   // the plots and their data beside the pictures, by the run that draws the figures
@@ -848,14 +869,15 @@ int RunRender(const std::vector<std::string>& args) {
 
 int RunStill(const std::vector<std::string>& args) {
   static const char kHelp[] =
-      "usage: unfurl still SCENE --at FRACTION [--view NAME] [--size WxH] [--msaa S] [--png-level L]\n"
-      "                    [--deviation] [--gl osmesa|egl] -o FILE.png\n"
+      "usage: unfurl still SCENE (--at FRACTION [--view NAME] | --figure NAME) [--size WxH] [--msaa S]\n"
+      "                    [--png-level L] [--deviation] [--gl osmesa|egl] -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
       "1 deployed) from the scene's first view, or the one --view names. --deviation colours the\n"
       "reflector by its axial deviation, with a colour bar. --png-level 0..9 is the PNG's zlib level\n"
       "(default 1, the fastest; higher levels give smaller files, slower). --gl egl renders through\n"
-      "EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU).\n";
+      "EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU). --figure NAME\n"
+      "draws one of the scene's [[figure]]s, its view at its instant.\n";
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--at", true, ""},
                                        {"--view", true, ""},
@@ -864,18 +886,44 @@ int RunStill(const std::vector<std::string>& args) {
                                        {"--png-level", true, ""},
                                        {"--deviation", false, ""},
                                        {"--gl", true, ""},
+                                       {"--figure", true, ""},
                                        {"--output", true, "-o"}},
                                       "still");
   if (WantsHelp(parsed, kHelp)) return 0;
-  if (!parsed.Has("--at")) throw InputError("'unfurl still' needs --at FRACTION (0 stowed .. 1 deployed)");
+  if (!parsed.Has("--at") && !parsed.Has("--figure")) {
+    throw InputError("'unfurl still' needs --at FRACTION (0 stowed .. 1 deployed) or --figure NAME");
+  }
+  if (parsed.Has("--at") && parsed.Has("--figure")) {
+    throw InputError("'unfurl still': give --at or --figure, not both (a figure has its own instant)");
+  }
   if (!parsed.Has("--output")) throw InputError("'unfurl still' needs -o FILE.png");
-  const double fraction = ParseDouble("--at", parsed.Get("--at"), 0.0, 1.0);
   const std::string path = parsed.Get("--output");
 
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "still", false));
   const RenderOptions options = ReadRenderOptions(scene, parsed);
   const PngOptions png = ReadPngOptions(scene, parsed);
-  const ViewDesc view = SelectViews(scene, parsed).front();
+  double fraction = parsed.Has("--at") ? ParseDouble("--at", parsed.Get("--at"), 0.0, 1.0) : 1.0;
+  ViewDesc view = SelectViews(scene, parsed).front();
+  if (parsed.Has("--figure")) {
+    // a [[figure]] of the scene: its view and its instant
+    const std::string name = parsed.Get("--figure");
+    const auto figure = std::find_if(scene.figures.begin(), scene.figures.end(),
+                                     [&](const FigureDesc& f) { return f.name.value == name; });
+    if (figure == scene.figures.end()) {
+      std::vector<std::string_view> names;
+      std::string known;
+      for (const FigureDesc& f : scene.figures) {
+        names.push_back(f.name.value);
+        known += (known.empty() ? "" : ", ") + f.name.value;
+      }
+      throw InputError("--figure: scene " + scene.path + " defines no figure '" + name + "'" + DidYouMean(name, names) +
+                       (known.empty() ? std::string(" (it has no [[figure]] tables)") : " (it has: " + known + ")"));
+    }
+    fraction = figure->at.value;
+    for (const ViewDesc& v : scene.views) {
+      if (v.name.value == figure->view.value) view = v;
+    }
+  }
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
   Renderer renderer(options);

@@ -212,6 +212,17 @@ struct ViewDesc {
 };
 
 // [[label]]: a text with a leader line to a point of the antenna, drawn on the views it names.
+// [[figure]]: a named picture for a report, as the thesis numbers its figures: one view at one
+// deployment fraction, written as figures/<name>.png by `render` and drawn alone by
+// `still --figure NAME`.
+struct FigureDesc {
+  Param<std::string> name;  // file-name safe, unique
+  Param<std::string> view;  // a [[view]]'s name; the first view when absent
+  Param<double> at;         // deployment fraction 0..1, as `still --at`
+  Param<std::string> title; // what it shows (for the README's table and the manifest)
+  SourceLoc loc;
+};
+
 struct LabelDesc {
   Param<std::string> text;
   // the anchor: a point of a part (in its mesh frame M, mm; the centre of its bounds when absent)
@@ -262,6 +273,7 @@ struct SceneDesc {
   std::vector<PartDesc> parts;
   std::vector<ViewDesc> views;
   std::vector<LabelDesc> labels;
+  std::vector<FigureDesc> figures;
   std::vector<LegendEntryDesc> legend;
   RenderDesc render;
 };

@@ -360,6 +360,7 @@ class SceneParser {
     scene.parts = ParseParts(root, scene.dir);
     scene.labels = ParseLabels(root, scene);
     scene.legend = ParseLegend(root);
+    scene.figures = ParseFigures(root, scene);
     const bool release = scene.mechanism.type.value == "torsion_spring";
     for (const PartDesc& part : scene.parts) {
       const bool release_body = part.body.value.rfind("release_", 0) == 0;
@@ -377,11 +378,11 @@ class SceneParser {
  private:
   static inline const Names kSections = {"scene", "mechanism", "drive",   "layout", "load",
                                          "rope",  "ring",      "release", "render", "view",
-                                         "part",  "ring_perturbation", "reflector", "label", "legend"};
+                                         "part",  "ring_perturbation", "reflector", "label", "legend", "figure"};
 
   static bool IsArrayOfTables(std::string_view name) {
     return name == "view" || name == "part" || name == "ring_perturbation" || name == "label" ||
-           name == "legend";
+           name == "legend" || name == "figure";
   }
 
   // Top-level names are tables, so the message shows them as headers: [x] or [[x]].
@@ -888,6 +889,37 @@ class SceneParser {
       }
     }
     return k;
+  }
+
+  std::vector<FigureDesc> ParseFigures(const toml::table& root, const SceneDesc& scene) const {
+    const Names keys = {"name", "view", "at", "title"};
+    Names views;
+    for (const ViewDesc& view : scene.views) views.push_back(view.name.value);
+    std::vector<FigureDesc> figures;
+    for (const toml::table* table : ArrayOfTables(root, "figure")) {
+      TableReader r(path_, table, "[[figure]]", LocOf(path_, table->source()), keys);
+      r.RejectUnknownKeys();
+      FigureDesc f;
+      f.loc = r.loc();
+      f.name = r.RequiredString("name");
+      const std::string& name = f.name.value;
+      if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
+                              std::string::npos || name[0] == '.') {
+        Fail(f.name.loc, "figure name '" + name + "' must be letters, digits, '_', '-' or '.' (it names figures/<name>.png)");
+      }
+      for (const FigureDesc& other : figures) {
+        if (other.name.value == name) Fail(f.name.loc, "figure '" + name + "' is named twice");
+      }
+      f.view = r.String("view", views.empty() ? std::string("iso") : std::string(views.front()));
+      if (r.Has("view")) RequireOneOf(f.view, "view", views);
+      f.at = r.Number("at", 1.0);
+      if (!(f.at.value >= 0.0 && f.at.value <= 1.0)) {
+        Fail(f.at.loc, "'at' is a deployment fraction, within [0, 1], got " + FormatNumber(f.at.value));
+      }
+      f.title = r.String("title", "");
+      figures.push_back(std::move(f));
+    }
+    return figures;
   }
 
   std::vector<LabelDesc> ParseLabels(const toml::table& root, const SceneDesc& scene) const {

@@ -105,7 +105,8 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
   }
   // 4 frames, 3 figures and a video of each of the two views (iso, review), and the PNG, SVG and CSV
   // of the six-bar's 7 plots and 4 diagrams, as `unfurl plot` writes them
-  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4));
+  // and the scene's three [[figure]]s (Figs 3.4-3.6)
+  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4) + 3);
   EXPECT_NE(manifest.find("{\"path\": \"plots/fig3_1_configuration.svg\", "), std::string::npos);
   EXPECT_NE(manifest.find("\"kind\": \"data\", \"name\": \"fig3_3_displacement\"}"), std::string::npos);
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
@@ -479,6 +480,34 @@ TEST(PlacedCameraTest, InsideAPartIsRefusedAmongThePartsIsFine) {
   const std::string among = with_eye("[-600.0, 0.0, 100.0]");
   r = RunUnfurl("still " + among + " --view close --at 0 --size 64x64 -o " + (dir / "among.png").string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+}  // namespace
+}  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+// A scene's [[figure]]: render writes it under its name, the same picture as the view's figure at
+// that instant, and `still --figure` draws it alone; a name the scene does not define is named.
+TEST(NamedFigureTest, RenderWritesItAndStillDrawsIt) {
+  const fs::path dir = ScratchDir("named_figure");
+  RunResult r = RunUnfurl("render scenes/six_bar.toml --view review --size 320x200 --frames 3 --quiet --video none --out " +
+                          dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Bytes(dir / "figures/fig3_4_stowed.png"), Bytes(dir / "figures/stowed_review.png"));
+  EXPECT_EQ(Bytes(dir / "figures/fig3_6_deployed.png"), Bytes(dir / "figures/deployed_review.png"));
+  EXPECT_NE(ReadText(dir / "manifest.json").find("\"kind\": \"figure\", \"name\": \"fig3_5_half\", \"view\": \"review\", "
+                                                 "\"title\": \"Assembly of the antenna structure, half deployed (Fig. 3.5)\""),
+            std::string::npos);
+  r = RunUnfurl("still scenes/six_bar.toml --figure fig3_5_half --size 320x200 -o " + (dir / "still.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(Bytes(dir / "still.png"), Bytes(dir / "figures/fig3_5_half.png"));
+  r = RunUnfurl("still scenes/six_bar.toml --figure fig3_10 -o " + (dir / "none.png").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "error: --figure: scene scenes/six_bar.toml defines no figure 'fig3_10' (it has: fig3_4_stowed, "
+                   "fig3_5_half, fig3_6_deployed)\n");
+  EXPECT_FALSE(fs::exists(dir / "none.png"));
 }
 
 }  // namespace

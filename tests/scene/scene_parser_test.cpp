@@ -339,6 +339,18 @@ TEST(SceneParserErrorTest, LoadKeysAreTyped) {
             "s.toml:2:15: error: 'rib_mass_kg' must be positive, got -0.4");
 }
 
+TEST(SceneParserErrorTest, FigureMistakesAreNamed) {
+  const std::string unknown_view = ErrorOf("[[view]]\nname = \"iso\"\n[[figure]]\nname = \"a\"\nview = \"top\"\n");
+  EXPECT_EQ(unknown_view.rfind("s.toml:5:8: error: ", 0), 0u) << unknown_view;
+  EXPECT_NE(unknown_view.find("'top'"), std::string::npos) << unknown_view;
+  EXPECT_EQ(ErrorOf("[[figure]]\nname = \"a b\"\n"),
+            "s.toml:2:8: error: figure name 'a b' must be letters, digits, '_', '-' or '.' (it names figures/<name>.png)");
+  EXPECT_EQ(ErrorOf("[[figure]]\nname = \"a\"\n[[figure]]\nname = \"a\"\n"), "s.toml:4:8: error: figure 'a' is named twice");
+  EXPECT_EQ(ErrorOf("[[figure]]\nname = \"a\"\nat = 1.5\n"),
+            "s.toml:3:6: error: 'at' is a deployment fraction, within [0, 1], got 1.5");
+  EXPECT_EQ(ErrorOf("[[figure]]\nview = \"iso\"\n").rfind("s.toml:1:1: error: ", 0), 0u);  // no name
+}
+
 TEST(SceneParserErrorTest, DriverMustBeACoordinateOfTheSixBar) {
   EXPECT_EQ(ErrorOf("[drive]\nprofile = \"ramp\"\n"),
             "s.toml:2:11: error: 'profile' must be 'constant', 'trapezoid', 's_curve' or 'stepper', got 'ramp'");
@@ -382,10 +394,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend");
+            "layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend");
+            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
