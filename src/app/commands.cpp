@@ -19,6 +19,7 @@
 #include "plot/overlay.h"
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
+#include "app/composite.h"
 #include "app/frame_pipeline.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
@@ -86,13 +87,19 @@ std::string SceneArgument(const ParsedArgs& parsed, const std::string& command, 
 }
 
 // The views a command draws: all of the scene's, or the one --view names.
-std::vector<ViewDesc> SelectViews(const SceneDesc& scene, const ParsedArgs& parsed) {
+// With `composites`, --view may name a [[composite]] instead, and then no view is drawn.
+std::vector<ViewDesc> SelectViews(const SceneDesc& scene, const ParsedArgs& parsed, bool composites = false) {
   if (!parsed.Has("--view")) return scene.views;
   const std::string name = parsed.Get("--view");
   std::vector<std::string> names;
   for (const ViewDesc& view : scene.views) {
     if (view.name.value == name) return {view};
     names.push_back(view.name.value);
+  }
+  for (const CompositeDesc& composite : scene.composites) {
+    if (!composites) break;
+    if (composite.name.value == name) return {};
+    names.push_back(composite.name.value);
   }
   std::string known;
   for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
@@ -298,17 +305,18 @@ const char kRenderHelp[] =
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
-    "  figures/{stowed,half,deployed}_<view>.png\n"
+    "  frames/<composite>_NNNNN.png     each [[composite]]: a view beside plots with a moving cursor\n"
+    "  figures/{stowed,half,deployed}_<view>.png, figures/<name>.png for each [[figure]]\n"
     "  plots/<name>.png|.svg, data/<name>.csv   the plots and diagrams `unfurl plot` writes\n"
     "  video/<view>.mp4                 with ffmpeg, once every frame is there (--video gif|none)\n"
     "  manifest.json                    every file written, with its size and SHA-256\n"
     "SCENE defaults to scenes/six_bar.toml. --size, --frames, --msaa and --png-level override the\n"
-    "scene's [render] table; --view renders one of its views only. --deviation colours the reflector\n"
-    "by its axial deviation from the design paraboloid, with a colour bar (viridis, 0 to the deployed\n"
-    "peak or [reflector] deviation_range_mm). --png-level 0..9 is the PNGs' zlib level (default 1,\n"
-    "the fastest; higher levels give smaller files, slower). --stats prints to stderr, after the run,\n"
-    "the wall time of each stage summed over the frames, their shares, frames per second and the\n"
-    "peak memory. --gl egl renders through EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL\n"
+    "scene's [render] table; --view renders one of its views or composites only. --deviation\n"
+    "colours the reflector by its axial deviation from the design paraboloid, with a colour bar\n"
+    "(viridis, 0 to the deployed peak or [reflector] deviation_range_mm). --png-level 0..9 is the\n"
+    "PNGs' zlib level (default 1, the fastest; higher levels give smaller files, slower). --stats\n"
+    "prints to stderr, after the run, the wall time of each stage summed over the frames, their\n"
+    "shares, frames per second and the peak memory. --gl egl renders through EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL\n"
     "also reaches a GPU). --fps F: as many frames as the timeline holds at F, and the video's rate.\n"
     "Long renders: progress on stderr (--quiet: none); Ctrl-C stops with every written frame whole,\n"
     "and --resume keeps the frames the manifest vouches for and draws the rest. --frames A:B draws\n"
@@ -437,31 +445,6 @@ int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   return 0;
 }
 
-// the release as CSV: per sample t_s, payout_mm, and per rib its angle, rate, rope tension,
-// spring torque, energy and whether it is latched (issue's column names)
-std::string ReleaseCsv(const ReleaseResult& release) {
-  const std::size_t ribs = release.samples.front().ribs.size();
-  std::string csv = "t_s,payout_mm";
-  for (std::size_t i = 0; i < ribs; ++i) {
-    const std::string r = std::to_string(i);
-    csv += ",rib" + r + "_deg,rib" + r + "_rate_deg_s,rope" + r + "_N,spring" + r + "_Nmm,energy" + r +
-           "_Nmm,latched" + r;
-  }
-  csv += "\n";
-  for (const ReleaseSample& sample : release.samples) {
-    csv += Fixed(sample.t_s, 6) + "," + Fixed(sample.payout_mm, 6);
-    for (const RibSample& rib : sample.ribs) {
-      for (double v : {rib.angle_deg, rib.rate_deg_s, rib.rope_N, rib.spring_Nmm, rib.energy_Nmm}) {
-        if (!std::isfinite(v)) throw SystemError("solve", "a non-finite value in the release at t = " + Fixed(sample.t_s, 3));
-        csv += "," + Fixed(v, 6);
-      }
-      csv += rib.latched ? ",1" : ",0";
-    }
-    csv += "\n";
-  }
-  return csv;
-}
-
 // the scene's [load] as the statics' rib
 RibLoad RibLoadOf(const SceneDesc& scene) {
   RibLoad load;
@@ -481,6 +464,114 @@ std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimat
   std::vector<double> times;
   for (int i = 0; i < samples; ++i) times.push_back(std::min(t1, t0 + i * step));
   return times;
+}
+
+// The scene's data as `unfurl solve` writes it, and the composites plot: for a torsion-spring
+// release, per sample t_s, payout_mm and per rib its angle, rate, rope tension, spring torque,
+// energy and whether it is latched (at the release's own samples; `times` unused); otherwise the
+// six-bar's pose, rates and statics at `times`, the rope's loop and the seven-bar ring's ribs.
+DataTable SceneData(const SceneDesc& scene, const AntennaAnimation& animation, const std::vector<double>& times) {
+  DataTable table;
+  auto add = [&](const std::string& name, int digits) {
+    table.columns.push_back(name);
+    table.digits.push_back(digits);
+  };
+  if (animation.release()) {
+    const ReleaseResult* release = &*animation.release();
+    add("t_s", 6);
+    add("payout_mm", 6);
+    const std::size_t ribs = release->samples.front().ribs.size();
+    for (std::size_t i = 0; i < ribs; ++i) {
+      const std::string r = std::to_string(i);
+      for (const std::string& c : {"rib" + r + "_deg", "rib" + r + "_rate_deg_s", "rope" + r + "_N",
+                                   "spring" + r + "_Nmm", "energy" + r + "_Nmm"}) {
+        add(c, 6);
+      }
+      add("latched" + r, 0);
+    }
+    for (const ReleaseSample& sample : release->samples) {
+      std::vector<double> row = {sample.t_s, sample.payout_mm};
+      for (const RibSample& rib : sample.ribs) {
+        for (double v : {rib.angle_deg, rib.rate_deg_s, rib.rope_N, rib.spring_Nmm, rib.energy_Nmm}) {
+          if (!std::isfinite(v)) throw SystemError("solve", "a non-finite value in the release at t = " + Fixed(sample.t_s, 3));
+          row.push_back(v);
+        }
+        row.push_back(rib.latched ? 1.0 : 0.0);
+      }
+      table.rows.push_back(std::move(row));
+    }
+    return table;
+  }
+  for (const char* c : {"t_s", "theta1_deg", "theta2_deg", "theta3_deg", "theta0_deg", "x_mm", "x_dot_mm_s",
+                        "x_ddot_mm_s2", "theta0_dot_deg_s", "theta0_ddot_deg_s2", "transmission_deg", "p2_x_mm",
+                        "p2_y_mm", "p3_x_mm", "p3_y_mm", "p4_x_mm", "p4_y_mm", "p5_x_mm", "p5_y_mm", "p6_x_mm",
+                        "p6_y_mm", "rocker_deg", "rib_moment_Nmm", "crank_torque_Nmm"}) {
+    add(c, 6);
+  }
+  // the slider's holding force is unbounded at the dead centre, where a crank drive may start
+  const bool slider_drive = scene.drive.driver.value == "x";
+  if (slider_drive) add("slider_force_N", 6);
+  if (scene.rope.present) {
+    add("rope_loop_mm", 6);
+    add("rope_speed_mm_s", 6);
+  }
+  // the seven-bar ring, solved at the same instants, warm-started sample to sample
+  RingRun ring;
+  if (scene.ring.present) {
+    ring = SolveRing(scene, animation, times);
+    const RingSample& first = ring.samples.front();
+    for (std::size_t k = 0; k < first.rib_deg.size(); ++k) {
+      add(k < static_cast<std::size_t>(scene.layout.ribs.value) ? "ring_rib" + std::to_string(k) + "_deg"
+                                                                 : std::string("ring_closure_deg"), 6);
+    }
+    for (std::size_t k = 0; k < first.slider_mm.size(); ++k) {
+      add("ring_slider" + std::to_string(k) + "_mm", 6);
+      add("ring_slider" + std::to_string(k) + "_mm_s", 6);
+    }
+    add("ring_out_of_step_deg", 6);
+  }
+  const RibLoad load = RibLoadOf(scene);
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
+    const SixBarSolution solution = animation.MotionAt(t);
+    const SixBarPose& p = solution.pose;
+    const SixBarRates& v = solution.rates;
+    const SixBarStatics statics = SolveStatics(animation.geometry(), p.theta1_rad, load);
+    std::vector<double> values = {t,
+                                  p.theta1_rad / kDeg, p.theta2_rad / kDeg, p.theta3_rad / kDeg,
+                                  p.theta0_rad / kDeg, p.x_mm, v.x_dot_mm_s, v.x_ddot_mm_s2,
+                                  v.theta0_dot / kDeg, v.theta0_ddot / kDeg, p.transmission_rad / kDeg,
+                                  p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
+                                  p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
+                                  p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg,
+                                  statics.rib_moment_Nmm, statics.crank_torque_Nmm};
+    if (slider_drive) values.push_back(statics.slider_force_N);
+    if (scene.rope.present) {
+      // all sliders move together: dL/dt = (sum_k dL/dr_k) r_dot with r_s = p1_radius - p3.x
+      const RopeState rope = RopeStateAt(scene, animation, t);
+      values.push_back(rope.loop_length_mm);
+      values.push_back(rope.speed_ratio * -v.v_p3.x());
+    }
+    if (scene.ring.present) {
+      const RingSample& r = ring.samples[i];
+      double spread = 0;
+      values.insert(values.end(), r.rib_deg.begin(), r.rib_deg.end());
+      for (std::size_t k = 0; k < r.slider_mm.size(); ++k) {
+        values.push_back(r.slider_mm[k]);
+        values.push_back(r.slider_mm_s[k]);
+      }
+      for (double lag : r.out_of_step_deg) spread = std::max(spread, std::abs(lag));
+      values.push_back(spread);
+    }
+    for (double value : values) {
+      // the constructor proved the drive closes with finite rates; a NaN here would be a bug
+      if (!solution.ok() || !std::isfinite(value)) {
+        throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);
+      }
+    }
+    table.rows.push_back(std::move(values));
+  }
+  return table;
 }
 
 }  // namespace
@@ -662,11 +753,25 @@ int RunRender(const std::vector<std::string>& args) {
   const PngOptions png = ReadPngOptions(scene, parsed);
   const int depth = parsed.Has("--pipeline-depth") ? ParseInt("--pipeline-depth", parsed.Get("--pipeline-depth"), 0, 8)
                                                    : kPipelineDepth;
-  const std::vector<ViewDesc> views = SelectViews(scene, parsed);
+  const std::vector<ViewDesc> views = SelectViews(scene, parsed, true);
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
   const std::string out_dir =
       parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string();
+  // the composites (all, or the one --view names) and the data they plot, checked before any
+  // file is written; a picture too small for plots beside a view draws none, with a warning
+  const DataTable data = scene.composites.empty() ? DataTable{} : SceneData(scene, animation, SceneSampleTimes(scene, animation));
+  std::vector<std::pair<const CompositeDesc*, CompositeFrame>> composites;
+  for (const CompositeDesc& c : scene.composites) {
+    if (parsed.Has("--view") && parsed.Get("--view") != c.name.value) continue;
+    if (!CompositeFrame::Fits(options.width, options.height)) {
+      Warn(c.loc, "composite '" + c.name.value + "': not drawn at " + std::to_string(options.width) + "x" +
+                      std::to_string(options.height) + "; plots beside a view need at least " +
+                      std::to_string(CompositeFrame::kMinWidthPx) + "x" + std::to_string(CompositeFrame::kMinHeightPx));
+      continue;
+    }
+    composites.emplace_back(&c, CompositeFrame(c, data, scene.title.value, options.width, options.height));
+  }
 
   // the timeline: N frames evenly spaced from stowed to deployed; with an fps, as many as the
   // duration holds at that rate (and the video plays at it), else [render] frames
@@ -736,7 +841,7 @@ int RunRender(const std::vector<std::string>& args) {
   // a test's stand-in for Ctrl-C: the run stops itself after this many frames
   const char* stop_after_env = std::getenv("UNFURL_TEST_STOP_AFTER_FRAMES");
   const int stop_after = stop_after_env != nullptr ? std::atoi(stop_after_env) : -1;
-  const int selected = sel.selected() * static_cast<int>(views.size());
+  const int selected = sel.selected() * static_cast<int>(views.size() + composites.size());
   Progress progress(out.root(), selected, parsed.Has("--quiet") ? ProgressMode::kQuiet : ProgressMode::kAuto);
   int submitted = 0, written_new = 0;
   const std::chrono::steady_clock::time_point loop_start = std::chrono::steady_clock::now();
@@ -821,6 +926,46 @@ int RunRender(const std::vector<std::string>& args) {
     }
     pipeline.Finish();
   }
+  // the composites' frames: the view drawn at its place's size by a renderer of that size, then
+  // the plots with their cursor at the frame's time and the title strip around it
+  for (auto& [desc, composite] : composites) {
+    if (stop.requested()) break;
+    const std::string& name = desc->name.value;
+    ViewDesc view = *std::find_if(scene.views.begin(), scene.views.end(),
+                                  [&](const ViewDesc& v) { return v.name.value == desc->view.value; });
+    view.caption.value = false;  // the title strip says when
+    RenderOptions view_options = options;
+    view_options.width = composite.ViewWidth();
+    view_options.height = composite.ViewHeight();
+    std::unique_ptr<Renderer> view_renderer;
+    const double view_aspect = static_cast<double>(view_options.width) / view_options.height;
+    const ViewCamera cameras = animation.CameraFor(view, view_aspect, ColorBarReserve(animation, view_options));
+    Image view_image;
+    for (int i = 0; i < frames && !stop.requested(); ++i) {
+      if (!sel.Has(i)) continue;
+      const double fraction = frames == 1 ? 1.0 : static_cast<double>(i) / (frames - 1);
+      const double t = animation.TimeAt(fraction);
+      const std::string path = "frames/" + FrameName(name, i);
+      if (already_done(path)) {
+        progress.FrameDone(true);
+        continue;
+      }
+      if (!view_renderer) view_renderer = std::make_unique<Renderer>(view_options);
+      RenderFrame(*view_renderer, animation, t, cameras.At(t), view, &view_image, &times);
+      Image image = pipeline.TakeImage();
+      const std::string caption = CaptionAt(animation, t);  // the title, then when
+      composite.Compose(view_image, t, caption.substr(caption.find('\n') + 1), &image);
+      std::vector<std::pair<std::string, std::string>> meta = {
+          {"kind", JsonString("frame")}, {"view", JsonString(name)}, {"composite", "true"},
+          {"frame", std::to_string(i)},  {"t_s", JsonNumber(t)},     {"deployed", JsonNumber(animation.DeployedFraction(t))}};
+      pipeline.Submit(std::move(image), path, {}, JsonFields(meta));
+      progress.FrameDone();
+      ++written_new;
+      if (++submitted == stop_after) std::raise(SIGINT);
+    }
+    pipeline.Finish();
+    if (sel.whole() && !stop.requested()) out.RemoveStale("frames", name + "_");
+  }
   const double loop_s = SecondsSince(loop_start);
   progress.Finish();
   // the plots and their data beside the pictures, by the run that draws the figures
@@ -846,22 +991,30 @@ int RunRender(const std::vector<std::string>& args) {
                  out.root().c_str(), written_new);
     return 130;  // 128 + SIGINT, as shells report an interrupted command
   }
-  if (sel.whole()) {
-    std::printf("%s: %d frames and 3 figures per view (%zu view%s, %s) and manifest.json\n", out.root().c_str(), frames,
-                views.size(), views.size() == 1 ? "" : "s", size_text.c_str());
+  const std::string composites_text =
+      composites.empty() ? "" : ", " + std::to_string(composites.size()) + " composite" + (composites.size() == 1 ? "" : "s");
+  if (sel.whole() && views.empty()) {
+    std::printf("%s: %d frames (%s, %s) and manifest.json\n", out.root().c_str(), frames, composites_text.c_str() + 2,
+                size_text.c_str());
+  } else if (sel.whole()) {
+    std::printf("%s: %d frames and 3 figures per view (%zu view%s%s, %s) and manifest.json\n", out.root().c_str(), frames,
+                views.size(), views.size() == 1 ? "" : "s", composites_text.c_str(), size_text.c_str());
   } else {
-    std::printf("%s: %d of %d frames per view (%s; %zu view%s, %s)%s and manifest.json\n", out.root().c_str(),
-                sel.selected(), frames, sel.spec.c_str(), views.size(), views.size() == 1 ? "" : "s", size_text.c_str(),
+    std::printf("%s: %d of %d frames per view (%s; %zu view%s%s, %s)%s and manifest.json\n", out.root().c_str(),
+                sel.selected(), frames, sel.spec.c_str(), views.size(), views.size() == 1 ? "" : "s",
+                composites_text.c_str(), size_text.c_str(),
                 sel.owns_figures() ? ", 3 figures per view" : "");
   }
   if (parsed.Has("--stats")) {
-    PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(views.size()), SecondsSince(started), loop_s,
+    PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(views.size() + composites.size()),
+               SecondsSince(started), loop_s,
                depth > 0);
   }
   // the videos, from the frames on disk, once the whole animation is there
   if (sel.whole() && want_video && frames > 1) {
     std::vector<std::string> names;
     for (const ViewDesc& view : views) names.push_back(view.name.value);
+    for (const auto& c : composites) names.push_back(c.first->name.value);
     MakeVideos(&out, names, frames, video_fps, video_format, fields);
   }
   return 0;
@@ -1066,83 +1219,14 @@ int RunSolve(const std::vector<std::string>& args) {
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "solve", false));
   const AntennaAnimation animation(scene);
-  if (animation.release()) return WriteCsv(parsed, ReleaseCsv(*animation.release()));
   // the scene's own samples (every sample_interval_s from t_start_s), or N evenly over the drive
   std::vector<double> times = SceneSampleTimes(scene, animation);
-  if (parsed.Has("--samples")) {
+  if (parsed.Has("--samples") && !animation.release()) {
     const int n = ParseInt("--samples", parsed.Get("--samples"), 2, 1000000);
     times.clear();
     for (int i = 0; i < n; ++i) times.push_back(animation.TimeAt(static_cast<double>(i) / (n - 1)));
   }
-  const int samples = static_cast<int>(times.size());
-  std::string csv =
-      "t_s,theta1_deg,theta2_deg,theta3_deg,theta0_deg,x_mm,x_dot_mm_s,x_ddot_mm_s2,"
-      "theta0_dot_deg_s,theta0_ddot_deg_s2,transmission_deg,p2_x_mm,p2_y_mm,p3_x_mm,p3_y_mm,"
-      "p4_x_mm,p4_y_mm,p5_x_mm,p5_y_mm,p6_x_mm,p6_y_mm,rocker_deg,rib_moment_Nmm,"
-      "crank_torque_Nmm";
-  // the slider's holding force is unbounded at the dead centre, where a crank drive may start
-  const bool slider_drive = scene.drive.driver.value == "x";
-  csv += slider_drive ? ",slider_force_N" : "";
-  csv += scene.rope.present ? ",rope_loop_mm,rope_speed_mm_s" : "";
-  // the seven-bar ring, solved at the same instants, warm-started sample to sample
-  RingRun ring;
-  if (scene.ring.present) {
-    ring = SolveRing(scene, animation, times);
-    const RingSample& first = ring.samples.front();
-    for (std::size_t k = 0; k < first.rib_deg.size(); ++k) {
-      csv += k < static_cast<std::size_t>(scene.layout.ribs.value) ? ",ring_rib" + std::to_string(k) + "_deg"
-                                                                    : std::string(",ring_closure_deg");
-    }
-    for (std::size_t k = 0; k < first.slider_mm.size(); ++k) {
-      csv += ",ring_slider" + std::to_string(k) + "_mm,ring_slider" + std::to_string(k) + "_mm_s";
-    }
-    csv += ",ring_out_of_step_deg";
-  }
-  csv += "\n";
-  const RibLoad load = RibLoadOf(scene);
-  for (int i = 0; i < samples; ++i) {
-    const double t = times[static_cast<std::size_t>(i)];
-    const SixBarSolution solution = animation.MotionAt(t);
-    const SixBarPose& p = solution.pose;
-    const SixBarRates& v = solution.rates;
-    const SixBarStatics statics = SolveStatics(animation.geometry(), p.theta1_rad, load);
-    const double row[] = {t,
-                          p.theta1_rad / kDeg, p.theta2_rad / kDeg, p.theta3_rad / kDeg,
-                          p.theta0_rad / kDeg, p.x_mm, v.x_dot_mm_s, v.x_ddot_mm_s2,
-                          v.theta0_dot / kDeg, v.theta0_ddot / kDeg, p.transmission_rad / kDeg,
-                          p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
-                          p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
-                          p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg,
-                          statics.rib_moment_Nmm, statics.crank_torque_Nmm,
-                          statics.slider_force_N};
-    std::vector<double> values(std::begin(row), std::end(row) - (slider_drive ? 0 : 1));
-    if (scene.rope.present) {
-      // all sliders move together: dL/dt = (sum_k dL/dr_k) r_dot with r_s = p1_radius - p3.x
-      const RopeState rope = RopeStateAt(scene, animation, t);
-      values.push_back(rope.loop_length_mm);
-      values.push_back(rope.speed_ratio * -v.v_p3.x());
-    }
-    if (scene.ring.present) {
-      const RingSample& r = ring.samples[static_cast<std::size_t>(i)];
-      double spread = 0;
-      values.insert(values.end(), r.rib_deg.begin(), r.rib_deg.end());
-      for (std::size_t k = 0; k < r.slider_mm.size(); ++k) {
-        values.push_back(r.slider_mm[k]);
-        values.push_back(r.slider_mm_s[k]);
-      }
-      for (double lag : r.out_of_step_deg) spread = std::max(spread, std::abs(lag));
-      values.push_back(spread);
-    }
-    for (std::size_t c = 0; c < values.size(); ++c) {
-      // the constructor proved the drive closes with finite rates; a NaN here would be a bug
-      if (!solution.ok() || !std::isfinite(values[c])) {
-        throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);
-      }
-      csv += (c == 0 ? "" : ",") + Fixed(values[c], 6);
-    }
-    csv += "\n";
-  }
-  return WriteCsv(parsed, csv);
+  return WriteCsv(parsed, SceneData(scene, animation, times).Csv());
 }
 
 namespace {

@@ -243,6 +243,28 @@ struct LegendEntryDesc {
   SourceLoc loc;
 };
 
+// [[composite]]: an animation whose frames put a view beside (or above) plots of the scene's data
+// whose cursor follows the frame's time, under a title strip with the time and how far the ribs
+// have opened; written as frames/<name>_NNNNN.png and video/<name>.mp4 by `render`.
+// [[composite.plot]]: one plot of the panel, columns of `unfurl solve`'s CSV.
+struct CompositePlotDesc {
+  Param<std::string> x;                 // a column of the scene's data; "t_s" by default
+  Param<std::vector<std::string>> y;    // one or more columns, of one unit
+  Param<std::string> title;             // above the plot; empty: none
+  Param<std::string> y_label;           // the y axis's label without its unit; empty: from the columns
+  SourceLoc loc;
+};
+
+struct CompositeDesc {
+  Param<std::string> name;     // file-name safe, unique among views and composites
+  Param<std::string> view;     // a [[view]]'s name; the first view when absent
+  Param<std::string> layout;   // "right": plots in a column right of the view; "below": in a row under it
+  Param<double> plot_share;    // the share of the width ("right") or height ("below") the plots take
+  Param<std::string> title;    // the title strip's text; empty: the scene's title
+  std::vector<CompositePlotDesc> plots;  // at least one
+  SourceLoc loc;
+};
+
 // [render]: defaults for `unfurl render`; the command line overrides them.
 struct RenderDesc {
   Param<int> width;
@@ -275,6 +297,7 @@ struct SceneDesc {
   std::vector<LabelDesc> labels;
   std::vector<FigureDesc> figures;
   std::vector<LegendEntryDesc> legend;
+  std::vector<CompositeDesc> composites;
   RenderDesc render;
 };
 

@@ -361,6 +361,7 @@ class SceneParser {
     scene.labels = ParseLabels(root, scene);
     scene.legend = ParseLegend(root);
     scene.figures = ParseFigures(root, scene);
+    scene.composites = ParseComposites(root, scene);
     const bool release = scene.mechanism.type.value == "torsion_spring";
     for (const PartDesc& part : scene.parts) {
       const bool release_body = part.body.value.rfind("release_", 0) == 0;
@@ -378,11 +379,12 @@ class SceneParser {
  private:
   static inline const Names kSections = {"scene", "mechanism", "drive",   "layout", "load",
                                          "rope",  "ring",      "release", "render", "view",
-                                         "part",  "ring_perturbation", "reflector", "label", "legend", "figure"};
+                                         "part",  "ring_perturbation", "reflector", "label", "legend", "figure",
+                                         "composite"};
 
   static bool IsArrayOfTables(std::string_view name) {
     return name == "view" || name == "part" || name == "ring_perturbation" || name == "label" ||
-           name == "legend" || name == "figure";
+           name == "legend" || name == "figure" || name == "composite";
   }
 
   // Top-level names are tables, so the message shows them as headers: [x] or [[x]].
@@ -920,6 +922,64 @@ class SceneParser {
       figures.push_back(std::move(f));
     }
     return figures;
+  }
+
+  // [[composite]]s and their [[composite.plot]]s. Whether a plot's columns exist is the data's
+  // to say (app/composite.h checks them against the solved table), not the parser's.
+  std::vector<CompositeDesc> ParseComposites(const toml::table& root, const SceneDesc& scene) const {
+    const Names keys = {"name", "view", "layout", "plot_share", "title", "plot"};
+    const Names plot_keys = {"x", "y", "title", "y_label"};
+    Names views;
+    for (const ViewDesc& view : scene.views) views.push_back(view.name.value);
+    std::vector<CompositeDesc> composites;
+    for (const toml::table* table : ArrayOfTables(root, "composite")) {
+      TableReader r(path_, table, "[[composite]]", LocOf(path_, table->source()), keys);
+      r.RejectUnknownKeys();
+      CompositeDesc c;
+      c.loc = r.loc();
+      c.name = r.RequiredString("name");
+      // composite names become file names beside the views': frames/<name>_NNNNN.png
+      RequireSafeName(c.name, "file");
+      for (std::string_view view : views) {
+        if (view == c.name.value) {
+          Fail(c.name.loc, "composite '" + c.name.value + "' has a view's name: its frames would overwrite the view's");
+        }
+      }
+      for (const CompositeDesc& other : composites) {
+        if (other.name.value == c.name.value) Fail(c.name.loc, "composite '" + c.name.value + "' is named twice");
+      }
+      c.view = r.String("view", views.empty() ? std::string("iso") : std::string(views.front()));
+      if (r.Has("view")) RequireOneOf(c.view, "view", views);
+      c.layout = r.String("layout", "right");
+      RequireOneOf(c.layout, "layout", Names{"right", "below"});
+      c.plot_share = r.Number("plot_share", 0.4);
+      RequireClosedRange(c.plot_share, "plot_share", 0.2, 0.7);
+      c.title = r.String("title", "");
+      for (const toml::table* plot_table : r.Tables("plot", "[[composite.plot]]")) {
+        TableReader p(path_, plot_table, "[[composite.plot]]", LocOf(path_, plot_table->source()), plot_keys);
+        p.RejectUnknownKeys();
+        CompositePlotDesc plot;
+        plot.loc = p.loc();
+        plot.x = p.String("x", "t_s");
+        plot.y = p.Strings("y");
+        if (plot.y.value.empty()) {
+          Fail(p.Has("y") ? plot.y.loc : plot.loc,
+               "a [[composite.plot]] needs 'y', the columns it draws (as `unfurl solve` names them), e.g. y = [\"theta0_deg\"]");
+        }
+        plot.title = p.String("title", "");
+        plot.y_label = p.String("y_label", "");
+        c.plots.push_back(std::move(plot));
+      }
+      if (c.plots.empty()) {
+        Fail(c.loc, "composite '" + c.name.value + "' has no [[composite.plot]]: give it at least one");
+      }
+      if (c.plots.size() > 4) {
+        Fail(c.plots[4].loc, "composite '" + c.name.value + "' has " + std::to_string(c.plots.size()) +
+                                 " plots; at most 4 fit beside a view");
+      }
+      composites.push_back(std::move(c));
+    }
+    return composites;
   }
 
   std::vector<LabelDesc> ParseLabels(const toml::table& root, const SceneDesc& scene) const {
