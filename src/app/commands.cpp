@@ -764,13 +764,11 @@ int RunRender(const std::vector<std::string>& args) {
   std::vector<std::pair<const CompositeDesc*, CompositeFrame>> composites;
   for (const CompositeDesc& c : scene.composites) {
     if (parsed.Has("--view") && parsed.Get("--view") != c.name.value) continue;
-    if (!CompositeFrame::Fits(options.width, options.height)) {
-      Warn(c.loc, "composite '" + c.name.value + "': not drawn at " + std::to_string(options.width) + "x" +
-                      std::to_string(options.height) + "; plots beside a view need at least " +
-                      std::to_string(CompositeFrame::kMinWidthPx) + "x" + std::to_string(CompositeFrame::kMinHeightPx));
-      continue;
+    try {
+      composites.emplace_back(&c, CompositeFrame(c, data, scene.title.value, options.width, options.height));
+    } catch (const CompositeTooSmall& e) {
+      Warn(e.loc(), e.message());
     }
-    composites.emplace_back(&c, CompositeFrame(c, data, scene.title.value, options.width, options.height));
   }
 
   // the timeline: N frames evenly spaced from stowed to deployed; with an fps, as many as the
@@ -1104,6 +1102,17 @@ int RunCheck(const std::vector<std::string>& args) {
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "check", false));
   const AntennaAnimation animation(scene);
+  // the composites' columns, against the data they plot (at the scene's size, or the smallest)
+  if (!scene.composites.empty()) {
+    const DataTable data = SceneData(scene, animation, SceneSampleTimes(scene, animation));
+    for (const CompositeDesc& c : scene.composites) {
+      try {
+        CompositeFrame(c, data, scene.title.value, scene.render.width.value, scene.render.height.value);
+      } catch (const CompositeTooSmall& e) {
+        Warn(e.loc(), e.message());
+      }
+    }
+  }
   if (animation.release()) {
     PrintReleaseReport(scene, animation);
     return 0;

@@ -196,11 +196,6 @@ CompositeFrame::CompositeFrame(const CompositeDesc& desc, const DataTable& table
     : table_(&table), title_(desc.title.value.empty() ? std::move(scene_title) : desc.title.value),
       width_(width), height_(height) {
   const std::string composite = "composite '" + desc.name.value + "'";
-  if (!Fits(width, height)) {
-    throw InputError(desc.loc, composite + ": " + std::to_string(width) + "x" + std::to_string(height) +
-                                   " is too small for plots beside a view (at least " + std::to_string(kMinWidthPx) +
-                                   "x" + std::to_string(kMinHeightPx) + ")");
-  }
   if (table.rows.empty() || table.Column("t_s") != 0) {
     throw InputError(desc.loc, composite + ": the scene's data has no samples over time to plot");
   }
@@ -226,6 +221,13 @@ CompositeFrame::CompositeFrame(const CompositeDesc& desc, const DataTable& table
   }
   // the text's size follows the picture's height, so a 1080p composite reads as a 540p one
   const double scale = std::clamp(height / 620.0, 0.75, 2.5);
+  // every plot's columns first, so that a bad one is an error at any size
+  for (int i = 0; i < n; ++i) {
+    const CompositePlotDesc& plot = desc.plots[static_cast<std::size_t>(i)];
+    const std::string what = composite + ": plot " + std::to_string(i + 1);
+    ExpandColumns({plot.x.value}, table, plot.x.loc, what + ": x");
+    ExpandColumns(plot.y.value, table, plot.y.loc, what + ": y");
+  }
   for (int i = 0; i < n; ++i) {
     const CompositePlotDesc& plot = desc.plots[static_cast<std::size_t>(i)];
     const std::string what = composite + ": plot " + std::to_string(i + 1);
@@ -267,8 +269,15 @@ CompositeFrame::CompositeFrame(const CompositeDesc& desc, const DataTable& table
     if (quantity.empty()) quantity = ys.size() == 1 ? first.quantity : WithoutNumber(first.quantity);
     panel.spec.y.label = AxisLabel(quantity, first.unit);
     if (ys.size() == 1 || ys.size() > kMaxLegendSeries) panel.spec.legend = LegendPosition::kNone;
-    // the panel is drawn once here, so a size too small for its labels is an error now, not at a frame
-    ComputePlotLayout(panel.spec);
+    // laid out once here, so that a panel too small for its labels is found now, not at a frame
+    try {
+      ComputePlotLayout(panel.spec);
+    } catch (const InputError&) {
+      throw CompositeTooSmall(desc.loc, composite + ": not drawn at " + std::to_string(width) + "x" +
+                                            std::to_string(height) + ": plot " + std::to_string(i + 1) + "'s " +
+                                            std::to_string(panel.spec.width_px) + "x" +
+                                            std::to_string(panel.spec.height_px) + " px panel is too small for its labels");
+    }
     panels_.push_back(std::move(panel));
   }
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "core/image.h"
 #include "plot/plot.h"
 #include "scene/scene_desc.h"
@@ -41,16 +42,20 @@ ColumnMeaning MeaningOfColumn(const std::string& column);
 std::vector<std::string> ExpandColumns(const std::vector<std::string>& names, const DataTable& table,
                                        const SourceLoc& loc, const std::string& what);
 
+// A picture too small for a composite's plots beside its view: the render draws the rest and
+// warns (a thumbnail has no room for plots), where a bad column is an error.
+class CompositeTooSmall : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // One composite's layout at a picture size, and the plots it draws.
 class CompositeFrame {
  public:
-  // The smallest picture a composite is drawn at: below it the plots' text would not fit.
-  static constexpr int kMinWidthPx = 480, kMinHeightPx = 270;
-  static bool Fits(int width, int height) { return width >= kMinWidthPx && height >= kMinHeightPx; }
-
   // Checks each plot's columns against `table` and that each plot's y columns share one unit.
-  // Throws InputError at the plot's line: "composite 'NAME': plot 2: no column 'theta9_deg' in
-  // this scene's data (did you mean 'theta1_deg'?) ...". `width` x `height` must Fit.
+  // Throws InputError at the plot's line: "composite 'NAME': plot 2: y: no column 'theta9_deg' in
+  // this scene's data; did you mean 'theta1_deg'?; ...". Then lays out the picture: throws
+  // CompositeTooSmall at the composite's line when a plot's labels do not fit its panel.
   CompositeFrame(const CompositeDesc& desc, const DataTable& table, std::string scene_title, int width, int height);
 
   int ViewWidth() const { return view_w_; }
