@@ -96,13 +96,14 @@ std::vector<ViewDesc> SelectViews(const SceneDesc& scene, const ParsedArgs& pars
     if (view.name.value == name) return {view};
     names.push_back(view.name.value);
   }
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   for (const CompositeDesc& composite : scene.composites) {
     if (!composites) break;
     if (composite.name.value == name) return {};
+    known += (composite.name.value == scene.composites.front().name.value ? "; composites: " : ", ") + composite.name.value;
     names.push_back(composite.name.value);
   }
-  std::string known;
-  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
   throw InputError("--view: scene " + scene.path + " has no view '" + name + "'" +
                    DidYouMean(name, std::vector<std::string_view>(names.begin(), names.end())) +
                    " (it has: " + known + ")");
@@ -767,7 +768,8 @@ int RunRender(const std::vector<std::string>& args) {
     try {
       composites.emplace_back(&c, CompositeFrame(c, data, scene.title.value, options.width, options.height));
     } catch (const CompositeTooSmall& e) {
-      Warn(e.loc(), e.message());
+      // a thumbnail is the picture alone, as it has no labels: a warning only when asked for by name
+      if (options.height >= kMinLabelledHeightPx || parsed.Has("--view")) Warn(e.loc(), e.message());
     }
   }
 

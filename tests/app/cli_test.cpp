@@ -94,7 +94,8 @@ TEST(CliTest, BadSizeAndFrames) {
   EXPECT_EQ(r.err, "error: --at: must be in 0..1, got 1.5\n");
   r = RunUnfurl("render --view top");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso, review)\n");
+  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso, review; composites: "
+                   "deployment_plots)\n");
 }
 
 TEST(CliTest, MissingSceneFile) {

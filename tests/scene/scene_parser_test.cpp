@@ -394,10 +394,10 @@ TEST(SceneParserErrorTest, UnknownTable) {
             "s.toml:1:3: error: unknown table [[parts]]; did you mean [[part]]?");
   EXPECT_EQ(ErrorOf("[camera]\n"),
             "s.toml:1:2: error: unknown table [camera]; valid tables: scene, mechanism, drive, "
-            "layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure");
+            "layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure, composite");
   EXPECT_EQ(ErrorOf("name = \"x\"\n"),
             "s.toml:1:1: error: unknown top-level key 'name'; valid tables: scene, mechanism, "
-            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure");
+            "drive, layout, load, rope, ring, release, render, view, part, ring_perturbation, reflector, label, legend, figure, composite");
 }
 
 TEST(SceneParserErrorTest, SectionOfTheWrongKind) {
