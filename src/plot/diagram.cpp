@@ -42,6 +42,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kInk = 0.1;        // links, joints, text
 constexpr double kNoteInk = 0.25;   // angle arcs and dimensions
 constexpr double kDashGrey = 0.5;
+constexpr double kAxisInk = 0.3;    // joint axes
 constexpr double kPlateGrey = 0.9;
 constexpr double kBlockGrey = 0.82;
 constexpr double kRopeRgb[3] = {0.0, 114 / 255.0, 178 / 255.0};  // Okabe-Ito blue, as the plots'
@@ -232,6 +233,29 @@ struct Obstacles {
       points_px.push_back(c + r * Vec2(std::cos(t), -std::sin(t)));
     }
   }
+  // a filled polygon's inside, every few pixels: a label must not sit inside a block either
+  void Fill(const std::vector<Vec2>& polygon) {
+    if (polygon.size() < 3) return;
+    Vec2 lo = polygon[0], hi = polygon[0];
+    for (const Vec2& p : polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+    for (double y = lo.y() + 1.25; y < hi.y(); y += 2.5) {
+      for (double x = lo.x() + 1.25; x < hi.x(); x += 2.5) {
+        if (Inside(polygon, Vec2(x, y))) points_px.push_back(Vec2(x, y));
+      }
+    }
+  }
+  static bool Inside(const std::vector<Vec2>& polygon, const Vec2& p) {
+    bool inside = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+      const Vec2& a = polygon[i];
+      const Vec2& b = polygon[j];
+      if ((a.y() > p.y()) != (b.y() > p.y()) &&
+          p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+        inside = !inside;
+      }
+    }
+    return inside;
+  }
   int Count(const Box& box, double pad) const {
     int hits = 0;
     for (const Vec2& p : points_px) hits += box.Contains(p, pad) ? 1 : 0;
@@ -265,6 +289,14 @@ void Stroke(cairo_t* cr, DiagramStroke stroke) {
       cairo_set_source_rgb(cr, kRopeRgb[0], kRopeRgb[1], kRopeRgb[2]);
       cairo_set_line_width(cr, kRopeWidthPx);
       break;
+    case DiagramStroke::kAxis: {
+      // a centre line: long dash, gap, dot, gap
+      static const double kDashDot[4] = {11, 3, 2, 3};
+      SetInk(cr, kAxisInk);
+      cairo_set_line_width(cr, kDashedWidthPx);
+      cairo_set_dash(cr, kDashDot, 4, 0);
+      break;
+    }
   }
   cairo_stroke(cr);
   cairo_set_dash(cr, nullptr, 0, 0);
@@ -283,7 +315,7 @@ void Arrowhead(cairo_t* cr, const Vec2& tip, const Vec2& dir) {
 }
 
 // short strokes at 45 degrees on the right of a -> b (pixels), the ground's hatching
-void Hatch(cairo_t* cr, Obstacles& obstacles, const Vec2& a, const Vec2& b) {
+void Hatch(cairo_t* cr, Obstacles& obstacles, const Vec2& a, const Vec2& b, std::vector<Vec2>* drawn = nullptr) {
   const double length = (b - a).norm();
   if (length <= 0) return;
   const Vec2 u = (b - a) / length;
@@ -294,6 +326,7 @@ void Hatch(cairo_t* cr, Obstacles& obstacles, const Vec2& a, const Vec2& b) {
     cairo_move_to(cr, p.x(), p.y());
     cairo_line_to(cr, p.x() + slant.x(), p.y() + slant.y());
     obstacles.Segment(p, p + slant);
+    if (drawn != nullptr) drawn->push_back(p + slant);
   }
   SetInk(cr, kInk);
   cairo_set_line_width(cr, 1.0);
@@ -334,7 +367,7 @@ std::vector<Vec2> Fan(const Vec2& first, int steps) {
 
 Vec2 PixelDir(double angle_rad) { return Vec2(std::cos(angle_rad), -std::sin(angle_rad)); }
 
-void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
+void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout, DiagramPlacement* placement = nullptr) {
   auto px = [&](const Vec2& p) { return layout.ToPixel(p); };
   const double scale = layout.px_per_mm;
   Obstacles obstacles;
@@ -372,8 +405,9 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
 
   // construction lines first, then circles, arcs and links
   std::vector<const DiagramLine*> ordered;
-  for (const DiagramLine& l : spec.lines) if (l.stroke == DiagramStroke::kDashed) ordered.push_back(&l);
-  for (const DiagramLine& l : spec.lines) if (l.stroke != DiagramStroke::kDashed) ordered.push_back(&l);
+  auto construction = [](DiagramStroke stroke) { return stroke == DiagramStroke::kDashed || stroke == DiagramStroke::kAxis; };
+  for (const DiagramLine& l : spec.lines) if (construction(l.stroke)) ordered.push_back(&l);
+  for (const DiagramLine& l : spec.lines) if (!construction(l.stroke)) ordered.push_back(&l);
   for (const DiagramCircle& c : spec.circles) {
     const Vec2 p = px(c.centre_mm);
     const double r = c.radius_mm * scale;
@@ -424,16 +458,20 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
     const Vec2 a = px(s.guide_a_mm), b = px(s.guide_b_mm);
     cairo_move_to(cr, a.x(), a.y());
     cairo_line_to(cr, b.x(), b.y());
-    Stroke(cr, DiagramStroke::kThin);
+    Stroke(cr, s.ground ? DiagramStroke::kThin : DiagramStroke::kLink);
     obstacles.Segment(a, b);
-    Hatch(cr, obstacles, a, b);
+    if (s.ground) Hatch(cr, obstacles, a, b);
     const std::array<Vec2, 4> corners = BlockCorners(s);
+    std::vector<Vec2> block;
     for (int i = 0; i < 4; ++i) {
       const Vec2 p = px(corners[static_cast<std::size_t>(i)]);
       if (i == 0) cairo_move_to(cr, p.x(), p.y());
       else cairo_line_to(cr, p.x(), p.y());
       obstacles.Segment(p, px(corners[static_cast<std::size_t>((i + 1) % 4)]));
+      block.push_back(p);
     }
+    obstacles.Fill(block);
+    if (placement != nullptr) placement->slider_blocks_px.push_back(block);
     cairo_close_path(cr);
     SetInk(cr, kBlockGrey);
     cairo_fill_preserve(cr);
@@ -465,8 +503,11 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
       cairo_line_to(cr, r.x(), r.y());
       Stroke(cr, DiagramStroke::kThin);
       obstacles.Segment(p, tl), obstacles.Segment(p, tr), obstacles.Segment(l, r);
+      obstacles.Fill({p, tl, tr});
       // hatching on the far side of the base: right of r -> l is away from the joint
-      Hatch(cr, obstacles, r, l);
+      std::vector<Vec2> symbol = {p, tl, tr, l, r};
+      Hatch(cr, obstacles, r, l, &symbol);
+      if (placement != nullptr) placement->ground_symbols_px.push_back(symbol);
     }
     cairo_new_sub_path(cr);
     cairo_arc(cr, p.x(), p.y(), kJointRadiusPx, 0, 2 * kPi);
@@ -500,6 +541,11 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
     cairo_set_line_width(cr, kNoteWidthPx);
     cairo_stroke(cr);
     obstacles.Arc(p, r, from, to);
+    if (placement != nullptr) {
+      Obstacles arc;
+      arc.Arc(p, r, from, to);
+      placement->angle_arcs_px.push_back(arc.points_px);
+    }
     // the arrowhead along the arc's tangent at its end, set back so its tip touches the end ray
     const double sense = to >= from ? 1 : -1;
     const Vec2 tip = p + r * PixelDir(to);
@@ -584,6 +630,7 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout) {
       if (cost < best_cost) best_cost = cost, best = box;
     }
     placed.push_back(best);
+    if (placement != nullptr) placement->labels.push_back({job.text, best.x0, best.y0, best.x1, best.y1});
     SetInk(cr, kInk);
     cairo_move_to(cr, best.x0 + 1, best.y0 + line.ascent);
     cairo_show_text(cr, job.text.c_str());
@@ -614,6 +661,21 @@ DiagramLayout ComputeDiagramLayout(const DiagramSpec& spec) {
   Validate(spec);
   CairoPtr cr = MeasuringContext(spec);
   return ComputeLayout(cr.get(), spec);
+}
+
+DiagramPlacement PlaceDiagram(const DiagramSpec& spec) {
+  Validate(spec);
+  // drawn on a surface of the PNG's size, so text is measured and placed as in the PNG
+  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, spec.width_px, spec.height_px));
+  if (cairo_surface_status(surface.get()) != CAIRO_STATUS_SUCCESS) {
+    CairoFail(spec, cairo_surface_status(surface.get()));
+  }
+  CairoPtr cr(cairo_create(surface.get()));
+  CheckCairo(spec, cr.get());
+  DiagramPlacement placement;
+  placement.layout = ComputeLayout(cr.get(), spec);
+  Draw(cr.get(), spec, placement.layout, &placement);
+  return placement;
 }
 
 std::vector<std::uint8_t> RenderDiagramPng(const DiagramSpec& spec) {

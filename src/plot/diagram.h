@@ -1,5 +1,6 @@
 // Line drawings of planar linkages as plain data in, file bytes out (PNG, SVG, CSV): links, joints,
-// ground, sliders, pulleys, angle arcs and dimension lines, for the thesis's Figs 3.1, 3.2, A.1, A.2.
+// ground, sliders, pulleys, joint axes, angle arcs and dimension lines, for the thesis's Figs 3.1,
+// 3.2, 4.1, A.1, A.2.
 // Knows points and labels, no mechanism: the app builds the description from a solved pose.
 #pragma once
 
@@ -17,6 +18,7 @@ enum class DiagramStroke {
   kThin,    // a pulley, a guide: medium, dark
   kDashed,  // a construction line (ground link, reference direction): thin, grey, dashed
   kRope,    // a rope: medium, blue
+  kAxis,    // a joint's axis (a centre line): thin, dark, dash-dot
 };
 
 // A straight line from a to b, mm in the drawing's frame (+y up), with an optional label placed
@@ -32,7 +34,8 @@ struct DiagramPlate {
   std::vector<Eigen::Vector2d> points_mm;
 };
 
-// A pin joint: a small open circle with its label beside it. A ground joint also gets the ground
+// A pin joint: a small open circle with its label beside it (a revolute's axis in the drawing's
+// plane: a kAxis line through it). A ground joint also gets the ground
 // symbol (a triangle to a hatched base) on the side `ground_direction_rad` (from +x, ccw) points to.
 struct DiagramJoint {
   Eigen::Vector2d p_mm = Eigen::Vector2d::Zero();
@@ -42,13 +45,15 @@ struct DiagramJoint {
 };
 
 // A slider block centred on p, its sides along `direction_rad`, on a guide from guide_a to guide_b
-// hatched on the guide's right-hand side (below, for a guide along +x).
+// hatched on the guide's right-hand side (below, for a guide along +x) when the guide is ground;
+// a guide on a moving link (`ground` false) is drawn as a link, unhatched.
 struct DiagramSlider {
   Eigen::Vector2d p_mm = Eigen::Vector2d::Zero();
   double direction_rad = 0;
   double length_mm = 30, height_mm = 16;
   Eigen::Vector2d guide_a_mm = Eigen::Vector2d::Zero(), guide_b_mm = Eigen::Vector2d::Zero();
   std::string label;
+  bool ground = true;
 };
 
 // A circle (a pulley, a hub's outline) with an optional label beside it.
@@ -130,6 +135,27 @@ std::vector<std::uint8_t> RenderDiagramPng(const DiagramSpec& spec);
 // The drawing as an SVG 1.1 document, width_px x height_px pt, text as glyph outlines; the title in
 // <title> and every label's text in <desc>, for search. Deterministic. Throws as RenderDiagramPng.
 std::string RenderDiagramSvg(const DiagramSpec& spec);
+
+// A label as drawn: its text and its box, pixels (origin top-left, y down).
+struct DiagramLabelBox {
+  std::string text;
+  double x0_px = 0, y0_px = 0, x1_px = 0, y1_px = 0;
+};
+
+// Where RenderDiagramPng puts things, pixels, for checks that labels and symbols keep clear of one
+// another: every label's box (joints' first, then circles', lines', sliders', angles', dimensions',
+// texts'), each slider block's corners, each ground joint's symbol (the points of its triangle,
+// base and hatching, in the order of the joints), and each angle's arc (points along it).
+struct DiagramPlacement {
+  DiagramLayout layout;
+  std::vector<DiagramLabelBox> labels;
+  std::vector<std::vector<Eigen::Vector2d>> slider_blocks_px;
+  std::vector<std::vector<Eigen::Vector2d>> ground_symbols_px;
+  std::vector<std::vector<Eigen::Vector2d>> angle_arcs_px;
+};
+
+// The placement RenderDiagramPng draws. Throws as RenderDiagramPng.
+DiagramPlacement PlaceDiagram(const DiagramSpec& spec);
 
 // The labelled points behind the drawing as CSV ("label,x_mm,y_mm"): joints, then sliders, then
 // labelled circles' centres, numbers as FormatShortest writes them. Throws as RenderDiagramPng.

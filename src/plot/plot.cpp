@@ -30,6 +30,7 @@ constexpr double kTickGapPx = 4;      // tick mark to its label
 constexpr double kLabelGapPx = 8;     // tick labels to the axis label
 constexpr double kLegendInsetPx = 10; // legend box from the plot area's corner
 constexpr double kLegendPadPx = 8;
+constexpr double kLegendClearPx = 8;   // data this near the legend's box counts as hidden by it
 constexpr double kLegendSamplePx = 28;  // the length of the line drawn next to each label
 constexpr double kLegendSampleGapPx = 8;
 constexpr double kMinPlotAreaPx = 32;
@@ -317,7 +318,11 @@ void DrawLegend(cairo_t* cr, const PlotSpec& spec, const PlotLayout& layout) {
     Box candidate = box;
     candidate.x = xs[corner % 2];
     candidate.y = ys[corner / 2];
-    const std::size_t hidden = DataUnder(spec, layout, candidate);
+    // a line that grazes the box's edge reads as under it too: count a few pixels round it
+    Box reach = candidate;
+    reach.x -= kLegendClearPx * s, reach.y -= kLegendClearPx * s;
+    reach.w += 2 * kLegendClearPx * s, reach.h += 2 * kLegendClearPx * s;
+    const std::size_t hidden = DataUnder(spec, layout, reach);
     if (hidden < best) {
       best = hidden;
       box.x = candidate.x;

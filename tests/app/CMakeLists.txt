@@ -20,3 +20,8 @@ target_link_libraries(frame_pipeline_test PRIVATE Threads::Threads)
 # long renders: progress, shards and assemble, --frames A:B, resume, video
 unfurl_test(long_render_gl_test long_render_gl_test.cpp unfurl_output)
 add_dependencies(long_render_gl_test unfurl)
+# the scenes' plots and diagrams (src/app is a program, so their sources are compiled in)
+unfurl_test(plot_files_test plot_files_test.cpp unfurl_scene unfurl_animate unfurl_output unfurl_plot)
+target_sources(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/plot_files.cpp
+                                       ${PROJECT_SOURCE_DIR}/src/app/scene_sampling.cpp)
+target_include_directories(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src)

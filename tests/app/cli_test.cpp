@@ -377,17 +377,18 @@ TEST(CliTest, PlotWritesPngSvgAndCsvAndKeepsTheManifestWhole) {
   WriteText(dir / "manifest.json", "");  // an empty earlier manifest is no obstacle
   const RunResult r = RunUnfurl("plot scenes/seven_bar.toml --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, dir.string() + ": 13 plots (PNG and SVG) with their data (CSV) and manifest.json\n");
-  // the mechanism diagrams beside them (Figs 3.1, 3.2, A.1, A.2), their points as CSV
-  for (const char* name : {"fig3_1_configuration", "fig3_2_dimensions", "figA_1_rope_pulley", "figA_2_pulley_angles"}) {
+  EXPECT_EQ(r.out, dir.string() + ": 15 plots (PNG and SVG) with their data (CSV) and manifest.json\n");
+  // the mechanism diagrams beside them (Figs 3.1, 3.2, 4.1, A.1, A.2), their points as CSV
+  for (const char* name : {"fig3_1_configuration", "fig3_2_dimensions", "fig4_1_seven_bar", "figA_1_rope_pulley",
+                           "figA_2_pulley_angles"}) {
     EXPECT_GT(ReadPng((dir / "plots" / (std::string(name) + ".png")).string()).width, 0) << name;
     EXPECT_EQ(ReadText(dir / "plots" / (std::string(name) + ".svg")).rfind("<?xml", 0), 0u) << name;
     EXPECT_EQ(ReadText(dir / "data" / (std::string(name) + ".csv")).rfind("label,x_mm,y_mm\n", 0), 0u) << name;
   }
   EXPECT_NE(ReadText(dir / "plots" / "fig3_2_dimensions.svg").find("L₀ = 60 mm"), std::string::npos);
-  for (const char* name : {"fig3_3_displacement", "velocity", "link_lengths", "x_acceleration",
-                           "theta0_acceleration", "fig3_12_torque", "rope_speed", "fig4_5_slider_position",
-                           "fig4_6_slider_velocity"}) {
+  for (const char* name : {"fig3_3_displacement", "a3_velocity", "a3_link_lengths", "a3_acceleration",
+                           "a3_x_acceleration", "a3_theta0_acceleration", "fig3_12_torque", "rope_speed",
+                           "fig4_5_slider_position", "fig4_6_slider_velocity"}) {
     const Image png = ReadPng((dir / "plots" / (std::string(name) + ".png")).string());
     EXPECT_EQ(png.width, 960) << name;
     EXPECT_EQ(ReadText(dir / "plots" / (std::string(name) + ".svg")).rfind("<?xml", 0), 0u) << name;
@@ -402,6 +403,7 @@ TEST(CliTest, PlotWritesPngSvgAndCsvAndKeepsTheManifestWhole) {
   const RunResult six = RunUnfurl("plot scenes/six_bar_linkage.toml --out " + (dir / "linkage").string());
   ASSERT_EQ(six.exit_code, 0) << six.err;
   EXPECT_FALSE(std::filesystem::exists(dir / "linkage" / "plots" / "fig4_5_slider_position.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "linkage" / "plots" / "fig4_1_seven_bar.png"));
   EXPECT_TRUE(std::filesystem::exists(dir / "linkage" / "plots" / "fig3_3_displacement.svg"));
 }
 

@@ -104,9 +104,9 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
     ++count;
   }
   // 4 frames, 3 figures and a video of each of the two views (iso, review), and the PNG, SVG and CSV
-  // of the six-bar's 7 plots and 4 diagrams, as `unfurl plot` writes them
+  // of the six-bar's 8 plots and 4 diagrams, as `unfurl plot` writes them
   // and the scene's three [[figure]]s (Figs 3.4-3.6)
-  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4) + 3);
+  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (8 + 4) + 3);
   EXPECT_NE(manifest.find("{\"path\": \"plots/fig3_1_configuration.svg\", "), std::string::npos);
   EXPECT_NE(manifest.find("\"kind\": \"data\", \"name\": \"fig3_3_displacement\"}"), std::string::npos);
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -101,6 +102,65 @@ TEST(DiagramTest, ALongerLinkMovesTheDrawing) {
 
 TEST(DiagramTest, CsvListsTheLabelledPoints) {
   EXPECT_EQ(DiagramCsv(FourBar()).rfind("label,x_mm,y_mm\np₁,0,0\np₄,21.74", 0), 0u);
+}
+
+bool BoxesOverlap(const DiagramLabelBox& a, const DiagramLabelBox& b) {
+  return std::min(a.x1_px, b.x1_px) > std::max(a.x0_px, b.x0_px) && std::min(a.y1_px, b.y1_px) > std::max(a.y0_px, b.y0_px);
+}
+
+bool BoxHitsPolygon(const DiagramLabelBox& box, const std::vector<Eigen::Vector2d>& polygon) {
+  Eigen::Vector2d lo = polygon[0], hi = polygon[0];
+  for (const Eigen::Vector2d& p : polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return std::min(box.x1_px, hi.x()) > std::max(box.x0_px, lo.x()) && std::min(box.y1_px, hi.y()) > std::max(box.y0_px, lo.y());
+}
+
+// a joint at a slider block's centre (the six-bar's p3): its label goes outside the block, though
+// no stroke crosses the block's inside; the placement lists the block and the ground symbols
+TEST(DiagramTest, AJointLabelKeepsOutOfItsSliderBlock) {
+  DiagramSpec spec;
+  spec.title = "slider";
+  spec.width_px = 400;
+  spec.height_px = 300;
+  DiagramSlider slider;
+  slider.p_mm = Eigen::Vector2d(100, 0);
+  slider.length_mm = 60;
+  slider.height_mm = 40;
+  slider.guide_a_mm = Eigen::Vector2d(0, -20);
+  slider.guide_b_mm = Eigen::Vector2d(200, -20);
+  spec.sliders = {slider};
+  spec.lines = {{Eigen::Vector2d(0, 60), Eigen::Vector2d(100, 0), DiagramStroke::kLink, ""}};
+  spec.joints = {{Eigen::Vector2d(100, 0), "p₃"}, {Eigen::Vector2d(0, 60), "p₂", true, M_PI}};
+  const DiagramPlacement placement = PlaceDiagram(spec);
+  ASSERT_EQ(placement.slider_blocks_px.size(), 1u);
+  ASSERT_EQ(placement.ground_symbols_px.size(), 1u);
+  ASSERT_EQ(placement.labels.size(), 2u);
+  EXPECT_EQ(placement.labels[0].text, "p₃");
+  EXPECT_FALSE(BoxHitsPolygon(placement.labels[0], placement.slider_blocks_px[0]));
+  // the ground symbol lies on the side it was asked for: left of p2
+  for (const Eigen::Vector2d& q : placement.ground_symbols_px[0]) {
+    EXPECT_LE(q.x(), placement.layout.ToPixel(Eigen::Vector2d(0, 60)).x() + 1e-9);
+  }
+  EXPECT_FALSE(BoxesOverlap(placement.labels[0], placement.labels[1]));
+}
+
+// an axis is a dash-dot centre line: dark pixels along it with gaps
+TEST(DiagramTest, AnAxisIsADashDotLine) {
+  DiagramSpec spec = FourBar();
+  spec.lines.push_back({Eigen::Vector2d(-50, 150), Eigen::Vector2d(250, 150), DiagramStroke::kAxis, ""});
+  const DiagramLayout layout = ComputeDiagramLayout(spec);
+  const Image image = DecodePng(RenderDiagramPng(spec), "axis.png");
+  const double y = layout.ToPixel(Eigen::Vector2d(0, 150)).y();
+  int ink = 0, gaps = 0;
+  bool last = false;
+  for (double x = layout.ToPixel(Eigen::Vector2d(0, 150)).x(); x < layout.ToPixel(Eigen::Vector2d(200, 150)).x(); x += 1) {
+    const std::uint8_t* c = image.Pixel(static_cast<int>(x), static_cast<int>(y));
+    const bool dark = c[0] < 200;
+    ink += dark ? 1 : 0;
+    gaps += (last && !dark) ? 1 : 0;
+    last = dark;
+  }
+  EXPECT_GT(ink, 50);
+  EXPECT_GT(gaps, 10);  // a gap every 19 px
 }
 
 TEST(DiagramTest, BadInputIsAnErrorNamingTheDiagram) {
