@@ -31,10 +31,11 @@ Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<d
   return series;
 }
 
-// One look for every plot: the x axis spans the data exactly (a drive from its first sample to its
-// last, not to the next round number), the y axis is the data's widened to whole ticks.
+// One look for every plot: with `tight_x` the x axis spans the data exactly (a drive from its first
+// sample to its last, not to the next round number), else it and the y axis are the data's widened
+// to whole ticks.
 PlotSpec MakePlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                  std::vector<Series> series) {
+                  std::vector<Series> series, bool tight_x = true) {
   PlotSpec spec;
   spec.title = title;
   spec.x.label = x_label;
@@ -44,7 +45,7 @@ PlotSpec MakePlot(const std::string& title, const std::string& x_label, const st
   for (const Series& s : spec.series) {
     for (double v : s.x) lo = std::min(lo, v), hi = std::max(hi, v);
   }
-  if (lo < hi) spec.x.min = lo, spec.x.max = hi;
+  if (tight_x && lo < hi) spec.x.min = lo, spec.x.max = hi;
   return spec;
 }
 
@@ -150,14 +151,27 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
 // ring's, against the drive as `solve` samples it
 std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene, const AntennaAnimation& animation) {
   const std::vector<double> times = SceneSampleTimes(scene, animation);
+  // the rates at the move's first and last instants are the move's own (its limits from inside),
+  // not the holds' zero: a constant-rate drive starts and stops at once, and a line dropped to zero
+  // within one sample is no motion the mechanism makes
+  const DriveMotion& drive_motion = animation.drive();
+  const double inset_s = 1e-9 * (drive_motion.t_end_s - drive_motion.t_start_s);
+  std::vector<double> rate_times;
+  for (double time : times) {
+    if (std::abs(time - drive_motion.t_start_s) <= inset_s) time = drive_motion.t_start_s + inset_s;
+    if (std::abs(time - drive_motion.t_end_s) <= inset_s) time = drive_motion.t_end_s - inset_s;
+    rate_times.push_back(time);
+  }
 
   // the columns the plots draw, sampled as `solve` samples them
   const RibLoad load = RibLoadOf(scene);
   std::vector<double> t, theta1, theta0, x, x_dot, x_ddot, theta0_dot, theta0_ddot, torque, rope_speed;
   std::vector<std::vector<double>> lengths(6);
-  for (double time : times) {
-    const SixBarSolution m = animation.MotionAt(time);
-    const SixBarPose& p = m.pose;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double time = times[i];
+    const SixBarSolution m = animation.MotionAt(rate_times[i]);
+    const SixBarSolution at = animation.MotionAt(time);
+    const SixBarPose& p = at.pose;
     t.push_back(time);
     theta1.push_back(p.theta1_rad / kDeg);
     theta0.push_back(p.theta0_rad / kDeg);
@@ -184,7 +198,7 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
                    MakePlot("Displacement relationship: output angle against slider position (thesis Fig. 3.3)",
                             "x (mm)", "θ₀ (°)", {MakeSeries(drive, x, theta0)})});
   plots.push_back({"a3_velocity", MakePlot("Velocity relationship: output against slider velocity (App. A.3)",
-                                           "ẋ (mm/s)", "dθ₀/dt (°/s)", {MakeSeries(drive, x_dot, theta0_dot)})});
+                                           "ẋ (mm/s)", "dθ₀/dt (°/s)", {MakeSeries(drive, x_dot, theta0_dot)}, false)});
   const char* names[6] = {"L₆ = |p₁p₆|", "L₄ = |p₄p₅|", "L₁ = |p₁p₄|", "L₅ = |p₅p₆|", "L₂ = |p₂p₃|", "L₀ = |p₁p₂|"};
   std::vector<Series> length_series;
   for (int k = 0; k < 6; ++k) length_series.push_back(MakeSeries(names[k], theta1, lengths[static_cast<std::size_t>(k)]));
@@ -193,7 +207,7 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
   LegendRoomAbove(&link_lengths, 0.0, 0.45);
   plots.push_back({"a3_link_lengths", std::move(link_lengths)});
   plots.push_back({"a3_acceleration", MakePlot("Acceleration relationship: output against slider acceleration (App. A.3)",
-                                               "ẍ (mm/s²)", "d²θ₀/dt² (°/s²)", {MakeSeries(drive, x_ddot, theta0_ddot)})});
+                                               "ẍ (mm/s²)", "d²θ₀/dt² (°/s²)", {MakeSeries(drive, x_ddot, theta0_ddot)}, false)});
   plots.push_back({"a3_x_acceleration", MakePlot("Slider acceleration over the drive (App. A.3)", "t (s)", "ẍ (mm/s²)",
                                                  {MakeSeries(drive, t, x_ddot)})});
   plots.push_back({"a3_theta0_acceleration", MakePlot("Output angular acceleration over the drive (App. A.3)", "t (s)",
@@ -203,17 +217,20 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
                             "τ at p₁, counter-clockwise positive (N·mm)",
                             {MakeSeries(load.gravity ? "rib under gravity, no counterweight" : "zero g", theta1, torque)})});
   if (scene.rope.present) {
-    plots.push_back({"rope_speed", MakePlot("Rope speed at the drum (App. A.2)", "t (s)", "dL_r/dt (mm/s)",
-                                            {MakeSeries("rate of the loop's length", t, rope_speed)})});
+    plots.push_back({"rope_speed", MakePlot("Rate of the rope loop's length at the drum (App. A.2)", "t (s)", "dL/dt (mm/s)",
+                                            {MakeSeries("loop length L; negative: the drum winds rope in", t, rope_speed)})});
   }
   if (scene.ring.present) {
-    const RingRun ring = SolveRing(scene, animation, times);
+    const RingRun ring = SolveRing(scene, animation, rate_times);
     std::vector<double> slider, slider_rate;
     for (std::size_t i = 0; i < ring.samples.size(); ++i) {
       slider.push_back(ring.samples[i].slider_mm.front());
       slider_rate.push_back(ring.samples[i].slider_mm_s.front());
     }
-    const std::string loops = "loop 0 (all " + std::to_string(animation.ring()->ribs) + " loops alike)";
+    // a nominal ring's loops all move alike; a perturbed one's differ, and loop 0 is one of them
+    const std::string loops = scene.ring.perturbations.empty()
+                                  ? "loop 0 (all " + std::to_string(animation.ring()->ribs) + " loops alike)"
+                                  : "loop 0";
     plots.push_back({"fig4_5_slider_position",
                      MakePlot("Position of the seven-bar's slider against time (thesis Fig. 4.5)", "t (s)",
                               "slider position s = |AB| (mm)", {MakeSeries(loops, t, slider)})});
@@ -521,7 +538,7 @@ DiagramSpec SevenBarDiagram(const SevenBarParams& params, double beta_rad) {
   axis(b, top_dir(loop.u4_W), "u₄");
   // the leg's length is the slider's position s; the U centres stand o_m off their ribs' planes
   spec.dimensions.push_back({a, b, -30, "s = |AB| = " + mm(loop.leg_length_mm)});
-  if (params.mount_offset_mm > 0) spec.dimensions.push_back({a, m0, -18, "o_m = " + mm(params.mount_offset_mm)});
+  if (params.mount_offset_mm > 0) spec.dimensions.push_back({a, m0, -18, "oₘ = " + mm(params.mount_offset_mm)});
   spec.texts.push_back({Vector2d(0, -48), "seen along the hub axis"});
 
   // --- rib 0's radial plane: the hub axis, the hinge, the rib at beta to its mount A
@@ -541,7 +558,7 @@ DiagramSpec SevenBarDiagram(const SevenBarParams& params, double beta_rad) {
   axis(s_a, side_dir(loop.u1_W), "u₁");
   axis(s_a, side_dir(loop.n_W), "u₂");
   spec.angles.push_back({s_h, 0, beta_rad, 60, "β = " + Fixed(beta_rad / kDeg, 1) + "°"});
-  spec.dimensions.push_back({s_h, s_m, 22, "d_m = " + mm(params.mount_distance_mm)});
+  spec.dimensions.push_back({s_h, s_m, 22, "dₘ = " + mm(params.mount_distance_mm)});
   spec.dimensions.push_back({s_axis, s_h, 26, mm(params.hinge_radius_mm)});
   spec.texts.push_back({s_axis + Vector2d(0, 104), "hub axis"});
   spec.texts.push_back({s_h + Vector2d(rib_reach * 0.45, -40), "rib 0's radial plane"});

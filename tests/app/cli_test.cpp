@@ -386,6 +386,11 @@ TEST(CliTest, PlotWritesPngSvgAndCsvAndKeepsTheManifestWhole) {
     EXPECT_EQ(ReadText(dir / "data" / (std::string(name) + ".csv")).rfind("label,x_mm,y_mm\n", 0), 0u) << name;
   }
   EXPECT_NE(ReadText(dir / "plots" / "fig3_2_dimensions.svg").find("L₀ = 60 mm"), std::string::npos);
+  // Fig. 4.1 with the scene's ring: the mount 400 mm along the rib, 25 mm off its plane
+  const std::string fig4_1 = ReadText(dir / "plots" / "fig4_1_seven_bar.svg");
+  EXPECT_NE(fig4_1.find("dₘ = 400 mm"), std::string::npos);
+  EXPECT_NE(fig4_1.find("oₘ = 25 mm"), std::string::npos);
+  EXPECT_EQ(ReadText(dir / "data" / "fig4_1_seven_bar.csv").rfind("label,x_mm,y_mm\np₆,", 0), 0u);
   for (const char* name : {"fig3_3_displacement", "a3_velocity", "a3_link_lengths", "a3_acceleration",
                            "a3_x_acceleration", "a3_theta0_acceleration", "fig3_12_torque", "rope_speed",
                            "fig4_5_slider_position", "fig4_6_slider_velocity"}) {

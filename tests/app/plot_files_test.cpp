@@ -88,7 +88,7 @@ TEST(PlotFilesTest, SevenBarDiagramIsTheRingAtTheDrawnInstant) {
   // its radius from the hub axis, level with it
   bool saw_dm = false, saw_radius = false;
   for (const DiagramDimension& d : spec->dimensions) {
-    if (d.text.rfind("d_m = ", 0) == 0) {
+    if (d.text.rfind("dₘ = ", 0) == 0) {
       saw_dm = true;
       EXPECT_NEAR((d.b_mm - d.a_mm).norm(), ring.mount_distance_mm, 1e-9);
       EXPECT_NEAR(std::atan2(d.b_mm.y() - d.a_mm.y(), d.b_mm.x() - d.a_mm.x()), beta_rad, 1e-6);
