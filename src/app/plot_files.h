@@ -34,7 +34,9 @@ std::vector<std::string> ScenePlotNames(const SceneDesc& scene, const AntennaAni
 std::vector<std::string> SceneDiagramNames(const SceneDesc& scene, const AntennaAnimation& animation);
 
 // One plot of the scene by its name (ScenePlotNames), as PlotFiles draws it, to redraw with a
-// cursor_x or at another size; nullopt for a name the scene does not plot. Throws as PlotFiles.
+// cursor_x or at another size; nullopt for a name the scene does not plot. It builds every plot of
+// the scene (the ring's solve too), so for a cursor that moves call it once and change cursor_x.
+// Throws as PlotFiles.
 std::optional<PlotSpec> ScenePlotSpec(const SceneDesc& scene, const AntennaAnimation& animation,
                                       const std::string& name);
 
