@@ -20,8 +20,8 @@ namespace unfurl {
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
-
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
 
 Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<double> y) {
   Series series;
@@ -459,7 +459,6 @@ DiagramSpec RopeSpanDiagram(const RopeState& rope) {
 DiagramSpec SevenBarDiagram(const SevenBarParams& params, double beta_rad) {
   using Eigen::Vector2d;
   using Eigen::Vector3d;
-  const double kPi = 3.14159265358979323846;
   const SevenBarLoopPose loop = SymmetricLoopPose(params, 0, beta_rad);
   const Eigen::Isometry3d X_W_rib0 = RibPose(params, 0, beta_rad), X_W_rib1 = RibPose(params, 1, beta_rad);
   const double half_bay = kPi / params.ribs;
@@ -488,8 +487,7 @@ DiagramSpec SevenBarDiagram(const SevenBarParams& params, double beta_rad) {
   spec.height_px = 720;
   spec.margin_px = 44;
   // an axis through a joint: a centre line at its projected length, named at its far end
-  auto axis = [&](const Vector2d& p, const Vector2d& direction, const std::string& name) {
-    const double half = 30;
+  auto axis = [&](const Vector2d& p, const Vector2d& direction, const std::string& name, double half = 30) {
     if (direction.norm() < 0.15) return;  // seen end-on: the joint's circle alone
     spec.lines.push_back({p - half * direction, p + half * direction, DiagramStroke::kAxis, ""});
     if (!name.empty()) spec.texts.push_back({p + (half + 8) * direction, name});
@@ -530,8 +528,10 @@ DiagramSpec SevenBarDiagram(const SevenBarParams& params, double beta_rad) {
   spec.joints.push_back({h1, "p₆′", true, std::atan2(-h1.y(), -h1.x()) - 0.35});
   spec.joints.push_back({a, "A", false, 0});
   spec.joints.push_back({b, "B", false, 0});
-  axis(h0, top_dir(X_W_rib0.linear().col(2)), "");
-  axis(h1, top_dir(X_W_rib1.linear().col(2)), "");
+  // the hinges' axes short enough not to cross each other between the hinges
+  const double hinge_axis = 0.4 * (h1 - h0).norm();
+  axis(h0, top_dir(X_W_rib0.linear().col(2)), "", hinge_axis);
+  axis(h1, top_dir(X_W_rib1.linear().col(2)), "", hinge_axis);
   axis(a, top_dir(loop.u1_W), "u₁");
   axis(a, top_dir(loop.n_W), "u₂");
   axis(b, top_dir(loop.n_W), "u₃");
@@ -586,7 +586,7 @@ std::vector<std::pair<std::string, DiagramSpec>> SixBarDiagrams(const SceneDesc&
   }
   if (animation.ring()) {
     // the ring's ribs at the six-bar's rib angle at the drive's midpoint, as SolveRing drives them
-    diagrams.push_back({"fig4_1_seven_bar", SevenBarDiagram(*animation.ring(), 3.14159265358979323846 - mid.rocker_rad)});
+    diagrams.push_back({"fig4_1_seven_bar", SevenBarDiagram(*animation.ring(), kPi - mid.rocker_rad)});
   }
   return diagrams;
 }
