@@ -60,6 +60,16 @@ void LegendRoomAbove(PlotSpec* spec, double lo, double share) {
   spec->y.max = hi + share * (hi - lo);
 }
 
+// room below the data, so that a line along its least value is not hidden by the x axis: the y
+// axis from `share` of the data's span below its least value (its top the data's, widened)
+void RoomBelow(PlotSpec* spec, double share) {
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  for (const Series& s : spec->series) {
+    for (double v : s.y) lo = std::min(lo, v), hi = std::max(hi, v);
+  }
+  if (lo < hi) spec->y.min = lo - share * (hi - lo);
+}
+
 // The release's plots against time. Up to eight ribs: every rib. More (the 48-rib antenna): the
 // envelope over all ribs (thin grey, its least and greatest value at each instant) with rib 0, the
 // rib whose rope pulls hardest and the rib that latches last drawn over it.
@@ -138,10 +148,14 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
     series.x.resize(n);
     series.y.resize(n);
   }
-  return {{"release_angle", MakePlot("Rib angle during the torsion-spring release" + note, "t (s)",
-                                     "rib elevation (°)", series_of(angle))},
-          {"release_tension", MakePlot("Rope tension during the release" + note, "t (s)", "rope tension T (N)",
-                                       series_of(tension))},
+  PlotSpec angle_plot = MakePlot("Rib angle during the torsion-spring release" + note, "t (s)", "rib elevation (°)",
+                                 series_of(angle));
+  PlotSpec tension_plot = MakePlot("Rope tension during the release" + note, "t (s)", "rope tension T (N)",
+                                   series_of(tension));
+  // a latched rib (0 deg) and a slack rope (0 N) stay in sight above the axis
+  for (PlotSpec* spec : {&angle_plot, &tension_plot, &start}) RoomBelow(spec, 0.04);
+  return {{"release_angle", std::move(angle_plot)},
+          {"release_tension", std::move(tension_plot)},
           {"release_tension_start", start},
           {"release_energy", MakePlot("Energy of each rib: kinetic + spring + gravity" + note, "t (s)",
                                       "energy (N·mm)", series_of(energy))}};
@@ -315,7 +329,8 @@ DiagramSpec SixBarDiagram(const SixBarGeometry& g, const SixBarPose& pose, doubl
   spec.sliders.push_back(slider);
 
   // joints; p1 and p6 are fixed to the hub
-  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0});
+  // p1's ground symbol also keeps off the extension line of C2's dimension, straight down from p1
+  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0, -1.5707963267948966});
   // p6's ground symbol also keeps out of the sector theta0's arc sweeps (240 degrees and more)
   std::vector<double> at_p6 = {p.rocker_rad, DirectionOf(p.p6_mm, p.p1_mm), -1.5707963267948966, theta0_ref};
   for (int k = 1; k < 16; ++k) at_p6.push_back(theta0_ref + p.theta0_rad * k / 16);
