@@ -160,6 +160,37 @@ TEST(PlotTest, LegendAppearsOnlyForLabelledSeries) {
   EXPECT_EQ(RenderPlotPng(spec), none);
 }
 
+// a line that rises at the right edge of the plot, just beside the top-right corner's legend box
+// (as Fig. 3.3's d2theta0/dt2 does at the drive's end), counts as under it: the legend goes top left
+TEST(PlotTest, LegendKeepsClearOfALineGrazingItsCorner) {
+  PlotSpec spec;
+  spec.title = "spike";
+  spec.x.label = "t (s)";
+  spec.y.label = "a (mm/s²)";
+  spec.x.min = 0, spec.x.max = 10;
+  spec.y.min = 0, spec.y.max = 10;
+  Series s;
+  s.label = "spike at the end";
+  s.x = {0, 9.0, 9.95, 10};
+  s.y = {1, 1, 10, 0};
+  spec.series = {s};
+  spec.width_px = 600;
+  spec.height_px = 400;
+  const PlotLayout layout = ComputePlotLayout(spec);
+  const Image with = DecodePng(RenderPlotPng(spec), "with.png");
+  spec.legend = LegendPosition::kNone;
+  const Image without = DecodePng(RenderPlotPng(spec), "without.png");
+  auto differs = [&](double x0, double x1) {
+    int n = 0;
+    for (double y = layout.top_px + 12; y < layout.top_px + 30; y += 1) {
+      for (double x = x0; x < x1; x += 1) n += PixelAt(with, x, y)[0] != PixelAt(without, x, y)[0] ? 1 : 0;
+    }
+    return n;
+  };
+  EXPECT_GT(differs(layout.left_px + 12, layout.left_px + 80), 20);   // the legend, top left
+  EXPECT_EQ(differs(layout.right_px - 120, layout.right_px - 14), 0);  // not top right
+}
+
 TEST(PlotTest, PngBytesAreDeterministic) {
   PlotSpec spec = Curve();
   spec.cursor_x = 250;
