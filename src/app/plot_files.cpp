@@ -329,8 +329,11 @@ DiagramSpec SixBarDiagram(const SixBarGeometry& g, const SixBarPose& pose, doubl
   spec.sliders.push_back(slider);
 
   // joints; p1 and p6 are fixed to the hub
-  // p1's ground symbol also keeps off the extension line of C2's dimension, straight down from p1
-  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0, -1.5707963267948966});
+  // p1's ground symbol also keeps off the extension lines of the dimensions that start at p1: C2's
+  // straight down, and on the dimensioned drawing L1's left of its arm and L0's right of its arm
+  std::vector<double> at_p1 = {p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0, -kPi / 2};
+  if (dimensioned) at_p1.push_back(p.theta1_rad + g.gamma_rad + kPi / 2), at_p1.push_back(p.theta1_rad - kPi / 2);
+  const double ground_p1 = FreeDirection(at_p1);
   // p6's ground symbol also keeps out of the sector theta0's arc sweeps (240 degrees and more)
   std::vector<double> at_p6 = {p.rocker_rad, DirectionOf(p.p6_mm, p.p1_mm), -1.5707963267948966, theta0_ref};
   for (int k = 1; k < 16; ++k) at_p6.push_back(theta0_ref + p.theta0_rad * k / 16);

@@ -303,9 +303,12 @@ void Stroke(cairo_t* cr, DiagramStroke stroke) {
 }
 
 // a filled arrowhead with its tip at `tip`, pointing along `dir` (pixels, unit)
-void Arrowhead(cairo_t* cr, const Vec2& tip, const Vec2& dir) {
+void Arrowhead(cairo_t* cr, Obstacles& obstacles, const Vec2& tip, const Vec2& dir) {
   const Vec2 n(-dir.y(), dir.x());
   const Vec2 base = tip - dir * kArrowPx;
+  // a label must keep off the head as off the line it ends
+  obstacles.Fill({tip, base + n * kArrowPx * 0.3, base - n * kArrowPx * 0.3});
+  obstacles.Segment(base + n * kArrowPx * 0.3, base - n * kArrowPx * 0.3);
   cairo_move_to(cr, tip.x(), tip.y());
   cairo_line_to(cr, base.x() + n.x() * kArrowPx * 0.3, base.y() + n.y() * kArrowPx * 0.3);
   cairo_line_to(cr, base.x() - n.x() * kArrowPx * 0.3, base.y() - n.y() * kArrowPx * 0.3);
@@ -550,7 +553,7 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout, Dia
     const double sense = to >= from ? 1 : -1;
     const Vec2 tip = p + r * PixelDir(to);
     const Vec2 tangent = PixelDir(to + sense * kPi / 2);
-    if (std::abs(to - from) * r > kArrowPx * 1.5) Arrowhead(cr, tip, tangent);
+    if (std::abs(to - from) * r > kArrowPx * 1.5) Arrowhead(cr, obstacles, tip, tangent);
     if (!a.label.empty()) {
       const Vec2 mid = PixelDir((from + to) / 2);
       std::vector<Vec2> centres;
@@ -589,8 +592,8 @@ void Draw(cairo_t* cr, const DiagramSpec& spec, const DiagramLayout& layout, Dia
     const double length = (b2 - a2).norm();
     if (length > 2.5 * kArrowPx) {
       const Vec2 u = (b2 - a2) / length;
-      Arrowhead(cr, a2, -u);
-      Arrowhead(cr, b2, u);
+      Arrowhead(cr, obstacles, a2, -u);
+      Arrowhead(cr, obstacles, b2, u);
     }
     if (!d.text.empty()) {
       const Vec2 away = off_len > 0 ? Vec2(off / off_len) : LeftNormal(a, b);
