@@ -21,6 +21,8 @@
 #include "app/cli.h"
 #include "app/composite.h"
 #include "app/frame_pipeline.h"
+#include "app/plot_files.h"
+#include "app/scene_sampling.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
 #include "core/error.h"
@@ -131,14 +133,6 @@ std::string FrameName(const std::string& view, int index) {
   char name[64];
   std::snprintf(name, sizeof(name), "_%05d.png", index);
   return view + name;
-}
-
-std::string Fixed(double value, int digits) {
-  // a value that rounds to zero prints as 0, never -0
-  if (std::abs(value) < 0.5 * std::pow(10.0, -digits)) value = 0.0;
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, value);
-  return buffer;
 }
 
 // --deviation: the reflector coloured by its axial deviation (or the scene's color_by_deviation)
@@ -324,55 +318,6 @@ const char kRenderHelp[] =
     "frames A..B-1 of N, --shard K/N every N-th from K (K from 0); `unfurl assemble` merges the\n"
     "parts. Exit 130 when stopped.\n";
 
-// the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
-// is blamed on the [rope] table with the instant
-RopeState RopeStateAt(const SceneDesc& scene, const AntennaAnimation& animation, double t_s) {
-  const RopeState state = RopeAt(RopeLayoutOf(scene), SliderPinRadius(animation.PoseAt(t_s),
-                                                                    scene.layout.p1_radius_mm.value));
-  if (!state.ok()) {
-    throw InputError(scene.rope.loc, "rope cannot be routed at t = " + Fixed(t_s, 3) + " s: " + state.detail);
-  }
-  return state;
-}
-
-// The ring solved at the given instants, with the scene's perturbations (the ring then opened at
-// rib 0, docs/seven-bar.md). Throws InputError at the [ring] line for a design that cannot work.
-RingRun SolveRing(const SceneDesc& scene, const AntennaAnimation& animation, const std::vector<double>& times) {
-  const SevenBarParams& params = *animation.ring();
-  const bool perturbed = !scene.ring.perturbations.empty();
-  KinematicModel model =
-      BuildSevenBar(params, perturbed ? SevenBarTopology::kOpenAtRib0 : SevenBarTopology::kClosedRing,
-                    params.stowed_deg);
-  for (const RingPerturbationDesc& desc : scene.ring.perturbations) {
-    JointPerturbation perturbation;
-    perturbation.joint = desc.joint.value;
-    perturbation.kind = desc.kind.value == "point_shift" ? PerturbationKind::kPointShift : PerturbationKind::kAxisTilt;
-    perturbation.direction_F = desc.direction.value;
-    perturbation.amount = desc.amount.value;
-    const std::vector<std::string> problems = PerturbJoints({perturbation}, &model);
-    if (!problems.empty()) throw InputError(desc.joint.loc, problems.front());
-  }
-  std::vector<RibDriveSample> drive;
-  for (double t : times) {
-    const SixBarSolution motion = animation.MotionAt(t);
-    drive.push_back({t, 180.0 - motion.pose.rocker_rad / kDeg, -motion.rates.theta0_dot / kDeg});
-  }
-  RingRun run = RunSevenBar(model, params, drive);
-  if (!run.problems.empty()) throw InputError(scene.ring.loc, "seven-bar ring: " + run.problems.front());
-  for (const RingSample& sample : run.samples) {
-    if (!sample.result.ok()) {
-      throw InputError(scene.ring.loc, "seven-bar ring does not close at t = " + Fixed(sample.t_s, 3) +
-                                           " s: " + sample.result.detail);
-    }
-    if (!sample.stroke_faults.empty()) throw InputError(scene.ring.loc, sample.stroke_faults.front());
-  }
-  if (run.samples.size() < times.size()) {
-    throw InputError(scene.ring.loc, "seven-bar ring: the solve stopped after " +
-                                         std::to_string(run.samples.size()) + " samples");
-  }
-  return run;
-}
-
 // `check`'s lines on the reflector, when the scene has one: the deployed gores' axial deviation
 // from the design paraboloid and about the best fit, the flat-gore closed forms, Ruze and gain
 void PrintReflectorReport(const SceneDesc& scene, const AntennaAnimation& animation) {
@@ -444,27 +389,6 @@ int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
   std::printf("%s: %ld samples\n", path.c_str(), static_cast<long>(std::count(csv.begin(), csv.end(), '\n')) - 1);
   return 0;
-}
-
-// the scene's [load] as the statics' rib
-RibLoad RibLoadOf(const SceneDesc& scene) {
-  RibLoad load;
-  load.gravity = scene.load.gravity.value;
-  load.mass_kg = scene.load.rib_mass_kg.value;
-  load.cg_distance_mm = scene.load.rib_cg_mm.value;
-  load.cg_angle_rad = scene.load.rib_cg_angle_deg.value * kDeg;
-  load.g_m_s2 = scene.load.g_m_s2.value;
-  return load;
-}
-
-// the instants `solve` and `plot` sample: every [drive] sample_interval_s from the drive's start
-std::vector<double> SceneSampleTimes(const SceneDesc& scene, const AntennaAnimation& animation) {
-  const double t0 = animation.TimeAt(0.0), t1 = animation.TimeAt(1.0);
-  const double step = scene.drive.sample_interval_s.value;
-  const int samples = static_cast<int>(std::floor((t1 - t0) / step + 1e-9)) + 1;
-  std::vector<double> times;
-  for (int i = 0; i < samples; ++i) times.push_back(std::min(t1, t0 + i * step));
-  return times;
 }
 
 // The scene's data as `unfurl solve` writes it, and the composites plot: for a torsion-spring
@@ -621,14 +545,6 @@ void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, i
 }  // namespace
 
 namespace {
-
-// A scene's plots and diagrams as files (defined with the plots, below)
-struct PlotFile {
-  std::string path;
-  std::vector<std::uint8_t> bytes;
-  std::string meta;
-};
-std::vector<PlotFile> PlotFiles(const SceneDesc& scene, const AntennaAnimation& animation, std::size_t* count);
 
 // Which of a view's N frames this run renders: a range [first, end) (--frames A:B) and every
 // shards-th frame from shard (--shard K/N, 0-based). The whole animation by default.
@@ -1240,384 +1156,6 @@ int RunSolve(const std::vector<std::string>& args) {
   return WriteCsv(parsed, SceneData(scene, animation, times).Csv());
 }
 
-namespace {
-
-Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<double> y) {
-  Series series;
-  series.label = label;
-  series.x = std::move(x);
-  series.y = std::move(y);
-  return series;
-}
-
-PlotSpec MakePlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                  std::vector<Series> series) {
-  PlotSpec spec;
-  spec.title = title;
-  spec.x.label = x_label;
-  spec.y.label = y_label;
-  spec.series = std::move(series);
-  return spec;
-}
-
-// angle, rope tension and energy against time for every rib (at most eight drawn, so a 48-rib
-// antenna's plot stays readable: its ribs move alike unless their ropes differ)
-std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& release) {
-  const std::size_t ribs = std::min<std::size_t>(release.samples.front().ribs.size(), 8);
-  std::vector<double> t;
-  std::vector<std::vector<double>> angle(ribs), tension(ribs), energy(ribs);
-  for (const ReleaseSample& sample : release.samples) {
-    t.push_back(sample.t_s);
-    for (std::size_t i = 0; i < ribs; ++i) {
-      angle[i].push_back(sample.ribs[i].angle_deg);
-      tension[i].push_back(sample.ribs[i].rope_N);
-      energy[i].push_back(sample.ribs[i].energy_Nmm);
-    }
-  }
-  std::vector<Series> a, b, c;
-  for (std::size_t i = 0; i < ribs; ++i) {
-    const std::string label = "rib " + std::to_string(i);
-    a.push_back(MakeSeries(label, t, angle[i]));
-    b.push_back(MakeSeries(label, t, tension[i]));
-    c.push_back(MakeSeries(label, t, energy[i]));
-  }
-  // the first second, where ropes of different lengths take up the rib at different instants
-  PlotSpec start = MakePlot("Rope tension as the ropes take up the ribs", "t (s)", "tension (N)", b);
-  start.x.min = 0.0;
-  start.x.max = std::min(1.0, t.back());
-  for (Series& series : start.series) {
-    std::size_t n = 0;
-    while (n < series.x.size() && series.x[n] <= *start.x.max + 1e-12) ++n;
-    series.x.resize(n);
-    series.y.resize(n);
-  }
-  return {{"release_angle", MakePlot("Rib angle during release", "t (s)", "elevation (°)", a)},
-          {"release_tension", MakePlot("Rope tension during release", "t (s)", "tension (N)", b)},
-          {"release_tension_start", start},
-          {"release_energy", MakePlot("Energy of each rib (kinetic + spring + gravity)", "t (s)",
-                                      "energy (N·mm)", c)}};
-}
-
-// the six-bar's plots: Fig. 3.3, the MATLAB listing's, Fig. 3.12, and the rope's and ring's
-std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene, const AntennaAnimation& animation) {
-  const std::vector<double> times = SceneSampleTimes(scene, animation);
-
-  // the columns the plots draw, sampled as `solve` samples them
-  const RibLoad load = RibLoadOf(scene);
-  std::vector<double> t, theta1, theta0, x, x_dot, x_ddot, theta0_dot, theta0_ddot, torque, rope_speed;
-  std::vector<std::vector<double>> lengths(6);
-  for (double time : times) {
-    const SixBarSolution m = animation.MotionAt(time);
-    const SixBarPose& p = m.pose;
-    t.push_back(time);
-    theta1.push_back(p.theta1_rad / kDeg);
-    theta0.push_back(p.theta0_rad / kDeg);
-    x.push_back(p.x_mm);
-    x_dot.push_back(m.rates.x_dot_mm_s);
-    x_ddot.push_back(m.rates.x_ddot_mm_s2);
-    theta0_dot.push_back(m.rates.theta0_dot / kDeg);
-    theta0_ddot.push_back(m.rates.theta0_ddot / kDeg);
-    torque.push_back(SolveStatics(animation.geometry(), p.theta1_rad, load).crank_torque_Nmm);
-    // the MATLAB's d1..d6: every link's length from its joints, a check that they hold
-    const Eigen::Vector2d* ends[6][2] = {{&p.p1_mm, &p.p4_mm}, {&p.p4_mm, &p.p5_mm}, {&p.p5_mm, &p.p6_mm},
-                                         {&p.p1_mm, &p.p6_mm}, {&p.p1_mm, &p.p2_mm}, {&p.p2_mm, &p.p3_mm}};
-    for (int k = 0; k < 6; ++k) lengths[static_cast<std::size_t>(k)].push_back((*ends[k][1] - *ends[k][0]).norm());
-    if (scene.rope.present) {
-      rope_speed.push_back(RopeStateAt(scene, animation, time).speed_ratio * -m.rates.v_p3.x());
-    }
-  }
-  std::vector<std::pair<std::string, PlotSpec>> plots;
-  plots.push_back({"fig3_3_displacement",
-                   MakePlot("Displacement relationship (thesis Fig. 3.3)", "θ₀ (°)", "x (mm)",
-                            {MakeSeries("x against θ₀", theta0, x)})});
-  plots.push_back({"velocity", MakePlot("Slider and output velocities (App. A.3)", "ẋ (mm/s)",
-                                        "dθ₀/dt (°/s)", {MakeSeries("dθ₀/dt against ẋ", x_dot, theta0_dot)})});
-  const char* names[6] = {"L1 = |p1 p4|", "L4 = |p4 p5|", "L5 = |p5 p6|",
-                          "L6 = |p1 p6|", "L0 = |p1 p2|", "L2 = |p2 p3|"};
-  std::vector<Series> length_series;
-  for (int k = 0; k < 6; ++k) length_series.push_back(MakeSeries(names[k], theta1, lengths[static_cast<std::size_t>(k)]));
-  plots.push_back({"link_lengths", MakePlot("Link lengths over the drive (App. A.3)", "θ₁ (°)", "length (mm)",
-                                            std::move(length_series))});
-  plots.push_back({"x_acceleration", MakePlot("Slider acceleration", "t (s)", "ẍ (mm/s²)",
-                                              {MakeSeries("ẍ", t, x_ddot)})});
-  plots.push_back({"theta0_acceleration", MakePlot("Output angular acceleration", "t (s)", "d²θ₀/dt² (°/s²)",
-                                                   {MakeSeries("d²θ₀/dt²", t, theta0_ddot)})});
-  plots.push_back({"fig3_12_torque",
-                   MakePlot("Crank torque that holds one rib (thesis Fig. 3.12)", "θ₁ (°)", "torque at p1, counter-clockwise + (N·mm)",
-                            {MakeSeries(load.gravity ? "gravity on, no counterweight" : "zero g", theta1, torque)})});
-  if (scene.rope.present) {
-    plots.push_back({"rope_speed", MakePlot("Rope speed at the drum", "t (s)", "dL/dt (mm/s)",
-                                            {MakeSeries("loop length rate", t, rope_speed)})});
-  }
-  if (scene.ring.present) {
-    const RingRun ring = SolveRing(scene, animation, times);
-    std::vector<double> slider, slider_rate;
-    for (const RingSample& sample : ring.samples) {
-      slider.push_back(sample.slider_mm.front());
-      slider_rate.push_back(sample.slider_mm_s.front());
-    }
-    plots.push_back({"fig4_5_slider_position",
-                     MakePlot("Seven-bar slider position (thesis Fig. 4.5)", "t (s)", "leg length (mm)",
-                              {MakeSeries("loop 0", t, slider)})});
-    plots.push_back({"fig4_6_slider_velocity",
-                     MakePlot("Seven-bar slider velocity (thesis Fig. 4.6)", "t (s)", "slider rate (mm/s)",
-                              {MakeSeries("loop 0", t, slider_rate)})});
-  }
-  return plots;
-}
-
-// --- the thesis's mechanism diagrams (Figs 3.1, 3.2, A.1, A.2), drawn from the solved geometry
-
-// the direction (rad) halfway across the widest gap between the lines that meet at a joint, rounded
-// to 45 degrees when that stays in the gap: where its ground symbol crosses none of them
-double FreeDirection(std::vector<double> directions_rad) {
-  const double kTurn = 2 * 3.14159265358979323846;
-  for (double& d : directions_rad) d = std::fmod(std::fmod(d, kTurn) + kTurn, kTurn);
-  std::sort(directions_rad.begin(), directions_rad.end());
-  double best_from = 0, best_gap = -1;
-  for (std::size_t i = 0; i < directions_rad.size(); ++i) {
-    const double from = directions_rad[i];
-    const double to = i + 1 < directions_rad.size() ? directions_rad[i + 1] : directions_rad[0] + kTurn;
-    if (to - from > best_gap) best_gap = to - from, best_from = from;
-  }
-  const double mid = best_from + best_gap / 2;
-  const double rounded = std::round(mid / (kTurn / 8)) * (kTurn / 8);
-  return std::abs(rounded - mid) < best_gap / 2 - 0.7 ? rounded : mid;
-}
-
-double DirectionOf(const Eigen::Vector2d& from, const Eigen::Vector2d& to) {
-  return std::atan2(to.y() - from.y(), to.x() - from.x());
-}
-
-// Figs 3.1 and 3.2: the six-bar at `pose` in the thesis frame (p1 at the origin, slider on +x, mm);
-// the slider's guide spans the slider's travel over the drive. With `dimensioned`, every link length
-// and C1, C2, C4 as dimension lines with their values and the angles with theirs (Fig. 3.2); without,
-// the links and lengths named by their symbols only (Fig. 3.1).
-DiagramSpec SixBarDiagram(const SixBarGeometry& g, const SixBarPose& pose, double p3x_min_mm,
-                          double p3x_max_mm, bool dimensioned) {
-  using Eigen::Vector2d;
-  const SixBarPose& p = pose;
-  const double block_length = 30, block_height = 16;
-  DiagramSpec spec;
-  spec.title = dimensioned ? "Link lengths and angles of the six-bar (thesis Fig. 3.2)"
-                           : "Configuration of the six-bar deployment mechanism (thesis Fig. 3.1)";
-  spec.width_px = 960;
-  spec.height_px = 900;
-  spec.margin_px = 48;
-  auto mm = [](double v) { return FormatShortest(std::round(v * 100) / 100) + " mm"; };
-  auto deg = [](double rad) { return Fixed(rad / kDeg, 1) + "°"; };
-  auto named = [&](const std::string& symbol, const std::string& value) {
-    return dimensioned ? symbol + " = " + value : symbol;
-  };
-
-  // the bell crank is one rigid link: its two arms on a plate
-  spec.plates.push_back({{p.p1_mm, p.p2_mm, p.p4_mm}});
-  // construction: the ground link p1 p6, p6's foot p7 and the reference ray of theta0
-  const double theta0_ref = g.gamma_rad - 3.14159265358979323846;  // theta0 = rocker + pi - gamma
-  spec.lines.push_back({p.p1_mm, p.p6_mm, DiagramStroke::kDashed, ""});
-  spec.lines.push_back({p.p7_mm, p.p6_mm, DiagramStroke::kDashed, ""});
-  spec.lines.push_back({p.p6_mm, p.p6_mm + 55 * Vector2d(std::cos(theta0_ref), std::sin(theta0_ref)),
-                        DiagramStroke::kDashed, ""});
-  // the links, named on the configuration diagram (the dimensioned one names them on its dimensions)
-  auto link = [&](const Vector2d& a, const Vector2d& b, const std::string& symbol) {
-    spec.lines.push_back({a, b, DiagramStroke::kLink, dimensioned ? "" : symbol});
-  };
-  link(p.p1_mm, p.p2_mm, "L₀");
-  link(p.p1_mm, p.p4_mm, "L₁");
-  link(p.p2_mm, p.p3_mm, "L₂");
-  link(p.p4_mm, p.p5_mm, "L₄");
-  link(p.p6_mm, p.p5_mm, "L₅");
-  // the slider on its guide, the guide's top along the slider line's underside
-  DiagramSlider slider;
-  slider.p_mm = p.p3_mm;
-  slider.length_mm = block_length;
-  slider.height_mm = block_height;
-  slider.guide_a_mm = Vector2d(p3x_min_mm - block_length, -block_height / 2);
-  slider.guide_b_mm = Vector2d(std::max(p3x_max_mm, p.p7_mm.x()) + block_length, -block_height / 2);
-  spec.sliders.push_back(slider);
-
-  // joints; p1 and p6 are fixed to the hub
-  const double ground_p1 = FreeDirection({p.theta1_rad, p.theta1_rad + g.gamma_rad, g.phi_rad(), 0.0});
-  const double ground_p6 = FreeDirection({p.rocker_rad, DirectionOf(p.p6_mm, p.p1_mm), -1.5707963267948966, theta0_ref});
-  spec.joints.push_back({p.p1_mm, "p₁", true, ground_p1});
-  spec.joints.push_back({p.p2_mm, "p₂", false, 0});
-  spec.joints.push_back({p.p3_mm, "p₃", false, 0});
-  spec.joints.push_back({p.p4_mm, "p₄", false, 0});
-  spec.joints.push_back({p.p5_mm, "p₅", false, 0});
-  spec.joints.push_back({p.p6_mm, "p₆", true, ground_p6});
-  spec.joints.push_back({p.p7_mm, "p₇", false, 0});
-
-  // angles: theta1 from the slider line, gamma between the arms, theta3 from the ground line,
-  // theta2 at the slider, theta0 at the rib hinge from its reference ray (App. A.3's definition)
-  spec.angles.push_back({p.p1_mm, 0, p.theta1_rad, 24, named("θ₁", deg(p.theta1_rad))});
-  spec.angles.push_back({p.p1_mm, p.theta1_rad, p.theta1_rad + g.gamma_rad, 40, named("γ", deg(g.gamma_rad))});
-  spec.angles.push_back({p.p1_mm, g.phi_rad(), g.phi_rad() + p.theta3_rad, 72, named("θ₃", deg(p.theta3_rad))});
-  if (!dimensioned) {
-    spec.angles.push_back({p.p3_mm, 3.14159265358979323846 - p.theta2_rad, 3.14159265358979323846, 30, "θ₂"});
-  }
-  spec.angles.push_back({p.p6_mm, theta0_ref, theta0_ref + p.theta0_rad, 28, named("θ₀", deg(p.theta0_rad))});
-
-  // lengths: along the slider line C2 then C1 (p1 to p7), C4 up to p6, x from p7 back to p3
-  const Vector2d c2_end(g.C2_mm, 0);
-  const double below = -block_height / 2 - 26;
-  spec.dimensions.push_back({p.p1_mm, c2_end, below, named("C₂", mm(g.C2_mm))});
-  spec.dimensions.push_back({c2_end, p.p7_mm, below, named("C₁", mm(g.C1_mm))});
-  spec.dimensions.push_back({p.p7_mm, p.p6_mm, -(block_length / 2 + 22), named("C₄", mm(g.C4_mm))});
-  if (!dimensioned) {
-    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x"});
-  } else {
-    // each link's dimension outside the linkage: L0 below its arm, clear of theta1's arc, L2 above
-    // the rod (the slider is below it), the long links on their outer sides
-    spec.dimensions.push_back({p.p1_mm, p.p2_mm, -22, "L₀ = " + mm(g.L0_mm)});
-    spec.dimensions.push_back({p.p1_mm, p.p4_mm, 16, "L₁ = " + mm(g.L1_mm)});
-    spec.dimensions.push_back({p.p2_mm, p.p3_mm, 16, "L₂ = " + mm(g.L2_mm)});
-    spec.dimensions.push_back({p.p4_mm, p.p5_mm, 16, "L₄ = " + mm(g.L4_mm)});
-    spec.dimensions.push_back({p.p6_mm, p.p5_mm, -16, "L₅ = " + mm(g.L5_mm)});
-    spec.dimensions.push_back({p.p7_mm, p.p3_mm, below - 24, "x = " + mm(p.x_mm)});
-  }
-  return spec;
-}
-
-// the rope's wrap on each pulley as arcs, counter-clockwise from the smaller angle (world xy, mm)
-void AddRope(const RopeState& rope, DiagramSpec* spec) {
-  const std::size_t n = rope.pulleys.size();
-  for (const RopeSpan& span : rope.spans) {
-    spec->lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, ""});
-  }
-  for (std::size_t j = 0; j < n; ++j) {
-    const RopePulley& pulley = rope.pulleys[j];
-    const RopeSpan& in = rope.spans[(j + n - 1) % n];
-    const RopeSpan& out = rope.spans[j];
-    double a_in = DirectionOf(pulley.p_WC_mm, in.p_W_arrive_mm);
-    double a_out = DirectionOf(pulley.p_WC_mm, out.p_W_leave_mm);
-    if (pulley.sense == WrapSense::kClockwise) std::swap(a_in, a_out);
-    while (a_out < a_in) a_out += 2 * 3.14159265358979323846;
-    spec->arcs.push_back({pulley.p_WC_mm, pulley.radius_mm, a_in, a_out, DiagramStroke::kRope});
-  }
-}
-
-std::string PulleyLabel(const RopePulley& pulley) {
-  static const char* const kSub[10] = {"₀", "₁", "₂", "₃", "₄", "₅", "₆", "₇", "₈", "₉"};
-  std::string digits;
-  for (char c : std::to_string(pulley.index)) digits += kSub[c - '0'];
-  if (pulley.kind == PulleyKind::kSlider) return "S" + digits;
-  return pulley.kind == PulleyKind::kDrum ? "F" + digits + " (drum)" : "F" + digits;
-}
-
-// Fig. A.1: the whole rope loop seen from +z at `rope`'s state (world xy, mm), the ribs' radial
-// lines dashed.
-DiagramSpec RopeLoopDiagram(const RopeLayout& layout, const RopeState& rope, double r_s_mm) {
-  DiagramSpec spec;
-  spec.title = "Rope and pulley base seen from above, r_s = " + Fixed(r_s_mm, 1) + " mm (thesis Fig. A.1)";
-  spec.width_px = 900;
-  spec.height_px = 900;
-  const double reach = layout.fixed_radius_mm + layout.fixed_pulley_radius_mm + 12;
-  for (int k = 0; k < layout.ribs; ++k) {
-    const double a = layout.azimuth0_rad + 2 * 3.14159265358979323846 * k / layout.ribs;
-    spec.lines.push_back({Eigen::Vector2d::Zero(), reach * Eigen::Vector2d(std::cos(a), std::sin(a)),
-                          DiagramStroke::kDashed, ""});
-  }
-  spec.circles.push_back({Eigen::Vector2d::Zero(), layout.fixed_radius_mm, DiagramStroke::kDashed, "", false});
-  for (const RopePulley& pulley : rope.pulleys) {
-    spec.circles.push_back({pulley.p_WC_mm, pulley.radius_mm, DiagramStroke::kThin, PulleyLabel(pulley), true});
-  }
-  AddRope(rope, &spec);
-  spec.joints.push_back({Eigen::Vector2d::Zero(), "O", false, 0});
-  return spec;
-}
-
-// Fig. A.2: one span, slider pulley S0 to fixed pulley F0, with the lengths and angles of App. A.2
-// as docs/rope-pulley.md corrects them: R1 the slider pulley's distance from the axis, R2 the fixed
-// pulley's, theta1 between them, L the centre distance, D the free span, r1 and r2 the radii,
-// alpha half the slider pulley's wrap.
-DiagramSpec RopeSpanDiagram(const RopeState& rope) {
-  using Eigen::Vector2d;
-  const RopePulley& s = rope.pulleys[0];
-  const RopePulley& f = rope.pulleys[1];
-  const RopeSpan& span = rope.spans[0];
-  DiagramSpec spec;
-  spec.title = "Angles and lengths between two pulleys (thesis Fig. A.2)";
-  spec.width_px = 960;
-  spec.height_px = 640;
-  spec.circles.push_back({s.p_WC_mm, s.radius_mm, DiagramStroke::kThin, "", true});
-  spec.circles.push_back({f.p_WC_mm, f.radius_mm, DiagramStroke::kThin, "", true});
-  const Vector2d o = Vector2d::Zero();
-  spec.lines.push_back({o, s.p_WC_mm, DiagramStroke::kDashed, "R₁"});
-  spec.lines.push_back({o, f.p_WC_mm, DiagramStroke::kDashed, "R₂"});
-  spec.lines.push_back({s.p_WC_mm, f.p_WC_mm, DiagramStroke::kDashed, "L"});
-  spec.lines.push_back({span.p_W_leave_mm, span.p_W_arrive_mm, DiagramStroke::kRope, "D"});
-  spec.lines.push_back({s.p_WC_mm, span.p_W_leave_mm, DiagramStroke::kThin, "r₂"});
-  spec.lines.push_back({f.p_WC_mm, span.p_W_arrive_mm, DiagramStroke::kThin, "r₁"});
-  // the rope's wrap on both pulleys
-  DiagramSpec loop;
-  AddRope(rope, &loop);
-  spec.arcs.push_back(loop.arcs[0]);
-  spec.arcs.push_back(loop.arcs[1]);
-  spec.joints.push_back({o, "O", false, 0});
-  const double a_s = DirectionOf(o, s.p_WC_mm), a_f = DirectionOf(o, f.p_WC_mm);
-  spec.angles.push_back({o, std::min(a_s, a_f), std::max(a_s, a_f), 60, "θ₁"});
-  // alpha: from the slider pulley's inward radial line to its tangent point on this span
-  const double inward = DirectionOf(s.p_WC_mm, o);
-  double tangent = DirectionOf(s.p_WC_mm, span.p_W_leave_mm);
-  while (tangent < inward) tangent += 2 * 3.14159265358979323846;
-  if (tangent - inward > 3.14159265358979323846) tangent -= 2 * 3.14159265358979323846;
-  spec.angles.push_back({s.p_WC_mm, std::min(inward, tangent), std::max(inward, tangent), s.radius_mm * 2.2, "α"});
-  spec.texts.push_back({s.p_WC_mm + Vector2d(0, -s.radius_mm * 1.6), "S₀"});
-  spec.texts.push_back({f.p_WC_mm + Vector2d(f.radius_mm * 1.3, f.radius_mm * 0.6), PulleyLabel(f)});
-  return spec;
-}
-
-// the diagrams of a six-bar scene, drawn at the drive's midpoint (where every angle is open)
-std::vector<std::pair<std::string, DiagramSpec>> SixBarDiagrams(const SceneDesc& scene,
-                                                                const AntennaAnimation& animation) {
-  const SixBarPose start = animation.PoseAt(animation.TimeAt(0)), end = animation.PoseAt(animation.TimeAt(1));
-  const SixBarPose mid = animation.PoseAt(animation.TimeAt(0.5));
-  const double p3x_min = std::min({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
-  const double p3x_max = std::max({start.p3_mm.x(), end.p3_mm.x(), mid.p3_mm.x()});
-  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
-  diagrams.push_back({"fig3_1_configuration", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, false)});
-  diagrams.push_back({"fig3_2_dimensions", SixBarDiagram(animation.geometry(), mid, p3x_min, p3x_max, true)});
-  if (scene.rope.present) {
-    const double t_mid = animation.TimeAt(0.5);
-    const RopeState rope = RopeStateAt(scene, animation, t_mid);
-    const double r_s = SliderPinRadius(mid, scene.layout.p1_radius_mm.value);
-    diagrams.push_back({"figA_1_rope_pulley", RopeLoopDiagram(RopeLayoutOf(scene), rope, r_s)});
-    diagrams.push_back({"figA_2_pulley_angles", RopeSpanDiagram(rope)});
-  }
-  return diagrams;
-}
-
-// A scene's plots and diagrams as files, plots/<name>.png|.svg and data/<name>.csv, each with its
-// manifest meta; `count` is how many plots and diagrams
-std::vector<PlotFile> PlotFiles(const SceneDesc& scene, const AntennaAnimation& animation, std::size_t* count) {
-  std::vector<std::pair<std::string, PlotSpec>> plots;
-  std::vector<std::pair<std::string, DiagramSpec>> diagrams;
-  if (animation.release()) {
-    plots = ReleasePlots(*animation.release());
-  } else {
-    plots = SixBarPlots(scene, animation);
-    diagrams = SixBarDiagrams(scene, animation);
-  }
-  std::vector<PlotFile> files;
-  auto add = [&files](const std::string& name, const char* kind, std::vector<std::uint8_t> png, const std::string& svg,
-                      const std::string& csv) {
-    const std::string meta = JsonFields({{"kind", JsonString(kind)}, {"name", JsonString(name)}});
-    const std::string data = JsonFields({{"kind", JsonString("data")}, {"name", JsonString(name)}});
-    files.push_back({"plots/" + name + ".png", std::move(png), meta});
-    files.push_back({"plots/" + name + ".svg", std::vector<std::uint8_t>(svg.begin(), svg.end()), meta});
-    files.push_back({"data/" + name + ".csv", std::vector<std::uint8_t>(csv.begin(), csv.end()), data});
-  };
-  for (const auto& [name, spec] : plots) add(name, "plot", RenderPlotPng(spec), RenderPlotSvg(spec), SeriesCsv(spec));
-  // the diagrams beside them, their data the labelled points
-  for (const auto& [name, spec] : diagrams) {
-    add(name, "diagram", RenderDiagramPng(spec), RenderDiagramSvg(spec), DiagramCsv(spec));
-  }
-  *count = plots.size() + diagrams.size();
-  return files;
-}
-
-}  // namespace
-
 int RunPlot(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl plot SCENE [--out DIR]\n"
@@ -1629,7 +1167,9 @@ int RunPlot(const std::vector<std::string>& args) {
       "that holds one rib (Fig. 3.12), and with a [ring] the seven-bar slider's position and velocity\n"
       "(Figs 4.5, 4.6), with a [rope] the rope's speed. Diagrams of the six-bar at the drive's\n"
       "midpoint: its configuration (Fig. 3.1) and its dimensions (Fig. 3.2), and with a [rope] the\n"
-      "rope loop (Fig. A.1) and one span's angles and lengths (Fig. A.2), their points as CSV.\n";
+      "rope loop (Fig. A.1) and one span's angles and lengths (Fig. A.2), with a [ring] the seven-bar's\n"
+      "configuration between two ribs (Fig. 4.1), their points as CSV. A torsion-spring scene: the\n"
+      "ribs' angles, rope tensions and energy against time (ch. 5).\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}}, "plot");
   if (WantsHelp(parsed, kHelp)) return 0;
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "plot", false));

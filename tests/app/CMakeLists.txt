@@ -31,3 +31,8 @@ target_sources(composite_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/composite
 target_include_directories(composite_gl_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(composite_gl_test PRIVATE PkgConfig::CAIRO)
 add_dependencies(composite_gl_test unfurl)
+# the scenes' plots and diagrams (src/app is a program, so their sources are compiled in)
+unfurl_test(plot_files_test plot_files_test.cpp unfurl_scene unfurl_animate unfurl_output unfurl_plot)
+target_sources(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/plot_files.cpp
+                                       ${PROJECT_SOURCE_DIR}/src/app/scene_sampling.cpp)
+target_include_directories(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
