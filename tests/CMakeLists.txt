@@ -23,3 +23,5 @@ foreach(stage core scene mechanism reflector assets animate render image plot ou
     add_subdirectory(${stage})
   endif()
 endforeach()
+# the golden suite: every scene's figures against tests/golden/<scene>/ (tests/golden/README.md)
+add_subdirectory(golden)

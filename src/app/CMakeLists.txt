@@ -1,6 +1,6 @@
 # app: the unfurl program. The only stage that sees every other, and the only one that catches.
 find_package(Threads REQUIRED)
-add_executable(unfurl main.cpp cli.cpp commands.cpp frame_pipeline.cpp)
+add_executable(unfurl main.cpp cli.cpp commands.cpp frame_pipeline.cpp diff_command.cpp diff_report.cpp golden.cpp)
 target_link_libraries(unfurl PRIVATE unfurl_scene unfurl_animate unfurl_render unfurl_image unfurl_output unfurl_assets unfurl_plot
                              Threads::Threads)
 target_compile_definitions(unfurl PRIVATE UNFURL_VERSION="${PROJECT_VERSION}"

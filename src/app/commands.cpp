@@ -20,6 +20,7 @@
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
 #include "app/frame_pipeline.h"
+#include "app/golden.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
 #include "core/error.h"
@@ -313,7 +314,11 @@ const char kRenderHelp[] =
     "Long renders: progress on stderr (--quiet: none); Ctrl-C stops with every written frame whole,\n"
     "and --resume keeps the frames the manifest vouches for and draws the rest. --frames A:B draws\n"
     "frames A..B-1 of N, --shard K/N every N-th from K (K from 0); `unfurl assemble` merges the\n"
-    "parts. Exit 130 when stopped.\n";
+    "parts. Exit 130 when stopped.\n"
+    "--compare GOLDEN_DIR [tolerances] diffs every figures/*.png against GOLDEN_DIR/<name>.png (or an\n"
+    "alternate <name>_1.png, <name>_2.png...) with `unfurl diff`'s tolerances, writes DIR/compare/\n"
+    "index.html and exits 1 when one differs; --update-golden rewrites the failing and missing\n"
+    "references (--add-alternate: as a new <name>_N.png) and GOLDEN_DIR/golden.json (docs/diff.md).\n";
 
 // the rope at time t; a routing that fails (a slider past its fixed pulleys, pulleys that touch)
 // is blamed on the [rope] table with the instant
@@ -637,7 +642,10 @@ int RunRender(const std::vector<std::string>& args) {
   const std::chrono::steady_clock::time_point started = std::chrono::steady_clock::now();
   // --pipeline-depth is for tests and measurements, not in --help: 0 encodes and writes on the GL
   // thread (the serial reference), 1 or more lets that many frames wait for the writer thread
-  const ParsedArgs parsed = ParseArgs(args,
+  // --compare GOLDEN_DIR and its tolerances are taken out first (golden.h); the rest as before
+  std::vector<std::string> render_args = args;
+  const GoldenRequest golden = TakeGoldenOptions(&render_args);
+  const ParsedArgs parsed = ParseArgs(render_args,
                                       {{"--out", true, ""},
                                        {"--size", true, ""},
                                        {"--frames", true, ""},
@@ -863,6 +871,13 @@ int RunRender(const std::vector<std::string>& args) {
     std::vector<std::string> names;
     for (const ViewDesc& view : views) names.push_back(view.name.value);
     MakeVideos(&out, names, frames, video_fps, video_format, fields);
+  }
+  if (golden.requested()) {
+    std::vector<std::string> figure_paths;
+    for (const OutputFolder::Entry& e : out.entries()) {
+      if (e.path.rfind("figures/", 0) == 0 && fs::path(e.path).extension() == ".png") figure_paths.push_back(e.path);
+    }
+    return CompareWithGolden(golden, out.root(), figure_paths, !parsed.Has("--view"), renderer.Description(), size_text);
   }
   return 0;
 }
@@ -1546,43 +1561,6 @@ int RunPlot(const std::vector<std::string>& args) {
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
   std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(), count);
   return 0;
-}
-
-int RunDiff(const std::vector<std::string>& args) {
-  static const char kHelp[] =
-      "usage: unfurl diff A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
-      "\n"
-      "Compares two PNGs channel by channel (RGBA). A pixel fails when a channel differs by more\n"
-      "than T (0..1, default 0.0039 = 1/255); the images differ when more than P% of pixels fail\n"
-      "(default 0). Exit 0 same within tolerance, 1 different, 2 unreadable or different sizes.\n"
-      "--diff-image writes the failing pixels in red over a faded copy of A.\n";
-  const ParsedArgs parsed = ParseArgs(
-      args, {{"--fail", true, ""}, {"--fail-percent", true, ""}, {"--diff-image", true, ""}}, "diff");
-  if (WantsHelp(parsed, kHelp)) return 0;
-  if (parsed.positional.size() != 2) {
-    throw InputError("'unfurl diff' needs two PNG files, got " +
-                     std::to_string(parsed.positional.size()));
-  }
-  DiffOptions options;
-  if (parsed.Has("--fail")) options.fail = ParseDouble("--fail", parsed.Get("--fail"), 0.0, 1.0);
-  if (parsed.Has("--fail-percent")) {
-    options.fail_percent = ParseDouble("--fail-percent", parsed.Get("--fail-percent"), 0.0, 100.0);
-  }
-  const std::string& path_a = parsed.positional[0];
-  const std::string& path_b = parsed.positional[1];
-  const Image a = ReadPng(path_a);
-  const Image b = ReadPng(path_b);
-  if (a.width != b.width || a.height != b.height) {
-    throw InputError(SourceLoc{path_b, 0, 0},
-                     "image is " + std::to_string(b.width) + "x" + std::to_string(b.height) + ", " +
-                         path_a + " is " + std::to_string(a.width) + "x" + std::to_string(a.height));
-  }
-  const DiffResult result = CompareImages(a, b, options);
-  if (parsed.Has("--diff-image")) {
-    WriteFileAtomically(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
-  }
-  std::printf("%s: %s\n", result.passed ? "PASS" : "FAIL", result.Summary(options.fail).c_str());
-  return result.passed ? 0 : 1;
 }
 
 int RunAssets(const std::vector<std::string>& args) {

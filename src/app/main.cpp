@@ -22,7 +22,7 @@ const char kUsage[] =
     "  unfurl solve  SCENE [--csv FILE] [--samples N]\n"
     "  unfurl plot   SCENE [--out DIR]\n"
     "  unfurl check  SCENE\n"
-    "  unfurl diff   A.png B.png [--fail T] [--fail-percent P] [--diff-image D.png]\n"
+    "  unfurl diff   A.png B.png | DIR_A DIR_B [tolerances] [--diff-image D.png] [--json] [--report DIR]\n"
     "  unfurl assets [--out DIR]\n"
     "  unfurl assemble DIR... --out DIR [--video mp4|gif|none]\n"
     "  unfurl --help | --version\n"

@@ -111,17 +111,25 @@ Image DecodePng(const std::vector<std::uint8_t>& bytes, const std::string& name)
   ReadState state{&bytes, 0};
   png_set_read_fn(png, &state, ReadFromVector);
   png_read_info(png, info);
-  // every colour type to 8-bit RGBA: expand palettes and low bit depths, grey to RGB,
-  // 16 bits down to 8, and an opaque alpha where the file has none
-  png_set_expand(png);
-  png_set_strip_16(png);
-  png_set_gray_to_rgb(png);
+  // every colour type to 8-bit RGBA: palettes to RGB, grey of 1, 2 or 4 bits to 8, a tRNS chunk
+  // (a transparent colour or palette entries) to an alpha channel, grey to RGB, 16 bits to 8 by
+  // rounding (v * 255 / 65535, as a reader that converts to float and back gets; strip_16 would
+  // truncate 0x80ff to 0x80), and an opaque alpha where the file has none
+  const png_byte color_type = png_get_color_type(png, info);
+  if (color_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if (color_type == PNG_COLOR_TYPE_GRAY && png_get_bit_depth(png, info) < 8) {
+    png_set_expand_gray_1_2_4_to_8(png);
+  }
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  png_set_scale_16(png);
+  if (color_type == PNG_COLOR_TYPE_GRAY || color_type == PNG_COLOR_TYPE_GRAY_ALPHA) png_set_gray_to_rgb(png);
   png_set_add_alpha(png, 0xff, PNG_FILLER_AFTER);
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
   const png_uint_32 width = png_get_image_width(png, info);
   const png_uint_32 height = png_get_image_height(png, info);
   if (width > 16384 || height > 16384) png_error(png, "image larger than 16384 pixels a side");
+  if (png_get_rowbytes(png, info) != static_cast<png_size_t>(width) * 4) png_error(png, "unsupported pixel layout");
   image = Image(static_cast<int>(width), static_cast<int>(height));
   rows.resize(height);
   for (png_uint_32 y = 0; y < height; ++y) rows[y] = image.Pixel(0, static_cast<int>(y));

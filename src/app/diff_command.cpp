@@ -1,0 +1,159 @@
+// `unfurl diff`: two PNGs, or two folders of PNGs matched by relative path, with idiff's tolerances
+// or pixelmatch's perceptual test; a summary, a diff picture, JSON, an HTML report (docs/diff.md).
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <system_error>
+
+#include "app/cli.h"
+#include "app/commands.h"
+#include "app/diff_report.h"
+#include "core/error.h"
+#include "image/png.h"
+#include "output/file_writer.h"
+
+namespace unfurl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char kDiffHelp[] =
+    "usage: unfurl diff A.png B.png [tolerances] [--diff-image D.png] [--json] [--report DIR]\n"
+    "       unfurl diff DIR_A DIR_B [tolerances] [--json] [--report DIR]\n"
+    "\n"
+    "Compares two PNGs, or every PNG of two folders matched by path (recursively; a file in one\n"
+    "folder only is a failure). Tolerances, as OpenImageIO's idiff means them (docs/diff.md):\n"
+    "  --fail T           a pixel fails when a channel differs by more than T (0..1, default 1/255)\n"
+    "  --fail-percent P   the test fails when more than P% of pixels fail (default 0)\n"
+    "  --allow-failures N up to N failing pixels pass whatever their share (default 0)\n"
+    "  --hard-fail H      one pixel differing by more than H fails the test (default off)\n"
+    "  --warn T, --warn-percent P, --hard-warn H   the same for warnings: reported, exit 0\n"
+    "                     (default: any difference warns, as idiff's 1e-6)\n"
+    "  --perceptual       pixelmatch's test instead of --fail: YIQ distance above --threshold\n"
+    "                     (0..1, default 0.1), anti-aliased pixels ignored unless --include-aa\n"
+    "  --alpha channel|premultiplied   alpha as a fourth channel (default), or colours\n"
+    "                     premultiplied by alpha first (a transparent pixel's colour not counted)\n"
+    "Outputs: a summary line per pair on stdout (--json: one JSON document instead);\n"
+    "--diff-image D.png (two files) the differences in red over a faded copy of A; --report DIR\n"
+    "an HTML report with each failing pair and its diff picture (folders: default diff_report/).\n"
+    "Exit 0 same within tolerance (or warnings only), 1 different, 2 unreadable, different sizes\n"
+    "(two files) or bad options.\n";
+
+// the PNGs under dir, by path relative to it ('/'-separated), sorted; the report folder is skipped
+std::vector<std::string> PngsUnder(const std::string& dir, const fs::path& skip) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  fs::recursive_directory_iterator it(dir, ec), end;
+  if (ec) throw InputError(SourceLoc{dir, 0, 0}, "cannot read folder: " + ec.message());
+  for (; it != end; it.increment(ec)) {
+    if (ec) throw InputError(SourceLoc{dir, 0, 0}, "cannot read folder: " + ec.message());
+    if (it->is_directory(ec) && fs::weakly_canonical(it->path(), ec) == skip) {
+      it.disable_recursion_pending();
+      continue;
+    }
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (!it->is_regular_file(ec) || ext != ".png") continue;
+    names.push_back(fs::relative(it->path(), dir, ec).generic_string());
+  }
+  std::sort(names.begin(), names.end());
+  if (names.empty()) throw InputError(SourceLoc{dir, 0, 0}, "no PNG files in this folder");
+  return names;
+}
+
+std::vector<DiffEntry> CompareFolders(const std::string& dir_a, const std::string& dir_b, const DiffOptions& options,
+                                      const fs::path& skip) {
+  const std::vector<std::string> a = PngsUnder(dir_a, skip);
+  const std::vector<std::string> b = PngsUnder(dir_b, skip);
+  std::vector<std::string> all = a;
+  all.insert(all.end(), b.begin(), b.end());
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  std::vector<DiffEntry> entries;
+  for (const std::string& name : all) {
+    const std::string path_a = (fs::path(dir_a) / name).string();
+    const std::string path_b = (fs::path(dir_b) / name).string();
+    const bool in_a = std::binary_search(a.begin(), a.end(), name);
+    const bool in_b = std::binary_search(b.begin(), b.end(), name);
+    if (in_a && in_b) {
+      entries.push_back(CompareEntry(name, path_a, ReadPng(path_a), path_b, ReadPng(path_b), options));
+      continue;
+    }
+    // a file in one folder only: a failure, shown in the report as it is (and checked readable)
+    DiffEntry e;
+    e.name = name;
+    e.kind = in_a ? DiffEntry::Kind::kMissing : DiffEntry::Kind::kExtra;
+    const std::string& path = in_a ? path_a : path_b;
+    (in_a ? e.path_a : e.path_b) = path;
+    (in_a ? e.png_a : e.png_b) = EncodePng(ReadPng(path));
+    entries.push_back(std::move(e));
+  }
+  return entries;
+}
+
+}  // namespace
+
+int RunDiff(const std::vector<std::string>& args) {
+  std::vector<OptionSpec> specs = DiffOptionSpecs();
+  specs.insert(specs.end(), {{"--diff-image", true, ""}, {"--json", false, ""}, {"--report", true, ""}});
+  const ParsedArgs parsed = ParseArgs(args, specs, "diff");
+  if (parsed.Has("--help")) {
+    std::fputs(kDiffHelp, stdout);
+    return 0;
+  }
+  if (parsed.positional.size() != 2) {
+    throw InputError("'unfurl diff' needs two PNG files or two folders, got " + std::to_string(parsed.positional.size()));
+  }
+  const DiffOptions options = ReadDiffOptions(parsed);
+  const std::string& path_a = parsed.positional[0];
+  const std::string& path_b = parsed.positional[1];
+  std::error_code ec;
+  const bool dir_a = fs::is_directory(path_a, ec), dir_b = fs::is_directory(path_b, ec);
+  if (dir_a != dir_b) {
+    throw InputError(SourceLoc{dir_a ? path_b : path_a, 0, 0},
+                     std::string("not a folder, while ") + (dir_a ? path_a : path_b) + " is one; compare two files or two folders");
+  }
+  std::vector<DiffEntry> entries;
+  std::string report = parsed.Get("--report");
+  if (dir_a) {
+    if (parsed.Has("--diff-image")) {
+      throw InputError("--diff-image is for two files; with folders the diff pictures go in the --report folder");
+    }
+    if (report.empty()) report = "diff_report";
+    entries = CompareFolders(path_a, path_b, options, fs::weakly_canonical(report, ec));
+  } else {
+    const Image a = ReadPng(path_a);
+    const Image b = ReadPng(path_b);
+    if (a.width != b.width || a.height != b.height) {
+      throw InputError(SourceLoc{path_b, 0, 0}, "image is " + std::to_string(b.width) + "x" + std::to_string(b.height) +
+                                                    ", " + path_a + " is " + std::to_string(a.width) + "x" +
+                                                    std::to_string(a.height));
+    }
+    entries.push_back(CompareEntry(fs::path(path_b).filename().string(), path_a, a, path_b, b, options));
+    if (parsed.Has("--diff-image")) {
+      WriteFileAtomically(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
+    }
+  }
+  if (!report.empty()) WriteHtmlReport(report, "unfurl diff " + path_a + " " + path_b, path_a, path_b, entries, options);
+  const DiffVerdict verdict = OverallVerdict(entries);
+  if (parsed.Has("--json")) {
+    std::fputs(DiffJson(entries, options).c_str(), stdout);
+  } else if (!dir_a) {
+    const DiffEntry& e = entries.front();
+    const char* word = e.failed() ? "FAIL" : e.warned() ? "WARN" : "PASS";
+    std::printf("%s: %s\n", word, e.result.Summary(options).c_str());
+  } else {
+    long long failed = 0;
+    for (const DiffEntry& e : entries) {
+      if (e.failed() || e.warned()) std::printf("%s\n", EntryLine(e, options).c_str());
+      failed += e.failed() ? 1 : 0;
+    }
+    std::printf("%s: %zu images compared, %lld failing; report %s\n",
+                verdict == DiffVerdict::kFail ? "FAIL" : verdict == DiffVerdict::kWarn ? "WARN" : "PASS", entries.size(),
+                failed, (fs::path(report) / "index.html").string().c_str());
+  }
+  return verdict == DiffVerdict::kFail ? 1 : 0;
+}
+
+}  // namespace unfurl
