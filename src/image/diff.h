@@ -10,10 +10,11 @@
 
 namespace unfurl {
 
-// How alpha takes part (docs/diff.md): as a fourth channel, as idiff compares it (the default), or
-// with the colours premultiplied by it first, so that the colour of a transparent pixel, which no
-// viewer shows, does not count.
-enum class DiffAlpha { kChannel, kPremultiplied };
+// How alpha takes part (docs/diff.md): with the colours premultiplied by it first and alpha as a
+// fourth channel (the default: what a viewer shows, so a transparent pixel's colour does not count,
+// and what idiff compares, since OpenImageIO premultiplies a PNG as it reads it), or every channel
+// as stored.
+enum class DiffAlpha { kPremultiplied, kChannel };
 
 struct DiffOptions {
   double fail = 1.0 / 255.0;  // a pixel fails when any channel differs by more than this (0..1)
@@ -30,7 +31,7 @@ struct DiffOptions {
   bool perceptual = false;
   double threshold = 0.1;
   bool include_aa = false;
-  DiffAlpha alpha = DiffAlpha::kChannel;
+  DiffAlpha alpha = DiffAlpha::kPremultiplied;
 };
 
 enum class DiffVerdict { kPass, kWarn, kFail };

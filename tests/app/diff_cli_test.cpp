@@ -17,9 +17,10 @@ using testing::RunUnfurl;
 using testing::ScratchDir;
 using testing::WriteText;
 
+// opaque, every colour channel `value`
 Image Flat(int w, int h, std::uint8_t value) {
   Image image(w, h);
-  for (std::uint8_t& c : image.rgba) c = value;
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = i % 4 == 3 ? 255 : value;
   return image;
 }
 

@@ -63,6 +63,11 @@ TEST(DiffIdiffAgreementTest, SameVerdictForTheSameOptions) {
   const Image plus20 = WithPixel(grey, 5, 5, 1, 120);   // green + 20 levels (0.078)
   const Image plus30 = WithPixel(grey, 5, 5, 1, 130);   // green + 30 levels (0.118)
   const Image alpha200 = WithPixel(grey, 2, 7, 3, 200);  // alpha 255 -> 200 (0.216)
+  Image clear = Flat(4, 4, 0), half = Flat(4, 4, 200);
+  for (std::size_t i = 3; i < clear.rgba.size(); i += 4) clear.rgba[i] = 0, half.rgba[i] = 128;
+  const Image clear_red = WithPixel(clear, 1, 1, 0, 255);
+  Image half_dimmer = half;
+  for (int c = 0; c < 3; ++c) half_dimmer.Pixel(2, 2)[c] = 100;
   std::vector<Case> cases = {
       {"one pixel +10, default options (idiff: any difference fails; unfurl: more than 1/255)", grey, plus10, "", ""},
       {"one pixel +10, fail 0.03", grey, plus10, "--fail 0.03", "-fail 0.03"},
@@ -83,6 +88,11 @@ TEST(DiffIdiffAgreementTest, SameVerdictForTheSameOptions) {
       {"edge shifted a pixel, fail 0.6 (max 0.502)", Edge(5), Edge(6), "--fail 0.6", "-fail 0.6"},
       {"alpha -55 levels, fail 0.2", grey, alpha200, "--fail 0.2", "-fail 0.2"},
       {"alpha -55 levels, fail 0.25", grey, alpha200, "--fail 0.25", "-fail 0.25"},
+      {"transparent pixels of different colours: the same once premultiplied", clear, clear_red, "", ""},
+      {"half-transparent colour 200 -> 100 (0.197 premultiplied), fail 0.15", half, half_dimmer, "--fail 0.15",
+       "-fail 0.15"},
+      {"half-transparent colour 200 -> 100 (0.197 premultiplied), fail 0.25", half, half_dimmer, "--fail 0.25",
+       "-fail 0.25"},
       {"green +20, fail 0.1: below", grey, plus20, "--fail 0.1", "-fail 0.1"},
       {"green +30, fail 0.1: above", grey, plus30, "--fail 0.1", "-fail 0.1"},
       {"green +20, fail 0.1, warn 0.05: a warning", grey, plus20, "--fail 0.1 --warn 0.05", "-fail 0.1 -warn 0.05"},
@@ -99,14 +109,18 @@ TEST(DiffIdiffAgreementTest, SameVerdictForTheSameOptions) {
     const std::string a = WriteText(dir / ("a" + std::to_string(i) + ".png"), std::string(pa.begin(), pa.end()));
     const std::string b = WriteText(dir / ("b" + std::to_string(i) + ".png"), std::string(pb.begin(), pb.end()));
     const RunResult ours = RunUnfurl("diff " + a + " " + b + " " + c.unfurl_options);
-    const Verdict our = ours.exit_code == 1 ? Verdict::kFail
+    Verdict our = ours.exit_code == 1 ? Verdict::kFail
                         : ours.exit_code != 0 ? Verdict::kError
                         : ours.out.rfind("WARN", 0) == 0 ? Verdict::kWarn
                                                          : Verdict::kPass;
     const int status = std::system(("idiff -q " + c.idiff_options + " " + a + " " + b + " >/dev/null 2>&1").c_str());
     const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     // idiff: 0 match, 1 warning, 2 failure, 3 different sizes, 4 file error
-    const Verdict theirs = code == 0 ? Verdict::kPass : code == 1 ? Verdict::kWarn : code == 2 ? Verdict::kFail : Verdict::kError;
+    Verdict theirs = code == 0 ? Verdict::kPass : code == 1 ? Verdict::kWarn : code == 2 ? Verdict::kFail : Verdict::kError;
+    // the exit status class: warnings exit 0 in both (idiff 2.4 reports none, exit 0 and "PASS",
+    // where unfurl says WARN; later idiffs exit 1 "WARNING"), so warn and pass are one class
+    auto cls = [](Verdict v) { return v == Verdict::kWarn ? Verdict::kPass : v; };
+    our = cls(our), theirs = cls(theirs);
     EXPECT_EQ(Name(our), std::string(Name(theirs))) << c.what << "\n  unfurl diff " << c.unfurl_options << ": " << ours.out
                                                     << ours.err;
     agreed += our == theirs ? 1 : 0;

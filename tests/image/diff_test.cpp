@@ -6,9 +6,10 @@
 namespace unfurl {
 namespace {
 
-Image Flat(int w, int h, std::uint8_t value) {
+// every colour channel `value`, alpha `alpha` (opaque unless given)
+Image Flat(int w, int h, std::uint8_t value, std::uint8_t alpha = 255) {
   Image image(w, h);
-  for (std::uint8_t& c : image.rgba) c = value;
+  for (std::size_t i = 0; i < image.rgba.size(); ++i) image.rgba[i] = i % 4 == 3 ? alpha : value;
   return image;
 }
 
@@ -160,12 +161,14 @@ TEST(DiffTest, HardWarnWarnsOnOnePixel) {
 // --- alpha ---
 
 TEST(DiffTest, PremultipliedAlphaIgnoresTheColourOfTransparentPixels) {
-  Image a = Flat(2, 1, 0), b = Flat(2, 1, 0);
+  Image a = Flat(2, 1, 0, 0), b = Flat(2, 1, 0, 0);
   a.Pixel(0, 0)[0] = 255;  // a red and a black pixel, both fully transparent
   DiffOptions options;
+  options.alpha = DiffAlpha::kChannel;  // every channel as stored: they differ
   EXPECT_FALSE(CompareImages(a, b, options).passed);
-  options.alpha = DiffAlpha::kPremultiplied;
+  options.alpha = DiffAlpha::kPremultiplied;  // the default: what a viewer sees, the same
   EXPECT_TRUE(CompareImages(a, b, options).passed);
+  EXPECT_TRUE(CompareImages(a, b, DiffOptions{}).passed);
   EXPECT_EQ(CompareImages(a, b, options).max_error, 0.0);
   // half transparent: 255 * 128 / 65025 = 0.502 of the colour counts
   a.Pixel(1, 0)[0] = 255, a.Pixel(1, 0)[3] = 128, b.Pixel(1, 0)[3] = 128;
@@ -182,8 +185,7 @@ TEST(DiffTest, PerceptualThresholdOnAGreyChange) {
   // 35215 * 0.01 = 352.15: d = 26 gives 341.6, d = 27 gives 368.4
   DiffOptions options;
   options.perceptual = true;
-  Image a = Flat(5, 5, 100);
-  for (int i = 3; i < 100; i += 4) a.rgba[static_cast<std::size_t>(i)] = 255;  // opaque
+  const Image a = Flat(5, 5, 100);
   Image b = a;
   for (int c = 0; c < 3; ++c) b.Pixel(2, 2)[c] = 126;
   EXPECT_TRUE(CompareImages(a, b, options).passed);
@@ -197,7 +199,7 @@ TEST(DiffTest, PerceptualThresholdOnAGreyChange) {
   // translucent pixels are blended over white first: at alpha 100 the change is 27 * 100 / 255
   // levels, far below the threshold
   options.threshold = 0.1;
-  Image ta = Flat(5, 5, 100), tb = Flat(5, 5, 100);
+  Image ta = Flat(5, 5, 100, 100), tb = Flat(5, 5, 100, 100);
   for (int c = 0; c < 3; ++c) tb.Pixel(2, 2)[c] = 127;
   EXPECT_TRUE(CompareImages(ta, tb, options).passed);
 }
