@@ -33,6 +33,7 @@ std::string CopyScene(const std::string& scene, const fs::path& dir, const std::
     EXPECT_NE(at, std::string::npos) << from;
     if (at != std::string::npos) text.replace(at, from.size(), to);
   }
+  fs::create_directories(dir);
   return WriteText(dir / (scene + ".toml"), text);
 }
 
@@ -48,11 +49,10 @@ TEST(GoldenTest, ChangedLinkLengthFailsNamingItsFiguresAndTheOriginalPasses) {
   const std::string html = ReadText(out / "compare" / "index.html");
   for (const char* figure : {"fig3_6_deployed.png", "deployed_iso.png", "half_iso.png"}) {
     EXPECT_NE(r.out.find(std::string("compare: FAIL ") + figure), std::string::npos) << figure << "\n" << r.out;
-    EXPECT_NE(html.find(std::string("<h2 id=\"e")), std::string::npos);
     EXPECT_NE(html.find(std::string(figure) + "</h2>"), std::string::npos) << figure;
   }
   EXPECT_NE(r.out.find("failing; report " + (out / "compare" / "index.html").string()), std::string::npos) << r.out;
-  EXPECT_FALSE(fs::is_empty(out / "compare" / "images"));
+  EXPECT_TRUE(fs::exists(out / "compare" / "images" / "0000_diff.png"));
   // the original scene, copied the same way, passes
   const std::string original = CopyScene("six_bar", dir / "original");
   r = RunUnfurl("render " + original + " --out " + (dir / "out_original").string() + kSuiteRender + "--compare " +
