@@ -28,7 +28,7 @@ GoldenRequest TakeGoldenOptions(std::vector<std::string>* args);
 // alternates; writes out_root/compare/index.html; prints one line a failing figure and a summary.
 // A figure with no reference fails, and so does a reference with no figure when `all_views` (a
 // render of every view). With --update-golden the failing and missing references are written (PNG
-// at zlib level 9: the same pixels in fewer bytes), references of figures no longer drawn removed
+// at zlib level 9: the same pixels in a few per cent fewer bytes), references of figures no longer drawn removed
 // (all_views only), and golden_dir/golden.json records each reference's renderer and unfurl
 // version. Returns the exit code: 0 all pass (or updated), 1 some fail.
 int CompareWithGolden(const GoldenRequest& request, const std::string& out_root, const std::vector<std::string>& figures,
