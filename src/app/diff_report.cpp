@@ -40,10 +40,10 @@ const char* EntryStatus(const DiffEntry& e) { return e.failed() ? "fail" : e.war
 }  // namespace
 
 std::vector<OptionSpec> DiffOptionSpecs() {
-  return {{"--fail", true, ""},       {"--fail-percent", true, ""}, {"--hard-fail", true, ""},
-          {"--allow-failures", true, ""}, {"--warn", true, ""},      {"--warn-percent", true, ""},
-          {"--hard-warn", true, ""},  {"--perceptual", false, ""},  {"--threshold", true, ""},
-          {"--include-aa", false, ""}, {"--alpha", true, ""}};
+  return {{"--fail", true, ""},         {"--fail-percent", true, ""}, {"--hard-fail", true, ""},
+          {"--allow-failures", true, ""}, {"--warn", true, ""},         {"--warn-percent", true, ""},
+          {"--hard-warn", true, ""},      {"--perceptual", false, ""},  {"--threshold", true, ""},
+          {"--include-aa", false, ""},    {"--alpha", true, ""}};
 }
 
 DiffOptions ReadDiffOptions(const ParsedArgs& parsed) {
