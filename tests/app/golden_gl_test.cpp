@@ -84,6 +84,10 @@ TEST(GoldenTest, UpdateGoldenAlternatesOrphansAndTheRecord) {
   r = RunUnfurl(render);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   EXPECT_NE(ReadText(out / "compare" / "index.html").find(" 0 failing"), std::string::npos);
+  // one view: the other view's references are not blamed for having no figure
+  r = RunUnfurl(render + " --view side");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("compare: 3 figures against "), std::string::npos) << r.out;
 
   // a wrong reference fails; the right picture as an alternate (name_1.png) passes
   fs::copy_file(golden / "deployed_iso.png", golden / "stowed_iso.png", fs::copy_options::overwrite_existing);

@@ -242,6 +242,18 @@ TEST(DiffTest, PerceptualIgnoresAShiftedAntiAliasedEdgeUnlessAskedNotTo) {
   EXPECT_FALSE(CompareImages(hard_a, hard_b, options).passed);
 }
 
+// --hard-fail in perceptual mode looks at the pixels the test counts: an anti-aliased edge shifted
+// by a pixel (0.502 at most) passes a hard limit of 0.3 when ignored, fails it when included
+TEST(DiffTest, PerceptualHardFailSparesIgnoredAntiAliasing) {
+  DiffOptions options;
+  options.perceptual = true;
+  options.fail_percent = 100.0;
+  options.hard_fail = 0.3;
+  EXPECT_TRUE(CompareImages(Edge(12, 6, 5), Edge(12, 6, 6), options).passed);
+  options.include_aa = true;
+  EXPECT_FALSE(CompareImages(Edge(12, 6, 5), Edge(12, 6, 6), options).passed);
+}
+
 TEST(DiffTest, PerceptualBlendsTransparentPixelsOverWhite) {
   // pixelmatch blends over white: a transparent black is white, the same as opaque white
   Image a = Flat(3, 3, 255), b = Flat(3, 3, 255);
