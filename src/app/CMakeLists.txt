@@ -5,3 +5,5 @@ target_link_libraries(unfurl PRIVATE unfurl_scene unfurl_animate unfurl_render u
                              PkgConfig::CAIRO Threads::Threads)
 target_compile_definitions(unfurl PRIVATE UNFURL_VERSION="${PROJECT_VERSION}"
                                           UNFURL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# unfurl diff, its report and JSON, and render --compare's golden suites (docs/diff.md)
+target_sources(unfurl PRIVATE diff_command.cpp diff_report.cpp golden.cpp)
