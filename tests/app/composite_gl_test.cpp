@@ -25,8 +25,6 @@ using testing::RunUnfurl;
 using testing::ScratchDir;
 using testing::WriteText;
 
-bool Have(const char* program) { return std::system((std::string(program) + " -version >/dev/null 2>&1").c_str()) == 0; }
-
 TEST(CompositeRenderTest, TheViewIsTheStillsAndThePlotsMove) {
   const fs::path dir = ScratchDir("composite_render_" + std::to_string(::getpid()));
   const RunResult r = RunUnfurl("render scenes/six_bar_linkage.toml --view matlab_animation --size 640x360 --frames 3 "
@@ -70,18 +68,9 @@ TEST(CompositeRenderTest, TheViewIsTheStillsAndThePlotsMove) {
   const std::string manifest = ReadText(dir / "manifest.json");
   EXPECT_NE(manifest.find("\"path\": \"frames/matlab_animation_00001.png\""), std::string::npos);
   EXPECT_NE(manifest.find("\"composite\": true"), std::string::npos);
-  if (!Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
+  if (!testing::Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
   ASSERT_TRUE(fs::exists(dir / "video" / "matlab_animation.mp4")) << r.out << r.err;
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 '" +
-                              (dir / "video" / "matlab_animation.mp4").string() + "'";
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  ::pclose(pipe);
-  EXPECT_EQ(out, "h264,640,360,yuv420p,3\n");
+  EXPECT_EQ(testing::ProbeVideo(dir / "video" / "matlab_animation.mp4"), "h264,640,360,yuv420p,3\n");
 }
 
 TEST(CompositeRenderTest, APlotOfAColumnThatDoesNotExistIsRefusedBeforeAnyFile) {

@@ -38,8 +38,7 @@ std::map<std::string, std::string> Files(const fs::path& dir) {
   return files;
 }
 
-// ffmpeg and ffprobe answer -version
-bool Have(const char* program) { return std::system((std::string(program) + " -version >/dev/null 2>&1").c_str()) == 0; }
+using testing::Have;
 
 // The whole render, made once for the tests below to compare against.
 class LongRenderTest : public ::testing::Test {
@@ -103,15 +102,7 @@ TEST_F(LongRenderTest, VideoIsH264Yuv420pWithEveryFrame) {
   EXPECT_NE(whole_->out.find("video/iso.mp4: 6 frames at 0.625 frames/s"), std::string::npos) << whole_->out;
   EXPECT_NE(ReadText(*dir_ / "manifest.json").find("\"path\": \"video/iso.mp4\""), std::string::npos);
   if (!Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
-  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                              "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 '" + video.string() + "'";
-  std::string out;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  char buffer[256];
-  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
-  ::pclose(pipe);
-  EXPECT_EQ(out, "h264,160,90,yuv420p,6\n");
+  EXPECT_EQ(testing::ProbeVideo(video), "h264,160,90,yuv420p,6\n");
 }
 
 TEST(LongRenderVideoTest, NoFfmpegWarnsAndFfmpegFailingKeepsTheFrames) {

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -49,6 +50,26 @@ inline RunResult RunUnfurl(const std::string& args, const std::string& env = "")
   std::filesystem::remove(stem + ".out");
   std::filesystem::remove(stem + ".err");
   return result;
+}
+
+// whether `program` (ffmpeg, ffprobe, idiff) is on PATH and answers -version
+inline bool Have(const std::string& program) {
+  return std::system((program + " -version >/dev/null 2>&1").c_str()) == 0;
+}
+
+// ffprobe's view of a video's first stream, "codec,width,height,pix_fmt,frames\n" (frames counted
+// by decoding them all); "" when ffprobe cannot be run
+inline std::string ProbeVideo(const std::filesystem::path& video) {
+  const std::string command = "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+                              "stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 '" +
+                              video.string() + "'";
+  std::string out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  char buffer[256];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) out += buffer;
+  ::pclose(pipe);
+  return out;
 }
 
 // writes a file under the scratch folder and returns its path
