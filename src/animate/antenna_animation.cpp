@@ -577,6 +577,7 @@ DrawList AntennaAnimation::FrameAt(double t_s, const Camera& camera) const {
           TubeMesh(RopeLoopPath(rope, RopeLayout{}.rope_height_mm), 1.0, Eigen::Vector3d::UnitZ(), true, "rope"));
       item.mesh = item.frame_mesh.get();
       item.material = CottonRope();
+      item.part = DrawItem::kRopeItem;
       list.items.push_back(item);
     }
   }
@@ -607,6 +608,8 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
                  -Eigen::Vector3d::UnitZ(), 0.75));
     rope.mesh = rope.frame_mesh.get();
     rope.material = cotton;
+    rope.part = DrawItem::kRopeItem;
+    rope.instance = k;
     list.items.push_back(rope);
   }
   for (const BoundPart& part : parts_) {
@@ -651,6 +654,62 @@ DrawList AntennaAnimation::ReleaseFrameAt(double t_s, const Camera& camera) cons
   return list;
 }
 
+bool AntennaAnimation::ViewShowsName(const ViewDesc& view, const std::string& name) {
+  auto named = [&](const std::vector<Param<std::string>>& list) {
+    return std::any_of(list.begin(), list.end(), [&](const Param<std::string>& p) { return p.value == name; });
+  };
+  if (!view.show.empty()) return named(view.show);
+  return !named(view.hide);
+}
+
+bool AntennaAnimation::PartIsPerRib(int k) const {
+  if (k < 0 || static_cast<std::size_t>(k) >= parts_.size()) return false;
+  const BoundPart& part = parts_[static_cast<std::size_t>(k)];
+  if (part.on_ring || part.on_release) return true;
+  return !release_ && IsPerRib(part.body);
+}
+
+bool AntennaAnimation::ViewShows(const ViewDesc& view, const DrawItem& item) const {
+  std::string name;
+  bool per_rib = false;
+  if (item.part >= 0 && static_cast<std::size_t>(item.part) < scene_.parts.size()) {
+    name = scene_.parts[static_cast<std::size_t>(item.part)].name.value;
+    per_rib = PartIsPerRib(item.part);
+  } else if (item.part == DrawItem::kReflectorItem) {
+    name = "reflector";
+  } else if (item.part == DrawItem::kRopeItem) {
+    name = "ropes";
+    per_rib = release_.has_value();  // the six-bar's one loop passes every rib
+  }
+  if (!name.empty() && !ViewShowsName(view, name)) return false;
+  if (!per_rib) return true;
+  auto listed = [](const std::vector<Param<int>>& list, int k) {
+    return std::any_of(list.begin(), list.end(), [&](const Param<int>& p) { return p.value == k; });
+  };
+  // the name's own instances, rib or loop, come first
+  const bool loop = item.part >= 0 && parts_[static_cast<std::size_t>(item.part)].on_ring;
+  for (const ViewDesc::PartRibs& entry : view.ribs_of) {
+    if (entry.name.value == name) return listed(entry.ribs, item.instance);
+  }
+  if (view.ribs.empty()) return true;
+  if (std::any_of(view.every_rib.begin(), view.every_rib.end(), [&](const Param<std::string>& p) { return p.value == name; })) {
+    return true;
+  }
+  auto chosen = [&](int rib) { return listed(view.ribs, rib); };
+  // a ring loop k runs from rib k to rib k + 1: drawn where both its ribs are
+  if (loop) return chosen(item.instance) && chosen((item.instance + 1) % layout_.ribs);
+  return chosen(item.instance);
+}
+
+DrawList AntennaAnimation::ViewFrameAt(const ViewDesc& view, double t_s, const Camera& camera) const {
+  DrawList list = FrameAt(t_s, camera);
+  if (view.show.empty() && view.hide.empty() && view.ribs.empty() && view.ribs_of.empty()) return list;
+  list.items.erase(std::remove_if(list.items.begin(), list.items.end(),
+                                  [&](const DrawItem& item) { return !ViewShows(view, item); }),
+                   list.items.end());
+  return list;
+}
+
 Eigen::AlignedBox3d AntennaAnimation::BoundsAt(double t_s) const {
   Eigen::AlignedBox3d box;
   for (const DrawItem& item : FrameAt(t_s, Camera{}).items) ExtendTransformed(box, item.mesh->Bounds(), item.X_WM);
@@ -688,10 +747,22 @@ Camera FrameOrthographic(const std::vector<Eigen::Vector3d>& points, const Eigen
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> AntennaAnimation::FramingPoints() const {
+std::vector<double> AntennaAnimation::FramingFractions(const ViewDesc& view) {
+  if (view.frame_at.empty()) return {0.0, 0.25, 0.5, 0.75, 1.0};
+  std::vector<double> fractions;
+  for (const Param<double>& at : view.frame_at) fractions.push_back(at.value);
+  return fractions;
+}
+
+std::vector<Eigen::Vector3d> AntennaAnimation::FramingPoints(const ViewDesc& view, bool everything) const {
+  ViewDesc subject = view;
+  if (!everything && !view.frame_on.empty()) {
+    subject.show = view.frame_on;
+    subject.hide.clear();
+  }
   std::vector<Eigen::Vector3d> points;
-  for (double fraction : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-    for (const DrawItem& item : FrameAt(TimeAt(fraction), Camera{}).items) {
+  for (double fraction : FramingFractions(view)) {
+    for (const DrawItem& item : ViewFrameAt(subject, TimeAt(fraction), Camera{}).items) {
       for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) {
         points.push_back(item.X_WM * p_M.cast<double>());
       }
@@ -735,7 +806,7 @@ ViewCamera AntennaAnimation::CameraFor(const ViewDesc& view, double aspect, doub
     if (view.has_position && view.projection.value != "orthographic") {
       for (const double fraction : {0.0, 0.5, 1.0}) {
         const double t = TimeAt(fraction);
-        for (const DrawItem& item : FrameAt(t, Camera{}).items) {
+        for (const DrawItem& item : ViewFrameAt(view, t, Camera{}).items) {
           if (item.mesh == nullptr || item.frame_mesh != nullptr || item.part < 0 ||
               static_cast<std::size_t>(item.part) >= scene_.parts.size()) {
             continue;
@@ -752,7 +823,7 @@ ViewCamera AntennaAnimation::CameraFor(const ViewDesc& view, double aspect, doub
     }
     return ViewCamera(FrameView(view, aspect, reserve_right));
   }
-  return ViewCamera(view, TimeAt(0.0), TimeAt(1.0), FramingPoints(), aspect, reserve_right);
+  return ViewCamera(view, TimeAt(0.0), TimeAt(1.0), FramingPoints(view), aspect, reserve_right);
 }
 
 std::vector<AntennaAnimation::LabelAnchor> AntennaAnimation::LabelAnchorsAt(const ViewDesc& view, double t_s) const {
@@ -769,8 +840,9 @@ std::vector<AntennaAnimation::LabelAnchor> AntennaAnimation::LabelAnchorsAt(cons
       anchors.push_back(anchor);
       continue;
     }
-    if (!list) list = FrameAt(t_s, Camera{});
+    if (!list) list = ViewFrameAt(view, t_s, Camera{});
     if (label.part.value == "reflector") {
+      if (!ViewShowsName(view, "reflector")) continue;
       const std::shared_ptr<const TriangleMesh> mesh = ReflectorMeshAt(t_s);
       const auto vertex = reflector_label_vertex_.find(i);
       if (!mesh || vertex == reflector_label_vertex_.end() || vertex->second >= mesh->positions_mm.size()) continue;
@@ -782,12 +854,14 @@ std::vector<AntennaAnimation::LabelAnchor> AntennaAnimation::LabelAnchorsAt(cons
     for (std::size_t k = 0; k < scene_.parts.size(); ++k) {
       if (scene_.parts[k].name.value == label.part.value) part = static_cast<int>(k);
     }
-    // the instance of the label's rib, or the part's only one
+    // the instance of the label's rib, or the part's only one; none where the view leaves it out
     const DrawItem* found = nullptr;
     for (const DrawItem& item : list->items) {
       if (item.part != part) continue;
-      if (found == nullptr || item.instance == label.rib.value) found = &item;
-      if (item.instance == label.rib.value) break;
+      if (item.instance == label.rib.value || !PartIsPerRib(part)) {
+        found = &item;
+        break;
+      }
     }
     if (found == nullptr) continue;
     const Eigen::Vector3d p_M =
@@ -798,7 +872,8 @@ std::vector<AntennaAnimation::LabelAnchor> AntennaAnimation::LabelAnchorsAt(cons
   return anchors;
 }
 
-std::vector<AntennaAnimation::LegendItem> AntennaAnimation::LegendItems() const {
+std::vector<AntennaAnimation::LegendItem> AntennaAnimation::LegendItems(const ViewDesc* view) const {
+  auto drawn = [&](const std::string& name) { return view == nullptr || ViewShowsName(*view, name); };
   std::vector<LegendItem> items;
   if (!scene_.legend.empty()) {
     for (const LegendEntryDesc& entry : scene_.legend) items.push_back({entry.text.value, entry.color.value});
@@ -811,6 +886,7 @@ std::vector<AntennaAnimation::LegendItem> AntennaAnimation::LegendItems() const 
     items.push_back({text, srgb});
   };
   for (const PartDesc& part : scene_.parts) {
+    if (!drawn(part.name.value)) continue;
     const std::string name = MaterialDisplayName(part.material.value);
     if (part.has_color) {
       add(name + " (" + part.name.value + ")", part.color.value);
@@ -818,8 +894,8 @@ std::vector<AntennaAnimation::LegendItem> AntennaAnimation::LegendItems() const 
       add(name, LinearToSrgb(BuiltinMaterial(part.material.value)->base_color_linear));
     }
   }
-  if (scene_.rope.present || release_) add("cotton rope", Eigen::Vector3d(0.86, 0.81, 0.70));
-  if (reflector_ && !color_by_deviation_) {
+  if ((scene_.rope.present || release_) && drawn("ropes")) add("cotton rope", Eigen::Vector3d(0.86, 0.81, 0.70));
+  if (reflector_ && !color_by_deviation_ && drawn("reflector")) {
     add(MaterialDisplayName(scene_.reflector.material.value),
         LinearToSrgb(BuiltinMaterial(scene_.reflector.material.value)->base_color_linear));
   }
@@ -830,7 +906,7 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, dou
   // frame in the part of the picture left free, then turn the camera so that part is on the left
   const double keep = 1.0 - std::clamp(reserve_right, 0.0, 0.5);
   const double aspect = aspect_full * keep;
-  std::vector<Eigen::Vector3d> points = FramingPoints();
+  std::vector<Eigen::Vector3d> points = FramingPoints(view);
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : points) box.extend(p);
   if (points.empty()) {
@@ -906,6 +982,18 @@ Camera AntennaAnimation::FrameView(const ViewDesc& view, double aspect_full, dou
   const double radius = 0.5 * box.diagonal().norm() + (box.center() - target).norm();
   camera.near_mm = std::max(1.0, distance - radius * 1.2);
   camera.far_mm = distance + radius * 1.2;
+  if (!view.frame_on.empty()) {
+    // framed on some of what it draws: near and far round everything in front of the eye, so
+    // the rest runs out of the picture rather than being cut by the clipping planes
+    double nearest = 1e300, farthest = 0;
+    for (const Eigen::Vector3d& p : FramingPoints(view, true)) {
+      const double depth = (camera.p_WEye - p).dot(back);
+      if (depth <= 0) continue;
+      nearest = std::min(nearest, depth), farthest = std::max(farthest, depth);
+    }
+    camera.near_mm = std::max(1.0, std::min(camera.near_mm, 0.8 * nearest));
+    camera.far_mm = std::max({camera.far_mm, 1.2 * farthest, camera.near_mm * 2});
+  }
   return camera;
 }
 

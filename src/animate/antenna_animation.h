@@ -110,6 +110,12 @@ class AntennaAnimation {
 
   // the whole frame at time t seen by `camera`: items, studio lights and the scene's background
   DrawList FrameAt(double t_s, const Camera& camera) const;
+  // the frame as `view` draws it: FrameAt's items less those its show / hide and ribs leave out
+  DrawList ViewFrameAt(const ViewDesc& view, double t_s, const Camera& camera) const;
+  // whether `view` draws `item` (an item of FrameAt's list), and the thing called `name` (a
+  // [[part]]'s name, "reflector" or "ropes") on some rib
+  bool ViewShows(const ViewDesc& view, const DrawItem& item) const;
+  static bool ViewShowsName(const ViewDesc& view, const std::string& name);
   // world bounds of everything drawn at time t, mm
   Eigen::AlignedBox3d BoundsAt(double t_s) const;
   // a camera for `view` that frames the antenna at stowed, half and deployed alike, so a sequence
@@ -122,7 +128,8 @@ class AntennaAnimation {
   // the view's line when a placed camera path enters the antenna's bounding box.
   ViewCamera CameraFor(const ViewDesc& view, double aspect, double reserve_right = 0.0) const;
 
-  // the [[label]]s `view` shows, with their anchors at time t, W mm
+  // the [[label]]s `view` shows, with their anchors at time t, W mm; a label on a part (or part
+  // instance) the view does not draw is left out
   struct LabelAnchor {
     std::string text;
     Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
@@ -130,19 +137,24 @@ class AntennaAnimation {
   std::vector<LabelAnchor> LabelAnchorsAt(const ViewDesc& view, double t_s) const;
 
   // the legend: the scene's [[legend]] entries, or else every material drawn (parts in scene
-  // order, then rope and reflector), each once, with its swatch colour (sRGB 0..1)
+  // order, then rope and reflector), each once, with its swatch colour (sRGB 0..1); with a view,
+  // only the materials of what it draws
   struct LegendItem {
     std::string text;
     Eigen::Vector3d color_srgb = Eigen::Vector3d::Ones();
   };
-  std::vector<LegendItem> LegendItems() const;
+  std::vector<LegendItem> LegendItems(const ViewDesc* view = nullptr) const;
 
  private:
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
   // toggle or dead centre at any of kClosureSamples instants
   void CheckDriveStaysFeasible();
-  // every vertex drawn at five instants of the deployment, W mm: what a camera must hold
-  std::vector<Eigen::Vector3d> FramingPoints() const;
+  // every vertex of what `view`'s camera frames (its frame_on, or all it draws; with `everything`
+  // all it draws) at the view's frame_at instants or five of the deployment, W mm
+  std::vector<Eigen::Vector3d> FramingPoints(const ViewDesc& view, bool everything = false) const;
+  static std::vector<double> FramingFractions(const ViewDesc& view);
+  // whether the scene's part k is drawn once per rib (or ring loop) rather than once
+  bool PartIsPerRib(int k) const;
   // builds the release fixture from [release] and [layout] and simulates it; throws InputError at
   // the [release] line when the simulation refuses the design
   void SimulateReleaseScene();

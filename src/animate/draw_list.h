@@ -34,9 +34,10 @@ struct DrawItem {
   Eigen::Isometry3d X_WM = Eigen::Isometry3d::Identity();  // mesh frame M in world W, mm
   Material material;
   // what the item shows, for overlays that point at it (MuJoCo's mjvGeom objtype/objid): the
-  // scene's part index and its instance (the rib or loop), kReflectorItem, or -1; the renderer
-  // ignores them
+  // scene's part index and its instance (the rib or loop), kReflectorItem, kRopeItem (with the
+  // rib as its instance where each rib has its own rope), or -1; the renderer ignores them
   static constexpr int kReflectorItem = -2;
+  static constexpr int kRopeItem = -3;
   int part = -1;
   int instance = 0;
 };

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <iterator>
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
@@ -170,10 +171,10 @@ std::string CaptionAt(const AntennaAnimation& animation, double t_s) {
   return title.empty() ? std::string(when) : title + "\n" + when;
 }
 
-// the legend's entries: the scene's own, or the materials drawn
-std::vector<LegendEntry> LegendEntries(const AntennaAnimation& animation) {
+// the legend's entries: the scene's own, or the materials `view` draws
+std::vector<LegendEntry> LegendEntries(const AntennaAnimation& animation, const ViewDesc& view) {
   std::vector<LegendEntry> entries;
-  for (const AntennaAnimation::LegendItem& item : animation.LegendItems()) {
+  for (const AntennaAnimation::LegendItem& item : animation.LegendItems(&view)) {
     entries.push_back({item.text, Rgb{item.color_srgb.x(), item.color_srgb.y(), item.color_srgb.z()}});
   }
   return entries;
@@ -230,7 +231,7 @@ double SecondsSince(std::chrono::steady_clock::time_point start) {
 void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t_s, const Camera& camera,
                  const ViewDesc& view, Image* image, StageTimes* times) {
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  DrawList list = animation.FrameAt(t_s, camera);
+  DrawList list = animation.ViewFrameAt(view, t_s, camera);
   list.feature_lines = view.feature_lines.value;
   times->solve_s += SecondsSince(start);
   renderer.Render(list, image);
@@ -249,7 +250,7 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   const bool room = image->height >= kMinLabelledHeightPx;
   const bool scale_bar = room && view.scale_bar.value;
   const std::string caption = room && view.caption.value ? CaptionAt(animation, t_s) : "";
-  const std::vector<LegendEntry> legend = view.legend.value ? LegendEntries(animation) : std::vector<LegendEntry>{};
+  const std::vector<LegendEntry> legend = view.legend.value ? LegendEntries(animation, view) : std::vector<LegendEntry>{};
   const std::string legend_title = animation.scene().legend.empty() ? "Materials" : "";
   DrawViewLabels(animation, list, view, t_s, caption, scale_bar ? mm_per_pixel : 0.0, legend_title, legend, image);
   DrawCaption(caption, image);
@@ -736,13 +737,17 @@ int RunRender(const std::vector<std::string>& args) {
   // a test's stand-in for Ctrl-C: the run stops itself after this many frames
   const char* stop_after_env = std::getenv("UNFURL_TEST_STOP_AFTER_FRAMES");
   const int stop_after = stop_after_env != nullptr ? std::atoi(stop_after_env) : -1;
-  const int selected = sel.selected() * static_cast<int>(views.size());
+  // the views that animate: a figures_only view (a close-up) gives its [[figure]]s alone
+  std::vector<ViewDesc> animated;
+  std::copy_if(views.begin(), views.end(), std::back_inserter(animated),
+               [](const ViewDesc& v) { return !v.figures_only.value; });
+  const int selected = sel.selected() * static_cast<int>(animated.size());
   Progress progress(out.root(), selected, parsed.Has("--quiet") ? ProgressMode::kQuiet : ProgressMode::kAuto);
   int submitted = 0, written_new = 0;
   const std::chrono::steady_clock::time_point loop_start = std::chrono::steady_clock::now();
   // the GL thread renders frame i + 1 while the writer thread encodes and writes frame i
   FramePipeline pipeline(&out, png, depth);
-  for (const ViewDesc& view : views) {
+  for (const ViewDesc& view : animated) {
     if (stop.requested()) break;
     const ViewCamera cameras = animation.CameraFor(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
@@ -801,6 +806,7 @@ int RunRender(const std::vector<std::string>& args) {
     }
   }
   // the scene's named figures ([[figure]]), by the run that draws the figures
+  int named_figures = 0;
   if (sel.owns_figures() && !stop.requested()) {
     for (const FigureDesc& figure : scene.figures) {
       const auto view = std::find_if(views.begin(), views.end(),
@@ -818,6 +824,7 @@ int RunRender(const std::vector<std::string>& args) {
       meta.emplace_back("t_s", JsonNumber(t));
       meta.emplace_back("deployed", JsonNumber(animation.DeployedFraction(t)));
       pipeline.Submit(std::move(image), path, {}, JsonFields(meta));
+      ++named_figures;
     }
     pipeline.Finish();
   }
@@ -846,22 +853,24 @@ int RunRender(const std::vector<std::string>& args) {
                  out.root().c_str(), written_new);
     return 130;  // 128 + SIGINT, as shells report an interrupted command
   }
+  const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
+                                                         (named_figures == 1 ? "" : "s");
   if (sel.whole()) {
-    std::printf("%s: %d frames and 3 figures per view (%zu view%s, %s) and manifest.json\n", out.root().c_str(), frames,
-                views.size(), views.size() == 1 ? "" : "s", size_text.c_str());
+    std::printf("%s: %d frames and 3 figures per view (%zu view%s, %s)%s and manifest.json\n", out.root().c_str(),
+                frames, animated.size(), animated.size() == 1 ? "" : "s", size_text.c_str(), named.c_str());
   } else {
-    std::printf("%s: %d of %d frames per view (%s; %zu view%s, %s)%s and manifest.json\n", out.root().c_str(),
-                sel.selected(), frames, sel.spec.c_str(), views.size(), views.size() == 1 ? "" : "s", size_text.c_str(),
-                sel.owns_figures() ? ", 3 figures per view" : "");
+    std::printf("%s: %d of %d frames per view (%s; %zu view%s, %s)%s%s and manifest.json\n", out.root().c_str(),
+                sel.selected(), frames, sel.spec.c_str(), animated.size(), animated.size() == 1 ? "" : "s",
+                size_text.c_str(), sel.owns_figures() ? ", 3 figures per view" : "", named.c_str());
   }
   if (parsed.Has("--stats")) {
-    PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(views.size()), SecondsSince(started), loop_s,
-               depth > 0);
+    PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(animated.size()), SecondsSince(started),
+               loop_s, depth > 0);
   }
   // the videos, from the frames on disk, once the whole animation is there
   if (sel.whole() && want_video && frames > 1) {
     std::vector<std::string> names;
-    for (const ViewDesc& view : views) names.push_back(view.name.value);
+    for (const ViewDesc& view : animated) names.push_back(view.name.value);
     MakeVideos(&out, names, frames, video_fps, video_format, fields);
   }
   return 0;

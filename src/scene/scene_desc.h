@@ -208,6 +208,28 @@ struct ViewDesc {
   Param<double> orbit_deg;
   Param<double> dolly_to;
   std::vector<KeyframeDesc> keyframes;  // in time order (the parser checks)
+  // what the view draws: `show` only the things it names, or `hide` all but those (not both;
+  // neither: everything). A name is a [[part]]'s, or "reflector" (the knit mesh) or "ropes" (the
+  // rope loop, or a torsion-spring scene's ropes); the parser checks every one. `ribs`, when not
+  // empty, keeps the per-rib parts and ropes to these rib instances (a ring loop k to views
+  // holding both its ribs, k and k + 1); the parts fixed once on the hub are not per rib.
+  std::vector<Param<std::string>> show, hide;
+  std::vector<Param<int>> ribs;
+  std::vector<Param<std::string>> every_rib;  // names drawn on every rib, whatever `ribs` says
+  // per name, its own instances instead of `ribs`: rib indices, or a ring part's loops
+  struct PartRibs {
+    Param<std::string> name;
+    std::vector<Param<int>> ribs;
+  };
+  std::vector<PartRibs> ribs_of;
+  // what an automatic camera frames (a close-up): the deployment fractions it holds the drawing at
+  // (empty: 0, 0.25, 0.5, 0.75 and 1) and the things it holds (empty: all the view draws; the rest
+  // may run out of the picture)
+  std::vector<Param<double>> frame_at;
+  std::vector<Param<std::string>> frame_on;
+  // a view for [[figure]]s alone (a close-up): `render` draws its figures, and no frames, video or
+  // stowed / half / deployed figures of it
+  Param<bool> figures_only;
   SourceLoc loc;
 };
 

@@ -208,6 +208,98 @@ class TableReader {
     return {values, Loc(*node)};
   }
 
+  // an array of non-empty strings, each kept with its own location; absent: none
+  std::vector<Param<std::string>> LocatedStrings(std::string_view key) const {
+    std::vector<Param<std::string>> values;
+    const toml::node* node = Find(key);
+    if (node == nullptr) return values;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of strings");
+    for (const toml::node& element : *array) {
+      const std::optional<std::string> v = element.value<std::string>();
+      if (!v || v->empty()) Fail(Loc(element), Quoted(key) + " must be an array of non-empty strings");
+      values.push_back({*v, Loc(element)});
+    }
+    return values;
+  }
+
+  // an array of integers in [lo, hi], each kept with its own location; absent: none
+  std::vector<Param<int>> LocatedIntegers(std::string_view key, int lo, int hi) const {
+    std::vector<Param<int>> values;
+    const toml::node* node = Find(key);
+    if (node == nullptr) return values;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of integers");
+    for (const toml::node& element : *array) {
+      if (!element.is_integer()) Fail(Loc(element), Quoted(key) + " must be an array of integers");
+      const int64_t v = element.value<int64_t>().value_or(0);
+      if (v < lo || v > hi) {
+        Fail(Loc(element), Quoted(key) + " must hold integers in [" + std::to_string(lo) + ", " +
+                               std::to_string(hi) + "], got " + std::to_string(v));
+      }
+      values.push_back({static_cast<int>(v), Loc(element)});
+    }
+    return values;
+  }
+
+  // an array of numbers in [lo, hi], each kept with its own location; absent: none
+  std::vector<Param<double>> LocatedNumbers(std::string_view key, double lo, double hi) const {
+    std::vector<Param<double>> values;
+    const toml::node* node = Find(key);
+    if (node == nullptr) return values;
+    const toml::array* array = node->as_array();
+    if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of numbers");
+    for (const toml::node& element : *array) {
+      const std::optional<double> v = element.value<double>();
+      if (!element.is_number() || !v) Fail(Loc(element), Quoted(key) + " must be an array of numbers");
+      if (!(*v >= lo && *v <= hi)) {
+        Fail(Loc(element), Quoted(key) + " must hold numbers in [" + FormatNumber(lo) + ", " + FormatNumber(hi) +
+                               "], got " + FormatNumber(*v));
+      }
+      values.push_back({*v, Loc(element)});
+    }
+    return values;
+  }
+
+  // an inline table of names, each with an array of integers in [lo, hi]: { "a" = [0, 1] }, every
+  // name and value kept with its location; absent: none
+  std::vector<ViewDesc::PartRibs> LocatedIntegerTable(std::string_view key, int lo, int hi) const {
+    std::vector<ViewDesc::PartRibs> entries;
+    const toml::node* node = Find(key);
+    if (node == nullptr) return entries;
+    const toml::table* table = node->as_table();
+    if (table == nullptr) Fail(Loc(*node), Quoted(key) + " must be a table of names and arrays of integers");
+    for (auto&& [name, value] : *table) {
+      ViewDesc::PartRibs entry;
+      entry.name = {std::string(name.str()), LocOf(path_, name.source())};
+      const toml::array* array = value.as_array();
+      if (array == nullptr) Fail(Loc(value), Quoted(key) + ": '" + entry.name.value + "' must be an array of integers");
+      for (const toml::node& element : *array) {
+        if (!element.is_integer()) {
+          Fail(Loc(element), Quoted(key) + ": '" + entry.name.value + "' must be an array of integers");
+        }
+        const int64_t v = element.value<int64_t>().value_or(0);
+        if (v < lo || v > hi) {
+          Fail(Loc(element), Quoted(key) + ": '" + entry.name.value + "' must hold integers in [" + std::to_string(lo) +
+                                 ", " + std::to_string(hi) + "], got " + std::to_string(v));
+        }
+        entry.ribs.push_back({static_cast<int>(v), Loc(element)});
+      }
+      entries.push_back(std::move(entry));
+    }
+    // in file order, as every other list
+    std::sort(entries.begin(), entries.end(), [](const ViewDesc::PartRibs& a, const ViewDesc::PartRibs& b) {
+      return std::make_pair(a.name.loc.line, a.name.loc.column) < std::make_pair(b.name.loc.line, b.name.loc.column);
+    });
+    return entries;
+  }
+
+  // where `key` is written; the table's location when absent
+  SourceLoc KeyLoc(std::string_view key) const {
+    const toml::node* node = Find(key);
+    return node == nullptr ? loc_ : Loc(*node);
+  }
+
   Param<bool> Boolean(std::string_view key, bool fallback) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
@@ -356,8 +448,9 @@ class SceneParser {
     const bool torsion = scene.mechanism.type.value == "torsion_spring";
     const double t0 = torsion ? 0.0 : scene.drive.t_start_s.value;
     const double t1 = torsion ? scene.release.t_end_s.value : scene.drive.t_end_s.value;
-    scene.views = ParseViews(root, t0, t1);
+    scene.views = ParseViews(root, t0, t1, scene.layout.ribs.value);
     scene.parts = ParseParts(root, scene.dir);
+    CheckViewSelections(scene);
     scene.labels = ParseLabels(root, scene);
     scene.legend = ParseLegend(root);
     scene.figures = ParseFigures(root, scene);
@@ -766,7 +859,7 @@ class SceneParser {
     return d;
   }
 
-  ViewDesc ParseView(const TableReader& r, double t0, double t1) const {
+  ViewDesc ParseView(const TableReader& r, double t0, double t1, int ribs) const {
     r.RejectUnknownKeys();
     ViewDesc v;
     v.loc = r.loc();
@@ -806,6 +899,37 @@ class SceneParser {
       Fail(r.Has("orbit_deg") ? v.orbit_deg.loc : v.dolly_to.loc,
            "'orbit_deg' and 'dolly_to' move a camera framed by azimuth and elevation; this view is "
            "placed by 'position_mm' (use [[view.keyframe]] instead)");
+    }
+    // what it draws: the names are checked against the parts once those are read
+    v.show = r.LocatedStrings("show");
+    v.hide = r.LocatedStrings("hide");
+    const std::string view = "view '" + v.name.value + "': ";
+    if (r.Has("show") && r.Has("hide")) {
+      const SourceLoc show = r.KeyLoc("show"), hide = r.KeyLoc("hide");
+      const bool hide_later = std::make_pair(hide.line, hide.column) > std::make_pair(show.line, show.column);
+      Fail(hide_later ? hide : show, view + "'show' and 'hide' both given: use one ('show' draws only the parts it "
+                                            "names, 'hide' all but those)");
+    }
+    if (r.Has("show") && v.show.empty()) Fail(r.KeyLoc("show"), view + "'show' names no part: the view would be empty");
+    v.frame_at = r.LocatedNumbers("frame_at", 0.0, 1.0);
+    if (r.Has("frame_at") && v.frame_at.empty()) {
+      Fail(r.KeyLoc("frame_at"), view + "'frame_at' names no instant (leave it out for stowed to deployed)");
+    }
+    v.frame_on = r.LocatedStrings("frame_on");
+    if (r.Has("frame_on") && v.frame_on.empty()) {
+      Fail(r.KeyLoc("frame_on"), view + "'frame_on' names no part (leave it out for all the view draws)");
+    }
+    if (v.has_position && v.projection.value != "orthographic" && (r.Has("frame_at") || r.Has("frame_on"))) {
+      Fail(r.KeyLoc(r.Has("frame_at") ? "frame_at" : "frame_on"),
+           view + "'frame_at' and 'frame_on' frame an automatic camera; this one is placed by 'position_mm'");
+    }
+    v.figures_only = r.Boolean("figures_only", false);
+    v.ribs = r.LocatedIntegers("ribs", 0, std::max(0, ribs - 1));
+    if (r.Has("ribs") && v.ribs.empty()) Fail(r.KeyLoc("ribs"), view + "'ribs' names no rib (leave it out for all)");
+    v.ribs_of = r.LocatedIntegerTable("ribs_of", 0, std::max(0, ribs - 1));
+    v.every_rib = r.LocatedStrings("every_rib");
+    if (r.Has("every_rib") && !r.Has("ribs")) {
+      Fail(r.KeyLoc("every_rib"), view + "'every_rib' exempts names from 'ribs', which this view does not give");
     }
     const std::vector<const toml::table*> keys = r.Tables("keyframe", "[[view.keyframe]]");
     for (const toml::table* table : keys) {
@@ -970,14 +1094,16 @@ class SceneParser {
     return entries;
   }
 
-  std::vector<ViewDesc> ParseViews(const toml::table& root, double t0, double t1) const {
+  std::vector<ViewDesc> ParseViews(const toml::table& root, double t0, double t1, int ribs) const {
     const Names keys = {"name",      "azimuth_deg", "elevation_deg", "fov_deg",   "projection",
                         "position_mm", "target_mm", "up",            "feature_lines", "caption",
-                        "scale_bar", "legend",      "orbit_deg",     "dolly_to",  "keyframe"};
+                        "scale_bar", "legend",      "orbit_deg",     "dolly_to",  "keyframe",
+                        "show",      "hide",        "ribs",          "figures_only", "frame_at",
+                        "frame_on",  "every_rib",   "ribs_of"};
     std::vector<ViewDesc> views;
     for (const toml::table* table : ArrayOfTables(root, "view")) {
       views.push_back(
-          ParseView(TableReader(path_, table, "[[view]]", LocOf(path_, table->source()), keys), t0, t1));
+          ParseView(TableReader(path_, table, "[[view]]", LocOf(path_, table->source()), keys), t0, t1, ribs));
       RejectDuplicateName(views, "view");
     }
     if (views.empty()) {
@@ -998,9 +1124,46 @@ class SceneParser {
       v.legend = {false, v.loc};
       v.orbit_deg = {0.0, v.loc};
       v.dolly_to = {1.0, v.loc};
+      v.figures_only = {false, v.loc};
       views.push_back(v);
     }
     return views;
+  }
+
+  // Every name a view's show or hide gives must be a [[part]]'s, or "reflector" / "ropes" where the
+  // scene draws them: "view 'X': show: no part named 'Y' (did you mean 'Z'?)" at the name.
+  void CheckViewSelections(const SceneDesc& scene) const {
+    Names names;
+    for (const PartDesc& part : scene.parts) names.push_back(part.name.value);
+    if (scene.reflector.present) names.push_back("reflector");
+    if (scene.rope.present || scene.mechanism.type.value == "torsion_spring") names.push_back("ropes");
+    for (const ViewDesc& view : scene.views) {
+      std::vector<Param<std::string>> named_ribs;
+      for (const ViewDesc::PartRibs& entry : view.ribs_of) named_ribs.push_back(entry.name);
+      const std::vector<Param<std::string>>& ribs_of = named_ribs;
+      for (const auto& [key, list] : {std::make_pair("show", &view.show), std::make_pair("hide", &view.hide),
+                                      std::make_pair("frame_on", &view.frame_on),
+                                      std::make_pair("every_rib", &view.every_rib),
+                                      std::make_pair("ribs_of", &ribs_of)}) {
+        for (const Param<std::string>& name : *list) {
+          if (std::find(names.begin(), names.end(), name.value) != names.end()) continue;
+          const std::optional<std::string_view> near = Nearest(name.value, names);
+          Fail(name.loc, "view '" + view.name.value + "': " + key + ": no part named '" + name.value + "' (" +
+                             (near ? "did you mean '" + std::string(*near) + "'?" : "the scene has: " + Join(names)) +
+                             ")");
+        }
+      }
+      // what the camera frames must be drawn
+      auto named = [](const std::vector<Param<std::string>>& list, const std::string& name) {
+        return std::any_of(list.begin(), list.end(), [&](const Param<std::string>& p) { return p.value == name; });
+      };
+      for (const Param<std::string>& name : view.frame_on) {
+        if ((!view.show.empty() && !named(view.show, name.value)) || named(view.hide, name.value)) {
+          Fail(name.loc, "view '" + view.name.value + "': frame_on: '" + name.value + "' is not drawn by this view (" +
+                             (view.show.empty() ? "it is in 'hide'" : "it is not in 'show'") + ")");
+        }
+      }
+    }
   }
 
   std::vector<PartDesc> ParseParts(const toml::table& root, const std::string& dir) const {

@@ -20,3 +20,6 @@ target_link_libraries(frame_pipeline_test PRIVATE Threads::Threads)
 # long renders: progress, shards and assemble, --frames A:B, resume, video
 unfurl_test(long_render_gl_test long_render_gl_test.cpp unfurl_output)
 add_dependencies(long_render_gl_test unfurl)
+# [[view]] show, hide, ribs, frame_on, figures_only: what is drawn of a small scene
+unfurl_test(view_parts_gl_test view_parts_gl_test.cpp unfurl_image)
+add_dependencies(view_parts_gl_test unfurl)
