@@ -855,7 +855,12 @@ int RunRender(const std::vector<std::string>& args) {
   }
   const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
                                                          (named_figures == 1 ? "" : "s");
-  if (sel.whole()) {
+  if (animated.empty()) {
+    // figures_only views alone (--view chose one): their figures, no frames
+    std::printf("%s: %d named figure%s (%zu figures_only view%s, %s) and manifest.json\n", out.root().c_str(),
+                named_figures, named_figures == 1 ? "" : "s", views.size(), views.size() == 1 ? "" : "s",
+                size_text.c_str());
+  } else if (sel.whole()) {
     std::printf("%s: %d frames and 3 figures per view (%zu view%s, %s)%s and manifest.json\n", out.root().c_str(),
                 frames, animated.size(), animated.size() == 1 ? "" : "s", size_text.c_str(), named.c_str());
   } else {
@@ -868,7 +873,7 @@ int RunRender(const std::vector<std::string>& args) {
                loop_s, depth > 0);
   }
   // the videos, from the frames on disk, once the whole animation is there
-  if (sel.whole() && want_video && frames > 1) {
+  if (sel.whole() && want_video && frames > 1 && !animated.empty()) {
     std::vector<std::string> names;
     for (const ViewDesc& view : animated) names.push_back(view.name.value);
     MakeVideos(&out, names, frames, video_fps, video_format, fields);

@@ -1,4 +1,5 @@
 unfurl_test(antenna_animation_test antenna_animation_test.cpp unfurl_animate unfurl_scene)
+unfurl_test(view_selection_test view_selection_test.cpp unfurl_animate unfurl_scene)
 unfurl_test(rope_mesh_test rope_mesh_test.cpp unfurl_animate)
 unfurl_test(spring_twist_test spring_twist_test.cpp unfurl_animate)
 unfurl_test(bind_parts_test bind_parts_test.cpp unfurl_animate unfurl_scene)

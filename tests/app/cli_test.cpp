@@ -94,7 +94,8 @@ TEST(CliTest, BadSizeAndFrames) {
   EXPECT_EQ(r.err, "error: --at: must be in 0..1, got 1.5\n");
   r = RunUnfurl("render --view top");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso, review)\n");
+  EXPECT_EQ(r.err, "error: --view: scene scenes/six_bar.toml has no view 'top' (it has: iso, review, latch, six_bar_rope, "
+                   "mechanism)\n");
 }
 
 TEST(CliTest, MissingSceneFile) {
@@ -556,7 +557,7 @@ TEST(CliTest, ReleaseMistakesAreNamed) {
   // the rib's mass from its meshes: a name that is no rib part, densities that do not pair up
   std::tie(err, where) = check("rib_mass_parts = [\"aluminium rib\"]", "rib_mass_parts = [\"alu rib\"]");
   EXPECT_EQ(err, where + "18: error: 'rib_mass_parts': no part 'alu rib' on body release_rib (there are "
-                         "'aluminium rib', 'Teflon bush')\n");
+                         "'aluminium rib', 'Teflon bush', 'honeycomb rib', 'mesh buttons')\n");
   std::tie(err, where) = check("rib_densities_g_cm3 = [2.7]", "rib_densities_g_cm3 = [2.7, 1.0]");
   EXPECT_EQ(err, where + "23: error: 'rib_densities_g_cm3' needs one density per name in 'rib_mass_parts' (1), got 2\n");
   std::tie(err, where) = check("rib_densities_g_cm3 = [2.7]", "rib_densities_g_cm3 = [-2.7]");

@@ -105,8 +105,11 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
   }
   // 4 frames, 3 figures and a video of each of the two views (iso, review), and the PNG, SVG and CSV
   // of the six-bar's 7 plots and 4 diagrams, as `unfurl plot` writes them
-  // and the scene's three [[figure]]s (Figs 3.4-3.6)
-  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4) + 3);
+  // and the scene's seven [[figure]]s (Figs 3.4-3.6 of the review view, 3.7 and 3.9-3.11 of its
+  // figures_only close-ups, which draw no frames)
+  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (7 + 4) + 7);
+  EXPECT_NE(manifest.find("{\"path\": \"figures/fig3_7_latch.png\", "), std::string::npos);
+  EXPECT_EQ(manifest.find("frames/latch_"), std::string::npos);
   EXPECT_NE(manifest.find("{\"path\": \"plots/fig3_1_configuration.svg\", "), std::string::npos);
   EXPECT_NE(manifest.find("\"kind\": \"data\", \"name\": \"fig3_3_displacement\"}"), std::string::npos);
   EXPECT_NE(manifest.find("\"renderer\": \""), std::string::npos);
@@ -506,7 +509,8 @@ TEST(NamedFigureTest, RenderWritesItAndStillDrawsIt) {
   r = RunUnfurl("still scenes/six_bar.toml --figure fig3_10 -o " + (dir / "none.png").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "error: --figure: scene scenes/six_bar.toml defines no figure 'fig3_10' (it has: fig3_4_stowed, "
-                   "fig3_5_half, fig3_6_deployed)\n");
+                   "fig3_5_half, fig3_6_deployed, fig3_7_latch, fig3_9_six_bar_rope_pulley, fig3_10_stowed_mechanism, "
+                   "fig3_11_deployed_mechanism)\n");
   EXPECT_FALSE(fs::exists(dir / "none.png"));
 }
 

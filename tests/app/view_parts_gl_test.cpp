@@ -94,7 +94,9 @@ TEST_F(ViewPartsTest, HiddenPartsAreNotDrawn) {
   // nothing is drawn that the whole scene does not draw
   for (int y = 0; y < all.height; ++y) {
     for (int x = 0; x < all.width; ++x) {
-      if (Background(all, x, y)) EXPECT_TRUE(Background(no_rib, x, y)) << x << ", " << y;
+      if (Background(all, x, y)) {
+        EXPECT_TRUE(Background(no_rib, x, y)) << x << ", " << y;
+      }
     }
   }
 }
@@ -111,7 +113,9 @@ TEST_F(ViewPartsTest, ShowDrawsOnlyItsPartsAndRibsOnlyThoseRibs) {
   for (int y = 0; y < all.height; ++y) {
     for (int x = 0; x < all.width; ++x) {
       if (!Background(all, x, y) && Background(slider, x, y)) ++uncovered;
-      if (Background(slider, x, y)) EXPECT_TRUE(Background(slider_0, x, y)) << x << ", " << y;
+      if (Background(slider, x, y)) {
+        EXPECT_TRUE(Background(slider_0, x, y)) << x << ", " << y;
+      }
     }
   }
   EXPECT_GT(uncovered, all.width * all.height / 10);
@@ -141,6 +145,14 @@ TEST(ViewPartsRenderTest, FrameOnAndFiguresOnly) {
   // the slider fills the picture's height or width; the plate behind runs out of the picture
   const Image close = ReadPng((dir / "out/figures/slider_close.png").string());
   EXPECT_GT(CoveredFraction(close), 0.5);
+  // --view of a figures_only view: its figure alone, no frames and no video folder
+  const RunResult one = RunUnfurl("render " + scene + " --view close --size 160x90 --msaa 1 --frames 2 --quiet --out " +
+                                  (dir / "one").string());
+  ASSERT_EQ(one.exit_code, 0) << one.err;
+  EXPECT_EQ(one.out, (dir / "one").string() + ": 1 named figure (1 figures_only view, 160x90) and manifest.json\n");
+  EXPECT_TRUE(fs::exists(dir / "one/figures/slider_close.png"));
+  EXPECT_FALSE(fs::exists(dir / "one/frames"));
+  EXPECT_FALSE(fs::exists(dir / "one/video"));
 }
 
 }  // namespace

@@ -118,5 +118,29 @@ TEST(SceneParserViewPartsErrorTest, CloseUpFramingErrors) {
             "s.toml:12:14: error: view 'latch': every_rib: no part named 'slidr' (did you mean 'slider'?)");
 }
 
+TEST(SceneParserViewPartsTest, RibsOfGivesANameItsOwnInstances) {
+  const ViewDesc v =
+      ParseScene(kView + "ribs = [0]\nribs_of = { \"slider\" = [1, 2], \"latch pin\" = [3] }\n", "s.toml").views[0];
+  ASSERT_EQ(v.ribs_of.size(), 2u);
+  EXPECT_EQ(v.ribs_of[0].name.value, "slider");  // in file order
+  ASSERT_EQ(v.ribs_of[0].ribs.size(), 2u);
+  EXPECT_EQ(v.ribs_of[0].ribs[1].value, 2);
+  EXPECT_EQ(v.ribs_of[1].name.value, "latch pin");
+  EXPECT_EQ(v.ribs_of[1].name.loc.line, 12);
+}
+
+TEST(SceneParserViewPartsErrorTest, RibsOfErrors) {
+  EXPECT_EQ(ErrorOf(kView + "ribs_of = [0]\n"),
+            "s.toml:11:11: error: 'ribs_of' must be a table of names and arrays of integers");
+  EXPECT_EQ(ErrorOf(kView + "ribs_of = { \"slider\" = 1 }\n"),
+            "s.toml:11:24: error: 'ribs_of': 'slider' must be an array of integers");
+  EXPECT_EQ(ErrorOf(kView + "ribs_of = { \"slider\" = [0.5] }\n"),
+            "s.toml:11:25: error: 'ribs_of': 'slider' must be an array of integers");
+  EXPECT_EQ(ErrorOf(kView + "ribs_of = { \"slider\" = [9] }\n"),
+            "s.toml:11:25: error: 'ribs_of': 'slider' must hold integers in [0, 7], got 9");
+  EXPECT_EQ(ErrorOf(kView + "ribs_of = { \"sldier\" = [1] }\n"),
+            "s.toml:11:13: error: view 'latch': ribs_of: no part named 'sldier' (did you mean 'slider'?)");
+}
+
 }  // namespace
 }  // namespace unfurl
