@@ -50,12 +50,18 @@ TEST(SceneParserTest, DefaultSceneHasTheThesisValues) {
   EXPECT_EQ(scene.render.msaa.value, 4);
   EXPECT_EQ(scene.render.png_level.value, 1);  // the fastest, with no filter
   EXPECT_EQ(scene.render.background_top.value, Eigen::Vector3d(0.32, 0.40, 0.52));
-  ASSERT_EQ(scene.views.size(), 2u);
+  ASSERT_EQ(scene.views.size(), 5u);
   EXPECT_EQ(scene.views[0].name.value, "iso");
   EXPECT_EQ(scene.views[0].fov_deg.value, 30.0);
   EXPECT_EQ(scene.views[1].name.value, "review");  // labelled, with the legend
   EXPECT_TRUE(scene.views[1].legend.value);
-  EXPECT_EQ(scene.labels.size(), 6u);
+  EXPECT_FALSE(scene.views[1].figures_only.value);
+  // the close-ups of the thesis's Figs 3.7, 3.9-3.11: figures alone, each drawing some of the parts
+  for (std::size_t i = 2; i < scene.views.size(); ++i) {
+    EXPECT_TRUE(scene.views[i].figures_only.value) << scene.views[i].name.value;
+    EXPECT_NE(scene.views[i].show.empty(), scene.views[i].hide.empty()) << scene.views[i].name.value;
+  }
+  EXPECT_EQ(scene.labels.size(), 6u + 5u + 1u + 5u);  // review, latch, mechanism, six-bar and rope
   ASSERT_EQ(scene.parts.size(), 23u);
   EXPECT_EQ(scene.parts[0].name.value, "base plate");
   // the first [[part]] header's line, found in the file rather than written here
