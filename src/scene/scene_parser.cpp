@@ -1153,6 +1153,20 @@ class SceneParser {
                              ")");
         }
       }
+      // ribs_of chooses among a name's instances: a part on the hub, the knit and the six-bar's
+      // one rope loop have but one
+      const bool release = scene.mechanism.type.value == "torsion_spring";
+      for (const ViewDesc::PartRibs& entry : view.ribs_of) {
+        const std::string& name = entry.name.value;
+        const auto part = std::find_if(scene.parts.begin(), scene.parts.end(),
+                                       [&](const PartDesc& p) { return p.name.value == name; });
+        const bool once = part != scene.parts.end() ? part->body.value == "hub"
+                                                    : name == "reflector" || (name == "ropes" && !release);
+        if (once) {
+          Fail(entry.name.loc, "view '" + view.name.value + "': ribs_of: '" + name +
+                                   "' is drawn once, not on every rib: it has no instances to choose");
+        }
+      }
       // what the camera frames must be drawn
       auto named = [](const std::vector<Param<std::string>>& list, const std::string& name) {
         return std::any_of(list.begin(), list.end(), [&](const Param<std::string>& p) { return p.value == name; });

@@ -140,6 +140,16 @@ TEST(SceneParserViewPartsErrorTest, RibsOfErrors) {
             "s.toml:11:25: error: 'ribs_of': 'slider' must hold integers in [0, 7], got 9");
   EXPECT_EQ(ErrorOf(kView + "ribs_of = { \"sldier\" = [1] }\n"),
             "s.toml:11:13: error: view 'latch': ribs_of: no part named 'sldier' (did you mean 'slider'?)");
+  // a part on the hub, the knit and the six-bar's rope loop are drawn once
+  EXPECT_EQ(ErrorOf("[[part]]\nname = \"plate\"\nfile = \"p.glb\"\nbody = \"hub\"\n" + kView +
+                    "ribs_of = { \"plate\" = [1] }\n"),
+            "s.toml:15:13: error: view 'latch': ribs_of: 'plate' is drawn once, not on every rib: it has no instances "
+            "to choose");
+  EXPECT_EQ(ErrorOf("[rope]\n" + kView + "ribs_of = { \"ropes\" = [1] }\n"),
+            "s.toml:12:13: error: view 'latch': ribs_of: 'ropes' is drawn once, not on every rib: it has no instances "
+            "to choose");
+  EXPECT_EQ(ErrorOf("[mechanism]\ntype = \"torsion_spring\"\n[[view]]\nname = \"v\"\nribs_of = { \"ropes\" = [1] }\n"),
+            "no error");
 }
 
 }  // namespace
