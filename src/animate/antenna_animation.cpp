@@ -760,8 +760,12 @@ std::vector<Eigen::Vector3d> AntennaAnimation::FramingPoints(const ViewDesc& vie
     subject.show = view.frame_on;
     subject.hide.clear();
   }
+  // everything drawn is held at the five instants too, so that a figure at another instant keeps
+  // its parts within the clipping planes
+  std::vector<double> fractions = FramingFractions(view);
+  if (everything && !view.frame_at.empty()) fractions.insert(fractions.end(), {0.0, 0.25, 0.5, 0.75, 1.0});
   std::vector<Eigen::Vector3d> points;
-  for (double fraction : FramingFractions(view)) {
+  for (double fraction : fractions) {
     for (const DrawItem& item : ViewFrameAt(subject, TimeAt(fraction), Camera{}).items) {
       for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) {
         points.push_back(item.X_WM * p_M.cast<double>());

@@ -149,8 +149,8 @@ class AntennaAnimation {
   // throws InputError naming the scene line when the drive leaves the feasible interval or meets a
   // toggle or dead centre at any of kClosureSamples instants
   void CheckDriveStaysFeasible();
-  // every vertex of what `view`'s camera frames (its frame_on, or all it draws; with `everything`
-  // all it draws) at the view's frame_at instants or five of the deployment, W mm
+  // every vertex of what `view`'s camera frames (its frame_on, or all it draws) at the view's
+  // frame_at instants or five of the deployment, W mm; with `everything`, all it draws at both
   std::vector<Eigen::Vector3d> FramingPoints(const ViewDesc& view, bool everything = false) const;
   static std::vector<double> FramingFractions(const ViewDesc& view);
   // whether the scene's part k is drawn once per rib (or ring loop) rather than once
