@@ -45,3 +45,6 @@ unfurl_test(plot_files_test plot_files_test.cpp unfurl_scene unfurl_animate unfu
 target_sources(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/plot_files.cpp
                                        ${PROJECT_SOURCE_DIR}/src/app/scene_sampling.cpp)
 target_include_directories(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# [[view]] show, hide, ribs, frame_on, figures_only: what is drawn of a small scene
+unfurl_test(view_parts_gl_test view_parts_gl_test.cpp unfurl_image)
+add_dependencies(view_parts_gl_test unfurl)
