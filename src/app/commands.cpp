@@ -951,7 +951,7 @@ int RunRender(const std::vector<std::string>& args) {
                SecondsSince(started), loop_s, depth > 0);
   }
   // the videos, from the frames on disk, once the whole animation is there
-  if (sel.whole() && want_video && frames > 1 && !animated.empty()) {
+  if (sel.whole() && want_video && frames > 1 && !(animated.empty() && composites.empty())) {
     std::vector<std::string> names;
     for (const ViewDesc& view : animated) names.push_back(view.name.value);
     for (const auto& c : composites) names.push_back(c.first->name.value);
