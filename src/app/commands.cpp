@@ -263,6 +263,31 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   ++times->drawn;
 }
 
+// The view a [[composite]] draws: its [[view]], without the caption (the title strip says when),
+// and the size of its place in the composite
+ViewDesc CompositeView(const SceneDesc& scene, const CompositeDesc& composite) {
+  ViewDesc view = *std::find_if(scene.views.begin(), scene.views.end(),
+                                [&](const ViewDesc& v) { return v.name.value == composite.view.value; });
+  view.caption.value = false;
+  return view;
+}
+RenderOptions CompositeViewOptions(const RenderOptions& options, const CompositeFrame& frame) {
+  RenderOptions view_options = options;
+  view_options.width = frame.ViewWidth();
+  view_options.height = frame.ViewHeight();
+  return view_options;
+}
+
+// one frame of a composite at t_s: the view drawn by `renderer` (of the view's size) into
+// `view_image`, then laid out with the plots and the title strip into `image`
+void RenderCompositeFrame(Renderer& renderer, const AntennaAnimation& animation, const CompositeFrame& frame,
+                          double t_s, const Camera& camera, const ViewDesc& view, Image* view_image, Image* image,
+                          StageTimes* times) {
+  RenderFrame(renderer, animation, t_s, camera, view, view_image, times);
+  const std::string caption = CaptionAt(animation, t_s);  // the title, then when
+  frame.Compose(*view_image, t_s, caption.substr(caption.find('\n') + 1), image);
+}
+
 // the PNG settings: level 1 and no filter (the fastest), or the scene's [render] png_level,
 // overridden by --png-level
 PngOptions ReadPngOptions(const SceneDesc& scene, const ParsedArgs& parsed) {
@@ -862,12 +887,8 @@ int RunRender(const std::vector<std::string>& args) {
   for (auto& [desc, composite] : composites) {
     if (stop.requested()) break;
     const std::string& name = desc->name.value;
-    ViewDesc view = *std::find_if(scene.views.begin(), scene.views.end(),
-                                  [&](const ViewDesc& v) { return v.name.value == desc->view.value; });
-    view.caption.value = false;  // the title strip says when
-    RenderOptions view_options = options;
-    view_options.width = composite.ViewWidth();
-    view_options.height = composite.ViewHeight();
+    const ViewDesc view = CompositeView(scene, *desc);
+    const RenderOptions view_options = CompositeViewOptions(options, composite);
     std::unique_ptr<Renderer> view_renderer;
     const double view_aspect = static_cast<double>(view_options.width) / view_options.height;
     const ViewCamera cameras = animation.CameraFor(view, view_aspect, ColorBarReserve(animation, view_options));
@@ -882,10 +903,8 @@ int RunRender(const std::vector<std::string>& args) {
         continue;
       }
       if (!view_renderer) view_renderer = std::make_unique<Renderer>(view_options);
-      RenderFrame(*view_renderer, animation, t, cameras.At(t), view, &view_image, &times);
       Image image = pipeline.TakeImage();
-      const std::string caption = CaptionAt(animation, t);  // the title, then when
-      composite.Compose(view_image, t, caption.substr(caption.find('\n') + 1), &image);
+      RenderCompositeFrame(*view_renderer, animation, composite, t, cameras.At(t), view, &view_image, &image, &times);
       std::vector<std::pair<std::string, std::string>> meta = {
           {"kind", JsonString("frame")}, {"view", JsonString(name)}, {"composite", "true"},
           {"frame", std::to_string(i)},  {"t_s", JsonNumber(t)},     {"deployed", JsonNumber(animation.DeployedFraction(t))}};
@@ -973,8 +992,9 @@ int RunStill(const std::vector<std::string>& args) {
       "                    [--png-level L] [--deviation] [--gl osmesa|egl] -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
-      "1 deployed) from the scene's first view, or the one --view names. --deviation colours the\n"
-      "reflector by its axial deviation, with a colour bar. --png-level 0..9 is the PNG's zlib level\n"
+      "1 deployed) from the scene's first view, or the one --view names; a [[composite]]'s name\n"
+      "draws one of its frames, the view beside its plots. --deviation colours the reflector by its\n"
+      "axial deviation, with a colour bar. --png-level 0..9 is the PNG's zlib level\n"
       "(default 1, the fastest; higher levels give smaller files, slower). --gl egl renders through\n"
       "EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU). --figure NAME\n"
       "draws one of the scene's [[figure]]s, its view at its instant.\n";
@@ -1003,7 +1023,13 @@ int RunStill(const std::vector<std::string>& args) {
   const RenderOptions options = ReadRenderOptions(scene, parsed);
   const PngOptions png = ReadPngOptions(scene, parsed);
   double fraction = parsed.Has("--at") ? ParseDouble("--at", parsed.Get("--at"), 0.0, 1.0) : 1.0;
-  ViewDesc view = SelectViews(scene, parsed).front();
+  // --view may name a [[composite]]: one of its frames, the view beside its plots
+  const std::vector<ViewDesc> selected = SelectViews(scene, parsed, !parsed.Has("--figure"));
+  const CompositeDesc* composite = nullptr;
+  for (const CompositeDesc& c : scene.composites) {
+    if (selected.empty() && c.name.value == parsed.Get("--view")) composite = &c;
+  }
+  ViewDesc view = composite != nullptr ? CompositeView(scene, *composite) : selected.front();
   if (parsed.Has("--figure")) {
     // a [[figure]] of the scene: its view and its instant
     const std::string name = parsed.Get("--figure");
@@ -1026,17 +1052,29 @@ int RunStill(const std::vector<std::string>& args) {
   }
   AntennaAnimation animation(scene);
   ApplyDeviationFlag(parsed, scene, &animation);
-  Renderer renderer(options);
-  const ViewCamera cameras = animation.CameraFor(view, static_cast<double>(options.width) / options.height,
-                                                 ColorBarReserve(animation, options));
+  std::optional<DataTable> data;
+  std::optional<CompositeFrame> frame;
+  if (composite != nullptr) {
+    data = SceneData(scene, animation, SceneSampleTimes(scene, animation));
+    frame.emplace(*composite, *data, scene.title.value, options.width, options.height);  // too small: exit 2
+  }
+  const RenderOptions view_options = frame ? CompositeViewOptions(options, *frame) : options;
+  Renderer renderer(view_options);
+  const ViewCamera cameras = animation.CameraFor(view, static_cast<double>(view_options.width) / view_options.height,
+                                                 ColorBarReserve(animation, view_options));
   const double t = animation.TimeAt(fraction);
-  Image image;
+  Image image, view_image;
   StageTimes times;
-  RenderFrame(renderer, animation, t, cameras.At(t), view, &image, &times);
+  if (frame) {
+    RenderCompositeFrame(renderer, animation, *frame, t, cameras.At(t), view, &view_image, &image, &times);
+  } else {
+    RenderFrame(renderer, animation, t, cameras.At(t), view, &image, &times);
+  }
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
   WriteFileAtomically(path, EncodePng(image, png));
-  std::printf("%s: %s at %.3f (t = %.3f s)\n", path.c_str(), view.name.value.c_str(), fraction,
+  std::printf("%s: %s at %.3f (t = %.3f s)\n", path.c_str(),
+              composite != nullptr ? composite->name.value.c_str() : view.name.value.c_str(), fraction,
               animation.TimeAt(fraction));
   return 0;
 }

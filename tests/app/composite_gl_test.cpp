@@ -65,12 +65,42 @@ TEST(CompositeRenderTest, TheViewIsTheStillsAndThePlotsMove) {
     for (int x = 0; x < 640; ++x) differing += std::memcmp(first.Pixel(x, y), middle.Pixel(x, y), 4) != 0;
   }
   EXPECT_GT(differing, 50);
+  // `still --view COMPOSITE` draws the same frame
+  const fs::path composite_still = dir / "composite_still.png";
+  const RunResult cs = RunUnfurl("still scenes/six_bar_linkage.toml --view matlab_animation --at 0.5 --msaa 1 "
+                                 "--size 640x360 -o " + composite_still.string());
+  ASSERT_EQ(cs.exit_code, 0) << cs.err;
+  EXPECT_EQ(ReadText(composite_still), ReadText(dir / "frames" / "matlab_animation_00001.png"));
   const std::string manifest = ReadText(dir / "manifest.json");
   EXPECT_NE(manifest.find("\"path\": \"frames/matlab_animation_00001.png\""), std::string::npos);
   EXPECT_NE(manifest.find("\"composite\": true"), std::string::npos);
   if (!testing::Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
   ASSERT_TRUE(fs::exists(dir / "video" / "matlab_animation.mp4")) << r.out << r.err;
   EXPECT_EQ(testing::ProbeVideo(dir / "video" / "matlab_animation.mp4"), "h264,640,360,yuv420p,3\n");
+}
+
+TEST(CompositeRenderTest, ShardsAssembleToTheWholeRender) {
+  const fs::path dir = ScratchDir("composite_shards_" + std::to_string(::getpid()));
+  const std::string render = "render scenes/six_bar_linkage.toml --view matlab_animation --size 640x360 --frames 4 "
+                             "--msaa 1 --quiet --video none";
+  ASSERT_EQ(RunUnfurl(render + " --out " + (dir / "whole").string()).exit_code, 0);
+  for (int k = 0; k < 2; ++k) {
+    const RunResult r = RunUnfurl(render + " --shard " + std::to_string(k) + "/2 --out " +
+                                  (dir / ("part" + std::to_string(k))).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  const RunResult a = RunUnfurl("assemble " + (dir / "part0").string() + " " + (dir / "part1").string() +
+                                " --video none --out " + (dir / "all").string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  int compared = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(dir / "whole")) {
+    if (!entry.is_regular_file()) continue;
+    const fs::path relative = fs::relative(entry.path(), dir / "whole");
+    EXPECT_EQ(ReadText(entry.path()), ReadText(dir / "all" / relative)) << relative;
+    ++compared;
+  }
+  EXPECT_GT(compared, 4);  // 4 frames, the plots, the manifest
+  EXPECT_TRUE(fs::exists(dir / "all" / "frames" / "matlab_animation_00003.png"));
 }
 
 TEST(CompositeRenderTest, APlotOfAColumnThatDoesNotExistIsRefusedBeforeAnyFile) {
@@ -101,6 +131,14 @@ TEST(CompositeRenderTest, APlotOfAColumnThatDoesNotExistIsRefusedBeforeAnyFile) 
             std::string::npos)
       << small.err;
   EXPECT_FALSE(fs::exists(out / "frames" / "matlab_animation_00000.png"));
+  // a still of it, asked for by name, is an error: there is no picture to give
+  const RunResult still = RunUnfurl("still scenes/six_bar_linkage.toml --view matlab_animation --at 0.5 --size 160x90 "
+                                    "-o " + (dir / "small.png").string());
+  EXPECT_EQ(still.exit_code, 2);
+  EXPECT_EQ(still.err.rfind("scenes/six_bar_linkage.toml:", 0), 0u) << still.err;
+  EXPECT_NE(still.err.find(": error: composite 'matlab_animation': not drawn at 160x90: plot 1's"), std::string::npos)
+      << still.err;
+  EXPECT_FALSE(fs::exists(dir / "small.png"));
 }
 
 }  // namespace
