@@ -422,113 +422,6 @@ int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   return 0;
 }
 
-// The scene's data as `unfurl solve` writes it, and the composites plot: for a torsion-spring
-// release, per sample t_s, payout_mm and per rib its angle, rate, rope tension, spring torque,
-// energy and whether it is latched (at the release's own samples; `times` unused); otherwise the
-// six-bar's pose, rates and statics at `times`, the rope's loop and the seven-bar ring's ribs.
-DataTable SceneData(const SceneDesc& scene, const AntennaAnimation& animation, const std::vector<double>& times) {
-  DataTable table;
-  auto add = [&](const std::string& name, int digits) {
-    table.columns.push_back(name);
-    table.digits.push_back(digits);
-  };
-  if (animation.release()) {
-    const ReleaseResult* release = &*animation.release();
-    add("t_s", 6);
-    add("payout_mm", 6);
-    const std::size_t ribs = release->samples.front().ribs.size();
-    for (std::size_t i = 0; i < ribs; ++i) {
-      const std::string r = std::to_string(i);
-      for (const std::string& c : {"rib" + r + "_deg", "rib" + r + "_rate_deg_s", "rope" + r + "_N",
-                                   "spring" + r + "_Nmm", "energy" + r + "_Nmm"}) {
-        add(c, 6);
-      }
-      add("latched" + r, 0);
-    }
-    for (const ReleaseSample& sample : release->samples) {
-      std::vector<double> row = {sample.t_s, sample.payout_mm};
-      for (const RibSample& rib : sample.ribs) {
-        for (double v : {rib.angle_deg, rib.rate_deg_s, rib.rope_N, rib.spring_Nmm, rib.energy_Nmm}) {
-          if (!std::isfinite(v)) throw SystemError("solve", "a non-finite value in the release at t = " + Fixed(sample.t_s, 3));
-          row.push_back(v);
-        }
-        row.push_back(rib.latched ? 1.0 : 0.0);
-      }
-      table.rows.push_back(std::move(row));
-    }
-    return table;
-  }
-  for (const char* c : {"t_s", "theta1_deg", "theta2_deg", "theta3_deg", "theta0_deg", "x_mm", "x_dot_mm_s",
-                        "x_ddot_mm_s2", "theta0_dot_deg_s", "theta0_ddot_deg_s2", "transmission_deg", "p2_x_mm",
-                        "p2_y_mm", "p3_x_mm", "p3_y_mm", "p4_x_mm", "p4_y_mm", "p5_x_mm", "p5_y_mm", "p6_x_mm",
-                        "p6_y_mm", "rocker_deg", "rib_moment_Nmm", "crank_torque_Nmm"}) {
-    add(c, 6);
-  }
-  // the slider's holding force is unbounded at the dead centre, where a crank drive may start
-  const bool slider_drive = scene.drive.driver.value == "x";
-  if (slider_drive) add("slider_force_N", 6);
-  if (scene.rope.present) {
-    add("rope_loop_mm", 6);
-    add("rope_speed_mm_s", 6);
-  }
-  // the seven-bar ring, solved at the same instants, warm-started sample to sample
-  RingRun ring;
-  if (scene.ring.present) {
-    ring = SolveRing(scene, animation, times);
-    const RingSample& first = ring.samples.front();
-    for (std::size_t k = 0; k < first.rib_deg.size(); ++k) {
-      add(k < static_cast<std::size_t>(scene.layout.ribs.value) ? "ring_rib" + std::to_string(k) + "_deg"
-                                                                 : std::string("ring_closure_deg"), 6);
-    }
-    for (std::size_t k = 0; k < first.slider_mm.size(); ++k) {
-      add("ring_slider" + std::to_string(k) + "_mm", 6);
-      add("ring_slider" + std::to_string(k) + "_mm_s", 6);
-    }
-    add("ring_out_of_step_deg", 6);
-  }
-  const RibLoad load = RibLoadOf(scene);
-  for (std::size_t i = 0; i < times.size(); ++i) {
-    const double t = times[i];
-    const SixBarSolution solution = animation.MotionAt(t);
-    const SixBarPose& p = solution.pose;
-    const SixBarRates& v = solution.rates;
-    const SixBarStatics statics = SolveStatics(animation.geometry(), p.theta1_rad, load);
-    std::vector<double> values = {t,
-                                  p.theta1_rad / kDeg, p.theta2_rad / kDeg, p.theta3_rad / kDeg,
-                                  p.theta0_rad / kDeg, p.x_mm, v.x_dot_mm_s, v.x_ddot_mm_s2,
-                                  v.theta0_dot / kDeg, v.theta0_ddot / kDeg, p.transmission_rad / kDeg,
-                                  p.p2_mm.x(), p.p2_mm.y(), p.p3_mm.x(), p.p3_mm.y(),
-                                  p.p4_mm.x(), p.p4_mm.y(), p.p5_mm.x(), p.p5_mm.y(),
-                                  p.p6_mm.x(), p.p6_mm.y(), p.rocker_rad / kDeg,
-                                  statics.rib_moment_Nmm, statics.crank_torque_Nmm};
-    if (slider_drive) values.push_back(statics.slider_force_N);
-    if (scene.rope.present) {
-      // all sliders move together: dL/dt = (sum_k dL/dr_k) r_dot with r_s = p1_radius - p3.x
-      const RopeState rope = RopeStateAt(scene, animation, t);
-      values.push_back(rope.loop_length_mm);
-      values.push_back(rope.speed_ratio * -v.v_p3.x());
-    }
-    if (scene.ring.present) {
-      const RingSample& r = ring.samples[i];
-      double spread = 0;
-      values.insert(values.end(), r.rib_deg.begin(), r.rib_deg.end());
-      for (std::size_t k = 0; k < r.slider_mm.size(); ++k) {
-        values.push_back(r.slider_mm[k]);
-        values.push_back(r.slider_mm_s[k]);
-      }
-      for (double lag : r.out_of_step_deg) spread = std::max(spread, std::abs(lag));
-      values.push_back(spread);
-    }
-    for (double value : values) {
-      // the constructor proved the drive closes with finite rates; a NaN here would be a bug
-      if (!solution.ok() || !std::isfinite(value)) {
-        throw InputError(scene.drive.loc, "no finite solution at t = " + Fixed(t, 3) + " s: " + solution.detail);
-      }
-    }
-    table.rows.push_back(std::move(values));
-  }
-  return table;
-}
 
 }  // namespace
 
@@ -711,7 +604,8 @@ int RunRender(const std::vector<std::string>& args) {
       parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string();
   // the composites (all, or the one --view names) and the data they plot, checked before any
   // file is written; a picture too small for plots beside a view draws none, with a warning
-  const DataTable data = scene.composites.empty() ? DataTable{} : SceneData(scene, animation, SceneSampleTimes(scene, animation));
+  const DataTable data =
+      scene.composites.empty() ? DataTable{} : SceneData(scene, animation, SceneSampleTimes(scene, animation), true);
   std::vector<std::pair<const CompositeDesc*, CompositeFrame>> composites;
   for (const CompositeDesc& c : scene.composites) {
     if (parsed.Has("--view") && parsed.Get("--view") != c.name.value) continue;
@@ -1055,7 +949,7 @@ int RunStill(const std::vector<std::string>& args) {
   std::optional<DataTable> data;
   std::optional<CompositeFrame> frame;
   if (composite != nullptr) {
-    data = SceneData(scene, animation, SceneSampleTimes(scene, animation));
+    data = SceneData(scene, animation, SceneSampleTimes(scene, animation), true);
     frame.emplace(*composite, *data, scene.title.value, options.width, options.height);  // too small: exit 2
   }
   const RenderOptions view_options = frame ? CompositeViewOptions(options, *frame) : options;
@@ -1091,7 +985,7 @@ int RunCheck(const std::vector<std::string>& args) {
   const AntennaAnimation animation(scene);
   // the composites' columns, against the data they plot (at the scene's size, or the smallest)
   if (!scene.composites.empty()) {
-    const DataTable data = SceneData(scene, animation, SceneSampleTimes(scene, animation));
+    const DataTable data = SceneData(scene, animation, SceneSampleTimes(scene, animation), true);
     for (const CompositeDesc& c : scene.composites) {
       try {
         CompositeFrame(c, data, scene.title.value, scene.render.width.value, scene.render.height.value);

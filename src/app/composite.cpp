@@ -325,6 +325,7 @@ PlotSpec CompositeFrame::PlotAt(std::size_t index, double t_s) const {
     }
     trail.x.push_back(XAt(panel.x_column, t_s));
     trail.y.push_back(XAt(panel.y_columns[k], t_s));
+    trail.dot_at_end = !trail.label.empty();  // many thin lines (no labels): no dots
     trails.push_back(std::move(trail));
   }
   spec.series.insert(spec.series.end(), trails.begin(), trails.end());

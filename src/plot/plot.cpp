@@ -396,6 +396,20 @@ void Draw(cairo_t* cr, const PlotSpec& spec, const PlotLayout& layout) {
     StrokeSeriesLine(cr, series, SeriesColour(series, k), s);
   }
 
+  // a dot like the cursor's: white-rimmed, in the series' colour
+  auto dot = [&](const Series& series, std::size_t k, double px, double py) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, px, py, (2.5 + series.line_width_px) * s, 0, 2 * kPi);
+    SetColour(cr, SeriesColour(series, k));
+    cairo_fill_preserve(cr);
+    cairo_set_line_width(cr, 1.25 * s);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_stroke(cr);
+  };
+  for (std::size_t k = 0; k < spec.series.size(); ++k) {
+    const Series& series = spec.series[k];
+    if (series.dot_at_end) dot(series, k, layout.XToPixel(series.x.back()), layout.YToPixel(series.y.back()));
+  }
   // the cursor: a vertical line, and a dot where each series crosses it
   if (spec.cursor_x) {
     const double c = *spec.cursor_x;
@@ -407,7 +421,6 @@ void Draw(cairo_t* cr, const PlotSpec& spec, const PlotLayout& layout) {
     cairo_stroke(cr);
     for (std::size_t k = 0; k < spec.series.size(); ++k) {
       const Series& series = spec.series[k];
-      const double radius = (2.5 + series.line_width_px) * s;
       for (std::size_t i = 0; i < series.x.size(); ++i) {
         double y = 0;
         bool crosses = false;
@@ -417,14 +430,7 @@ void Draw(cairo_t* cr, const PlotSpec& spec, const PlotLayout& layout) {
           const double f = (c - series.x[i]) / (series.x[i + 1] - series.x[i]);
           y = series.y[i] + f * (series.y[i + 1] - series.y[i]), crosses = true;
         }
-        if (!crosses) continue;
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, px, layout.YToPixel(y), radius, 0, 2 * kPi);
-        SetColour(cr, SeriesColour(series, k));
-        cairo_fill_preserve(cr);
-        cairo_set_line_width(cr, 1.25 * s);
-        cairo_set_source_rgb(cr, 1, 1, 1);
-        cairo_stroke(cr);
+        if (crosses) dot(series, k, px, layout.YToPixel(y));
       }
     }
   }

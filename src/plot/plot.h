@@ -28,6 +28,8 @@ struct Series {
   std::optional<Rgb> colour;  // overrides colour_index
   double line_width_px = 2.0;
   bool dashed = false;
+  // a dot on the last point, as the cursor's: "now" on a line drawn as far as an animation has gone
+  bool dot_at_end = false;
 };
 
 struct Axis {

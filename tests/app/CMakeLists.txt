@@ -43,7 +43,9 @@ add_dependencies(composite_gl_test unfurl)
 # the scenes' plots and diagrams (src/app is a program, so their sources are compiled in)
 unfurl_test(plot_files_test plot_files_test.cpp unfurl_scene unfurl_animate unfurl_output unfurl_plot)
 target_sources(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/plot_files.cpp
-                                       ${PROJECT_SOURCE_DIR}/src/app/scene_sampling.cpp)
+                                       ${PROJECT_SOURCE_DIR}/src/app/scene_sampling.cpp
+                                       ${PROJECT_SOURCE_DIR}/src/app/composite.cpp)
+target_link_libraries(plot_files_test PRIVATE unfurl_image PkgConfig::CAIRO)
 target_include_directories(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # [[view]] show, hide, ribs, frame_on, figures_only: what is drawn of a small scene
 unfurl_test(view_parts_gl_test view_parts_gl_test.cpp unfurl_image)

@@ -149,6 +149,8 @@ TEST(CompositeTest, AgainstTimeTheCursorFollowsAgainstAColumnTheLineGrows) {
   EXPECT_DOUBLE_EQ(at.series[2].x.back(), 22.5);
   EXPECT_DOUBLE_EQ(at.series[2].y.back(), 1.125);
   EXPECT_DOUBLE_EQ(at.series[3].y.back(), 0.5625);
+  EXPECT_TRUE(at.series[2].dot_at_end);  // "now" on each line drawn so far
+  EXPECT_FALSE(at.series[0].dot_at_end);
   EXPECT_EQ(at.y.label, "rope tension (N)");
 }
 

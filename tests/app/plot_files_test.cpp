@@ -1,4 +1,4 @@
-// The scenes' plots and diagrams (src/app/plot_files.cpp): Fig. 4.1's drawing against the ring's
+// The scenes' plots and diagrams (src/app/plot_files.cpp) and data (scene_sampling.cpp): Fig. 4.1's drawing against the ring's
 // solver, every diagram's labels clear of each other and inside the picture, the faults once seen in
 // Fig. 3.1 (p3's label in the slider block, p6's ground symbol in theta0's arc), and plots by name.
 #include "app/plot_files.h"
@@ -197,6 +197,35 @@ TEST(PlotFilesTest, ScenePlotSpecGivesEachPlotByName) {
   }
   EXPECT_FALSE(ScenePlotSpec(s.scene, *s.animation, "fig9_9_nothing").has_value());
   EXPECT_FALSE(SceneDiagramSpec(s.scene, *s.animation, "fig3_3_displacement").has_value());
+}
+
+}  // namespace
+}  // namespace unfurl
+
+namespace unfurl {
+namespace {
+
+// solve's table, and the composites' with the rates at the move's ends taken from inside it
+TEST(SceneDataTest, RatesAtTheMovesEndsFromInsideForTheComposites) {
+  const SceneDesc scene = LoadScene(std::string(UNFURL_SOURCE_DIR) + "/scenes/six_bar_linkage.toml");
+  const AntennaAnimation animation(scene);
+  const std::vector<double> times = SceneSampleTimes(scene, animation);
+  const DataTable solve = SceneData(scene, animation, times);
+  const DataTable inside = SceneData(scene, animation, times, true);
+  ASSERT_EQ(solve.columns, inside.columns);
+  ASSERT_EQ(solve.rows.size(), 161u);  // t = 0, 0.05, ..., 8 s
+  const int x_dot = solve.Column("x_dot_mm_s"), theta0_dot = solve.Column("theta0_dot_deg_s");
+  const int x = solve.Column("x_mm");
+  ASSERT_GT(x_dot, 0);
+  // at the last instant solve says the hold's zero; inside the move the slider still runs at
+  // about the last sample's 13.1 mm/s
+  EXPECT_EQ(solve.rows.back()[static_cast<std::size_t>(x_dot)], 0.0);
+  EXPECT_NEAR(inside.rows.back()[static_cast<std::size_t>(x_dot)], inside.rows[159][static_cast<std::size_t>(x_dot)], 0.1);
+  EXPECT_GT(inside.rows.front()[static_cast<std::size_t>(theta0_dot)], 2.0);  // the crank turns from t = 0
+  // positions are the same either way, and so is every row in between
+  EXPECT_EQ(solve.rows.back()[static_cast<std::size_t>(x)], inside.rows.back()[static_cast<std::size_t>(x)]);
+  EXPECT_EQ(solve.rows[80], inside.rows[80]);
+  EXPECT_EQ(solve.Csv().substr(0, 9), "t_s,theta");
 }
 
 }  // namespace

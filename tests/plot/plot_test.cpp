@@ -150,6 +150,29 @@ TEST(PlotTest, CursorDrawsALineAndADotOnTheSeries) {
   EXPECT_EQ(line[0], line[2]);
 }
 
+TEST(PlotTest, DotAtEndMarksTheLastPointOnly) {
+  PlotSpec spec = HorizontalLine();
+  spec.series[0].line_width_px = 1;
+  spec.series[0].x = {0, 4};
+  spec.series[0].y = {5, 5};
+  const PlotLayout layout = ComputePlotLayout(spec);
+  // the dot, radius 3.5 px, is red 2 px above the line's end; no dot: the background there
+  auto above_end = [&](const PlotSpec& s) {
+    const Image image = DecodePng(RenderPlotPng(s), "plot.png");
+    return std::vector<std::uint8_t>(PixelAt(image, layout.XToPixel(4), layout.YToPixel(5) - 2),
+                                     PixelAt(image, layout.XToPixel(4), layout.YToPixel(5) - 2) + 3);
+  };
+  const std::vector<std::uint8_t> plain = above_end(spec);
+  EXPECT_GT(plain[1], 200);  // not red: the 1 px line is not there
+  spec.series[0].dot_at_end = true;
+  const std::vector<std::uint8_t> dotted = above_end(spec);
+  EXPECT_EQ(dotted[0], 255);
+  EXPECT_LT(dotted[1], 10);
+  // and not at the first point
+  const Image image = DecodePng(RenderPlotPng(spec), "plot.png");
+  EXPECT_GT(PixelAt(image, layout.XToPixel(0) + 1, layout.YToPixel(5) - 2)[1], 200);
+}
+
 TEST(PlotTest, LegendAppearsOnlyForLabelledSeries) {
   PlotSpec spec = Curve();
   spec.legend = LegendPosition::kNone;
