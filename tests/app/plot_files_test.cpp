@@ -1,3 +1,7 @@
+// The scenes' plots and diagrams (src/app/plot_files.cpp) and data (scene_sampling.cpp): Fig. 4.1's
+// drawing against the ring's solver, every diagram's labels clear of each other and inside the
+// picture, the faults once seen in Fig. 3.1 (p3's label in the slider block, p6's ground symbol in
+// theta0's arc), plots by name, and the composites' table.
 #include "app/plot_files.h"
 
 #include <gtest/gtest.h>
