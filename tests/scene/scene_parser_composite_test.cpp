@@ -5,19 +5,13 @@
 #include <string>
 #include <string_view>
 
+#include "scene/parse_error.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
 namespace {
 
-std::string ErrorOf(std::string_view text) {
-  try {
-    ParseScene(text, "s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 const std::string kViews = "[[view]]\nname = \"iso\"\n[[view]]\nname = \"side\"\n";  // lines 1-4
 

@@ -1,5 +1,6 @@
 // Tests of the [[part]] keys that say how a mesh is taken from its file (scene/scene_parser.cpp):
 // node, units, crease_deg, with their defaults, locations and the exact text of each error.
+#include "scene/parse_error.h"
 #include "scene/scene_parser.h"
 
 #include <gtest/gtest.h>
@@ -12,14 +13,8 @@ namespace {
 
 const std::string kPart = "[[part]]\nname = \"rib\"\nfile = \"cad/antenna.step.glb\"\nbody = \"rocker\"\n";
 
-std::string ErrorOf(std::string_view text) {
-  try {
-    ParseScene(text, "scenes/s.toml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+// every error here is read as scenes/s.toml
+std::string ErrorOf(std::string_view text) { return testing::ErrorOf(text, "scenes/s.toml"); }
 
 TEST(SceneParserPartTest, DefaultsTakeTheWholeFileInMillimetresWithA30DegreeCrease) {
   const SceneDesc scene = ParseScene(kPart, "scenes/s.toml");

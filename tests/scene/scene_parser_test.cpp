@@ -1,5 +1,6 @@
 // Tests of scene/scene_parser.cpp: the default scene's values and locations, defaults, part paths,
 // and the exact text of every error message.
+#include "scene/parse_error.h"
 #include "scene/scene_parser.h"
 
 #include <gtest/gtest.h>
@@ -13,14 +14,7 @@ namespace unfurl {
 namespace {
 
 // The message ParseScene throws for `text`, or "no error".
-std::string ErrorOf(std::string_view text, const std::string& path = "s.toml") {
-  try {
-    ParseScene(text, path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 bool EndsWith(const std::string& s, std::string_view suffix) {
   return s.size() >= suffix.size() &&

@@ -5,19 +5,13 @@
 #include <string>
 #include <string_view>
 
+#include "scene/parse_error.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
 namespace {
 
-std::string ErrorOf(std::string_view text, const std::string& path = "s.toml") {
-  try {
-    ParseScene(text, path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 // two parts (lines 1-7) and a view (line 8 on); parts are read lexically, no file is opened
 const std::string kParts =

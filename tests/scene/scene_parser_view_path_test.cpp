@@ -5,19 +5,13 @@
 #include <string>
 #include <string_view>
 
+#include "scene/parse_error.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
 namespace {
 
-std::string ErrorOf(std::string_view text, const std::string& path = "s.toml") {
-  try {
-    ParseScene(text, path);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using testing::ErrorOf;
 
 // the default six-bar drive runs from t = 0 to 8 s
 const std::string kView = "[[view]]\nname = \"a\"\n";
