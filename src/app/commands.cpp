@@ -21,6 +21,7 @@
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
 #include "app/composite.h"
+#include "app/contact_sheet.h"
 #include "app/frame_pipeline.h"
 #include "app/golden.h"
 #include "app/plot_files.h"
@@ -330,6 +331,7 @@ const char kRenderHelp[] =
     "  frames/<composite>_NNNNN.png     each [[composite]]: a view beside plots with a moving cursor\n"
     "  figures/{stowed,half,deployed}_<view>.png, figures/<name>.png for each [[figure]]\n"
     "  plots/<name>.png|.svg, data/<name>.csv   the plots and diagrams `unfurl plot` writes\n"
+    "  contact_sheet.png                a row a view or composite, up to 8 of its frames, captioned\n"
     "  video/<view>.mp4                 with ffmpeg, once every frame is there (--video gif|none)\n"
     "  manifest.json                    every file written, with its size and SHA-256\n"
     "SCENE defaults to scenes/six_bar.toml. --size, --frames, --msaa and --png-level override the\n"
@@ -436,6 +438,43 @@ std::string JsonNumber(double value) {
 }  // namespace
 
 namespace {
+
+// The contact sheet, contact_sheet.png: a row per view or composite (in name order, so that render
+// and assemble agree), up to kContactColumns of its frames read back from disk, each captioned
+// from its manifest entry; then the manifest again with it.
+void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int frames,
+                       const std::vector<std::pair<std::string, std::string>>& fields) {
+  std::sort(names.begin(), names.end());
+  auto number = [](const std::string& meta, const std::string& key) {
+    const std::size_t at = meta.find("\"" + key + "\": ");
+    return at == std::string::npos ? std::nan("") : std::strtod(meta.c_str() + at + key.size() + 4, nullptr);
+  };
+  std::vector<ContactRow> rows;
+  for (const std::string& name : names) {
+    ContactRow row;
+    row.title = name;
+    for (int i : ContactFrames(frames)) {
+      const std::string path = "frames/" + FrameName(name, i);
+      ContactCell cell;
+      cell.frame = ReadPng((fs::path(out->root()) / path).string());
+      cell.caption = "frame " + std::to_string(i);
+      for (const OutputFolder::Entry& e : out->entries()) {
+        if (e.path != path) continue;
+        const double t = number(e.meta, "t_s"), deployed = number(e.meta, "deployed");
+        char text[64];
+        std::snprintf(text, sizeof text, " \u00b7 %.2f s \u00b7 %.0f %%", t, 100 * deployed);
+        if (std::isfinite(t) && std::isfinite(deployed)) cell.caption += text;
+      }
+      row.cells.push_back(std::move(cell));
+    }
+    rows.push_back(std::move(row));
+  }
+  const Image sheet = MakeContactSheet(rows);
+  out->Write("contact_sheet.png", EncodePng(sheet, PngOptions{}),
+             JsonFields({{"kind", JsonString("contact_sheet")}, {"rows", std::to_string(rows.size())},
+                         {"frames", std::to_string(ContactFrames(frames).size())}}));
+  out->WriteManifest(fields);
+}
 
 // One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg, then the
 // manifest again with them. No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
@@ -863,11 +902,12 @@ int RunRender(const std::vector<std::string>& args) {
     PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(animated.size() + composites.size()),
                SecondsSince(started), loop_s, depth > 0);
   }
-  // the videos, from the frames on disk, once the whole animation is there
-  if (sel.whole() && want_video && frames > 1 && !(animated.empty() && composites.empty())) {
-    std::vector<std::string> names;
-    for (const ViewDesc& view : animated) names.push_back(view.name.value);
-    for (const auto& c : composites) names.push_back(c.first->name.value);
+  // the contact sheet and the videos, from the frames on disk, once the whole animation is there
+  std::vector<std::string> names;
+  for (const ViewDesc& view : animated) names.push_back(view.name.value);
+  for (const auto& c : composites) names.push_back(c.first->name.value);
+  if (sel.whole() && !names.empty()) WriteContactSheet(&out, names, frames, fields);
+  if (sel.whole() && want_video && frames > 1 && !names.empty()) {
     MakeVideos(&out, names, frames, video_fps, video_format, fields);
   }
   if (golden.requested()) {
@@ -1176,10 +1216,10 @@ int RunAssemble(const std::vector<std::string>& args) {
       "\n"
       "Merges the output folders of one render split across jobs (`unfurl render --shard K/N` or\n"
       "--frames A:B) into one: every file each folder's manifest.json lists, checked against its\n"
-      "size and SHA-256, then the manifest and, when every frame is there, the video (the render's\n"
-      "own setting unless --video says otherwise). The folders must come from the same scene, size,\n"
-      "samples and renderer; a frame missing from all of them, or two different files of one name,\n"
-      "is an error.\n";
+      "size and SHA-256, then the manifest and, when every frame is there, the contact sheet and the\n"
+      "video (the render's own setting unless --video says otherwise). The folders must come from the\n"
+      "same scene, size, samples and renderer; a frame missing from all of them, or two different\n"
+      "files of one name, is an error.\n";
   const ParsedArgs parsed = ParseArgs(args, {{"--out", true, ""}, {"--video", true, ""}}, "assemble");
   if (WantsHelp(parsed, kHelp)) return 0;
   if (parsed.positional.empty()) throw InputError("'unfurl assemble' needs the render folders to merge");
@@ -1275,6 +1315,7 @@ int RunAssemble(const std::vector<std::string>& args) {
   out.WriteManifest(fields);
   std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
               sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
+  WriteContactSheet(&out, views, frames, fields);
   const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);
   if (video_name != "none" && frames > 1) {

@@ -50,3 +50,8 @@ target_include_directories(plot_files_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # [[view]] show, hide, ribs, frame_on, figures_only: what is drawn of a small scene
 unfurl_test(view_parts_gl_test view_parts_gl_test.cpp unfurl_image)
 add_dependencies(view_parts_gl_test unfurl)
+# the contact sheet's frames, box filter and layout, without GL (contact_sheet.cpp compiled in)
+unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
+target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
+target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)

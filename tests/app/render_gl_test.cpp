@@ -106,8 +106,14 @@ TEST_F(RenderTest, ManifestHashesMatchTheFiles) {
   // 4 frames, 3 figures and a video of each of the two views (iso, review), and the PNG, SVG and CSV
   // of the six-bar's 8 plots and 4 diagrams, as `unfurl plot` writes them
   // and the scene's seven [[figure]]s (Figs 3.4-3.6 of the review view, 3.7 and 3.9-3.11 of its
-  // figures_only close-ups, which draw no frames)
-  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (8 + 4) + 7);
+  // figures_only close-ups, which draw no frames), and the contact sheet
+  EXPECT_EQ(count, 2 * (4 + 3 + 1) + 3 * (8 + 4) + 7 + 1);
+  EXPECT_NE(manifest.find("{\"path\": \"contact_sheet.png\", "), std::string::npos);
+  EXPECT_NE(manifest.find("\"kind\": \"contact_sheet\", \"rows\": 2, \"frames\": 4}"), std::string::npos);
+  // thumbnails 200 px wide at the frames' 16:9 (113 px tall), a row each for iso and review
+  const Image sheet = ReadPng((*dir_ / "contact_sheet.png").string());
+  EXPECT_EQ(sheet.width, 16 + 4 * 200 + 3 * 10 + 16);
+  EXPECT_EQ(sheet.height, 16 + 2 * (24 + 113 + 18) + 10 + 16);
   EXPECT_NE(manifest.find("{\"path\": \"figures/fig3_7_latch.png\", "), std::string::npos);
   EXPECT_EQ(manifest.find("frames/latch_"), std::string::npos);
   EXPECT_NE(manifest.find("{\"path\": \"plots/fig3_1_configuration.svg\", "), std::string::npos);
