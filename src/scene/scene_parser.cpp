@@ -3,6 +3,7 @@
 #include "scene/scene_parser.h"
 
 #include "core/suggest.h"
+#include "scene/scene_limits.h"
 
 #include <toml++/toml.h>
 
@@ -20,6 +21,8 @@
 #include <optional>
 #include <utility>
 #include <vector>
+
+#include <sys/stat.h>
 
 namespace unfurl {
 namespace {
@@ -78,6 +81,7 @@ std::string DefaultSceneName(const std::string& path) {
   for (char& c : stem) {
     if (!IsSafeName(std::string(1, c))) c = '_';
   }
+  if (stem.size() > kMaxNameLength) stem.resize(kMaxNameLength);
   return IsSafeName(stem) ? stem : "scene";
 }
 
@@ -98,6 +102,32 @@ bool EarlierInFile(const toml::source_region& a, const toml::source_region& b) {
 SourceLoc LocOf(const std::string& path, const toml::source_region& region) {
   return SourceLoc{path, static_cast<int>(region.begin.line),
                    static_cast<int>(region.begin.column)};
+}
+
+// "'frame_at' has 200000 entries; at most 100 are allowed" unless `count` is within `limit`
+void RequireCount(const SourceLoc& loc, const std::string& what, std::size_t count, std::size_t limit) {
+  if (count <= limit) return;
+  Fail(loc, what + " has " + std::to_string(count) + " entries; at most " + std::to_string(limit) + " are allowed");
+}
+
+// "'title' is 5000 characters long; at most 4096 are allowed" unless `text` is within `limit`
+void RequireLength(const SourceLoc& loc, std::string_view key, const std::string& text, std::size_t limit,
+                   std::string_view why = "") {
+  if (text.size() <= limit) return;
+  Fail(loc, "'" + std::string(key) + "' is " + std::to_string(text.size()) + " characters long; at most " +
+                std::to_string(limit) + " are allowed" + std::string(why));
+}
+
+// a name that becomes part of file names must leave room for what unfurl adds (scene/scene_limits.h)
+void RequireNameLength(const Param<std::string>& p) {
+  RequireLength(p.loc, "name", p.value, kMaxNameLength, " (it names files such as frames/<name>_NNNNN.png)");
+}
+
+// the most entries the array `key` may hold
+std::size_t ListLimit(std::string_view key) {
+  if (key == "frame_at") return kMaxFrameAt;
+  if (key == "keyframe") return kMaxKeyframes;
+  return kMaxListLength;
 }
 
 // Reads the keys of one TOML table (possibly absent: then every key takes its default, located
@@ -141,6 +171,7 @@ class TableReader {
     if (node == nullptr) return tables;
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of tables (" + header + ")");
+    RequireCount(Loc(*node), header, array->size(), ListLimit(key));
     for (const toml::node& element : *array) {
       if (!element.is_table()) Fail(Loc(element), Quoted(key) + " must be an array of tables (" + header + ")");
       tables.push_back(element.as_table());
@@ -184,6 +215,7 @@ class TableReader {
     if (node == nullptr) return {{}, loc_};
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of numbers");
+    RequireCount(Loc(*node), Quoted(key), array->size(), ListLimit(key));
     std::vector<double> values;
     for (const toml::node& element : *array) {
       const std::optional<double> v = element.value<double>();
@@ -199,10 +231,12 @@ class TableReader {
     if (node == nullptr) return {{}, loc_};
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of strings");
+    RequireCount(Loc(*node), Quoted(key), array->size(), ListLimit(key));
     std::vector<std::string> values;
     for (const toml::node& element : *array) {
       const std::optional<std::string> v = element.value<std::string>();
       if (!v || v->empty()) Fail(Loc(element), Quoted(key) + " must be an array of non-empty strings");
+      RequireLength(Loc(element), key, *v, kMaxStringLength);
       values.push_back(*v);
     }
     return {values, Loc(*node)};
@@ -215,9 +249,11 @@ class TableReader {
     if (node == nullptr) return values;
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of strings");
+    RequireCount(Loc(*node), Quoted(key), array->size(), ListLimit(key));
     for (const toml::node& element : *array) {
       const std::optional<std::string> v = element.value<std::string>();
       if (!v || v->empty()) Fail(Loc(element), Quoted(key) + " must be an array of non-empty strings");
+      RequireLength(Loc(element), key, *v, kMaxStringLength);
       values.push_back({*v, Loc(element)});
     }
     return values;
@@ -230,6 +266,7 @@ class TableReader {
     if (node == nullptr) return values;
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of integers");
+    RequireCount(Loc(*node), Quoted(key), array->size(), ListLimit(key));
     for (const toml::node& element : *array) {
       if (!element.is_integer()) Fail(Loc(element), Quoted(key) + " must be an array of integers");
       const int64_t v = element.value<int64_t>().value_or(0);
@@ -249,6 +286,7 @@ class TableReader {
     if (node == nullptr) return values;
     const toml::array* array = node->as_array();
     if (array == nullptr) Fail(Loc(*node), Quoted(key) + " must be an array of numbers");
+    RequireCount(Loc(*node), Quoted(key), array->size(), ListLimit(key));
     for (const toml::node& element : *array) {
       const std::optional<double> v = element.value<double>();
       if (!element.is_number() || !v) Fail(Loc(element), Quoted(key) + " must be an array of numbers");
@@ -269,11 +307,13 @@ class TableReader {
     if (node == nullptr) return entries;
     const toml::table* table = node->as_table();
     if (table == nullptr) Fail(Loc(*node), Quoted(key) + " must be a table of names and arrays of integers");
+    RequireCount(Loc(*node), Quoted(key), table->size(), ListLimit(key));
     for (auto&& [name, value] : *table) {
       ViewDesc::PartRibs entry;
       entry.name = {std::string(name.str()), LocOf(path_, name.source())};
       const toml::array* array = value.as_array();
       if (array == nullptr) Fail(Loc(value), Quoted(key) + ": '" + entry.name.value + "' must be an array of integers");
+      RequireCount(Loc(value), Quoted(key) + ": '" + entry.name.value + "'", array->size(), ListLimit(key));
       for (const toml::node& element : *array) {
         if (!element.is_integer()) {
           Fail(Loc(element), Quoted(key) + ": '" + entry.name.value + "' must be an array of integers");
@@ -300,6 +340,11 @@ class TableReader {
     return node == nullptr ? loc_ : Loc(*node);
   }
 
+  // a point or direction, each component within kMaxCoordinateMm
+  Param<Eigen::Vector3d> Coordinates(std::string_view key, const Eigen::Vector3d& fallback) const {
+    return Vector3(key, fallback, false, kMaxCoordinateMm);
+  }
+
   Param<bool> Boolean(std::string_view key, bool fallback) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
@@ -311,7 +356,9 @@ class TableReader {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
     if (!node->is_string()) Fail(Loc(*node), Quoted(key) + " must be a string");
-    return {node->value<std::string>().value_or(""), Loc(*node)};
+    Param<std::string> p{node->value<std::string>().value_or(""), Loc(*node)};
+    RequireLength(p.loc, key, p.value, kMaxStringLength);
+    return p;
   }
 
   // A non-empty string that must be present.
@@ -322,9 +369,10 @@ class TableReader {
     return p;
   }
 
-  // An array of exactly three finite numbers; with `unit_range`, each in [0, 1] (a colour).
-  Param<Eigen::Vector3d> Vector3(std::string_view key, const Eigen::Vector3d& fallback,
-                                 bool unit_range) const {
+  // An array of exactly three finite numbers; with `unit_range`, each in [0, 1] (a colour); each
+  // within [-limit, limit] (scene/scene_limits.h: a coordinate or an angle a render can use).
+  Param<Eigen::Vector3d> Vector3(std::string_view key, const Eigen::Vector3d& fallback, bool unit_range,
+                                 double limit = std::numeric_limits<double>::infinity()) const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {fallback, loc_};
     const toml::array* array = node->as_array();
@@ -342,6 +390,10 @@ class TableReader {
       }
       if (unit_range && (x < 0.0 || x > 1.0)) {
         Fail(Loc(element), Quoted(key) + " components must be in [0, 1], got " + FormatNumber(x));
+      }
+      if (std::abs(x) > limit) {
+        Fail(Loc(element), Quoted(key) + " components must be in [" + FormatNumber(-limit) + ", " +
+                               FormatNumber(limit) + "], got " + FormatNumber(x));
       }
     }
     return {v, Loc(*node)};
@@ -405,6 +457,24 @@ void RequireAbove(const Param<double>& p, std::string_view key, std::string_view
                   FormatNumber(bound) + "), got " + FormatNumber(p.value));
 }
 
+// a camera's distance as a multiple of the framed one (dolly_to, a keyframe's distance)
+Param<double> DistanceScale(const TableReader& r, std::string_view key) {
+  Param<double> p = PositiveNumber(r, key, 1.0);
+  if (!(p.value >= kMinDistanceScale && p.value <= kMaxDistanceScale)) {
+    Fail(p.loc, "'" + std::string(key) + "' must be in [" + FormatNumber(kMinDistanceScale) + ", " +
+                    FormatNumber(kMaxDistanceScale) + "] (a multiple of the framed distance), got " +
+                    FormatNumber(p.value));
+  }
+  return p;
+}
+
+// an angle in degrees within kMaxAngleDeg (ten turns either way)
+Param<double> Angle(const TableReader& r, std::string_view key, double fallback) {
+  Param<double> p = r.Number(key, fallback);
+  RequireClosedRange(p, key, -kMaxAngleDeg, kMaxAngleDeg);
+  return p;
+}
+
 void RequireOneOf(const Param<std::string>& p, std::string_view what, const Names& names) {
   if (std::find(names.begin(), names.end(), p.value) != names.end()) return;
   std::string message = "unknown " + std::string(what) + " '" + p.value + "'";
@@ -417,10 +487,23 @@ void RequireOneOf(const Param<std::string>& p, std::string_view what, const Name
 }
 
 void RequireSafeName(const Param<std::string>& p, std::string_view what) {
+  RequireNameLength(p);
   if (!IsSafeName(p.value)) {
     Fail(p.loc, "'name' must be a safe " + std::string(what) +
                     " name ([A-Za-z0-9_.-]+, not '.' or '..'), got '" + p.value + "'");
   }
+}
+
+// the tables of [[name]] a scene may have
+std::size_t TableLimit(std::string_view name) {
+  static const std::pair<std::string_view, std::size_t> kLimits[] = {
+      {"view", kMaxViews},   {"composite", kMaxComposites}, {"figure", kMaxFigures},
+      {"part", kMaxParts},   {"label", kMaxLabels},         {"legend", kMaxLegendEntries},
+      {"ring_perturbation", kMaxRingPerturbations}};
+  for (const auto& [table, limit] : kLimits) {
+    if (table == name) return limit;
+  }
+  return kMaxListLength;
 }
 
 // Parses one scene document; holds the path that every location names.
@@ -531,6 +614,13 @@ class SceneParser {
       Fail(LocOf(path_, node->source()),
            "'" + std::string(name) + "' must be an array of tables (" + Header(name, true) + ")");
     }
+    // blamed at the first table past the limit
+    const std::size_t limit = TableLimit(name);
+    if (array->size() > limit) {
+      Fail(LocOf(path_, (*array)[limit].source()), "the scene has " + std::to_string(array->size()) + " " +
+                                                       Header(name, true) + " tables; at most " +
+                                                       std::to_string(limit) + " are allowed");
+    }
     for (const toml::node& element : *array) {
       if (!element.is_table()) {
         Fail(LocOf(path_, element.source()),
@@ -637,7 +727,7 @@ class SceneParser {
     l.ribs = r.Integer("ribs", 8, 1, 64);
     l.p1_radius_mm = PositiveNumber(r, "p1_radius_mm", 270.0);
     l.p1_height_mm = r.Number("p1_height_mm", 50.0);
-    l.azimuth0_deg = r.Number("azimuth0_deg", 0.0);
+    l.azimuth0_deg = Angle(r, "azimuth0_deg", 0.0);
     return l;
   }
 
@@ -708,7 +798,7 @@ class SceneParser {
         Fail(p.kind.loc, "'kind' must be 'axis_tilt' (amount in deg) or 'point_shift' (mm), got '" +
                              p.kind.value + "'");
       }
-      p.direction = t.Vector3("direction", Eigen::Vector3d::UnitX(), false);
+      p.direction = t.Coordinates("direction", Eigen::Vector3d::UnitX());
       if (p.direction.value.norm() == 0.0) Fail(p.direction.loc, "'direction' must not be zero");
       p.amount = t.Number("amount", 0.1);
       ring.perturbations.push_back(p);
@@ -868,7 +958,7 @@ class SceneParser {
     v.name = r.RequiredString("name");
     // view names become file names: frames/<view>_NNNNN.png
     RequireSafeName(v.name, "file");
-    v.azimuth_deg = r.Number("azimuth_deg", -60.0);
+    v.azimuth_deg = Angle(r, "azimuth_deg", -60.0);
     v.elevation_deg = r.Number("elevation_deg", 24.0);
     RequireClosedRange(v.elevation_deg, "elevation_deg", -89.0, 89.0);
     v.fov_deg = r.Number("fov_deg", 30.0);
@@ -876,9 +966,9 @@ class SceneParser {
     v.projection = r.String("projection", "perspective");
     RequireOneOf(v.projection, "projection", Names{"perspective", "orthographic"});
     v.has_position = r.Has("position_mm");
-    v.position_mm = r.Vector3("position_mm", Eigen::Vector3d::Zero(), false);
-    v.target_mm = r.Vector3("target_mm", Eigen::Vector3d(0, 0, 500), false);
-    v.up = r.Vector3("up", Eigen::Vector3d::UnitZ(), false);
+    v.position_mm = r.Coordinates("position_mm", Eigen::Vector3d::Zero());
+    v.target_mm = r.Coordinates("target_mm", Eigen::Vector3d(0, 0, 500));
+    v.up = r.Coordinates("up", Eigen::Vector3d::UnitZ());
     if (!v.has_position && (r.Has("target_mm") || r.Has("up"))) {
       Fail(r.Has("target_mm") ? v.target_mm.loc : v.up.loc,
            "'target_mm' and 'up' place a camera with 'position_mm', which this view does not give");
@@ -895,8 +985,8 @@ class SceneParser {
     v.caption = r.Boolean("caption", false);
     v.scale_bar = r.Boolean("scale_bar", false);
     v.legend = r.Boolean("legend", false);
-    v.orbit_deg = r.Number("orbit_deg", 0.0);
-    v.dolly_to = PositiveNumber(r, "dolly_to", 1.0);
+    v.orbit_deg = Angle(r, "orbit_deg", 0.0);
+    v.dolly_to = DistanceScale(r, "dolly_to");
     if (v.has_position && (r.Has("orbit_deg") || r.Has("dolly_to"))) {
       Fail(r.Has("orbit_deg") ? v.orbit_deg.loc : v.dolly_to.loc,
            "'orbit_deg' and 'dolly_to' move a camera framed by azimuth and elevation; this view is "
@@ -995,13 +1085,13 @@ class SceneParser {
       Fail(k.loc, "a keyframe is placed by 'position_mm' or by azimuth, elevation and distance, not both");
     }
     // angles: what a keyframe leaves out is the view's
-    k.azimuth_deg = r.Number("azimuth_deg", view.azimuth_deg.value);
+    k.azimuth_deg = Angle(r, "azimuth_deg", view.azimuth_deg.value);
     k.elevation_deg = r.Number("elevation_deg", view.elevation_deg.value);
     RequireClosedRange(k.elevation_deg, "elevation_deg", -89.0, 89.0);
-    k.distance = PositiveNumber(r, "distance", 1.0);
-    k.position_mm = r.Vector3("position_mm", Eigen::Vector3d::Zero(), false);
-    k.target_mm = r.Vector3("target_mm", Eigen::Vector3d(0, 0, 500), false);
-    k.up = r.Vector3("up", Eigen::Vector3d::UnitZ(), false);
+    k.distance = DistanceScale(r, "distance");
+    k.position_mm = r.Coordinates("position_mm", Eigen::Vector3d::Zero());
+    k.target_mm = r.Coordinates("target_mm", Eigen::Vector3d(0, 0, 500));
+    k.up = r.Coordinates("up", Eigen::Vector3d::UnitZ());
     if (!k.has_position && (r.Has("target_mm") || r.Has("up"))) {
       Fail(r.Has("target_mm") ? k.target_mm.loc : k.up.loc,
            "'target_mm' and 'up' place a camera with 'position_mm', which this keyframe does not give");
@@ -1028,6 +1118,7 @@ class SceneParser {
       FigureDesc f;
       f.loc = r.loc();
       f.name = r.RequiredString("name");
+      RequireNameLength(f.name);
       const std::string& name = f.name.value;
       if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.") !=
                               std::string::npos || name[0] == '.') {
@@ -1085,7 +1176,11 @@ class SceneParser {
         CompositePlotDesc plot;
         plot.loc = p.loc();
         plot.x = p.String("x", "t_s");
+        RequireLength(plot.x.loc, "x", plot.x.value, kMaxPatternLength, " (a column of `unfurl solve`)");
         plot.y = p.Strings("y");
+        for (const std::string& y : plot.y.value) {
+          RequireLength(plot.y.loc, "y", y, kMaxPatternLength, " (a column of `unfurl solve`, or a pattern with '*')");
+        }
         if (plot.y.value.empty()) {
           Fail(p.Has("y") ? plot.y.loc : plot.loc,
                "a [[composite.plot]] needs 'y', the columns it draws (as `unfurl solve` names them), e.g. y = [\"theta0_deg\"]");
@@ -1124,7 +1219,7 @@ class SceneParser {
       if (r.Has("part")) RequireOneOf(l.part, "part", parts);
       l.rib = r.Integer("rib", 0, 0, std::max(0, scene.layout.ribs.value - 1));
       l.has_point = r.Has("point_mm");
-      l.point_mm = r.Vector3("point_mm", Eigen::Vector3d::Zero(), false);
+      l.point_mm = r.Coordinates("point_mm", Eigen::Vector3d::Zero());
       if (!r.Has("part") && !l.has_point) {
         Fail(l.loc, "a label needs its anchor: 'part' (with 'point_mm' in its frame, or its centre) or "
                     "'point_mm' (a world point)");
@@ -1276,8 +1371,8 @@ class SceneParser {
       RequireOneOf(p.material, "material", ToNames(kMaterialNames));
       p.has_color = r.Has("color");
       p.color = r.Vector3("color", Eigen::Vector3d(1.0, 1.0, 1.0), true);
-      p.translate_mm = r.Vector3("translate_mm", Eigen::Vector3d::Zero(), false);
-      p.rotate_deg = r.Vector3("rotate_deg", Eigen::Vector3d::Zero(), false);
+      p.translate_mm = r.Coordinates("translate_mm", Eigen::Vector3d::Zero());
+      p.rotate_deg = r.Vector3("rotate_deg", Eigen::Vector3d::Zero(), false, kMaxAngleDeg);
       parts.push_back(std::move(p));
       RejectDuplicateName(parts, "part");
     }
@@ -1302,6 +1397,10 @@ class SceneParser {
 }  // namespace
 
 SceneDesc ParseScene(std::string_view text, const std::string& path) {
+  if (text.size() > kMaxSceneFileBytes) {
+    Fail(SourceLoc{path, 0, 0}, "scene file is larger than " + std::to_string(kMaxSceneFileBytes >> 20) +
+                                    " MiB; a scene is a few kB of text (meshes are separate files)");
+  }
   toml::table root;
   try {
     root = toml::parse(text, std::string_view(path));
@@ -1312,6 +1411,13 @@ SceneDesc ParseScene(std::string_view text, const std::string& path) {
 }
 
 SceneDesc LoadScene(const std::string& path) {
+  // a device or FIFO is refused before it is opened: opening a FIFO waits for a writer, and
+  // /dev/zero never ends
+  struct stat info {};
+  if (::stat(path.c_str(), &info) != 0) CannotOpen(path);
+  if (!S_ISREG(info.st_mode) && !S_ISDIR(info.st_mode)) {
+    Fail(SourceLoc{path, 0, 0}, "cannot open scene file: not a regular file (a device, FIFO or socket)");
+  }
   // fopen/fread rather than iostreams, so that errno names the cause
   struct FileCloser {
     void operator()(std::FILE* f) const { std::fclose(f); }
@@ -1321,7 +1427,10 @@ SceneDesc LoadScene(const std::string& path) {
   std::string text;
   char buffer[1 << 16];
   size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) text.append(buffer, n);
+  // at most one byte past the limit: a file that grows while it is read is refused too
+  while (text.size() <= kMaxSceneFileBytes && (n = std::fread(buffer, 1, sizeof buffer, file.get())) > 0) {
+    text.append(buffer, n);
+  }
   if (std::ferror(file.get())) CannotOpen(path);  // e.g. a folder: EISDIR
   return ParseScene(text, path);
 }
