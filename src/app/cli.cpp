@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/suggest.h"
+#include "scene/scene_limits.h"
 
 namespace unfurl {
 
@@ -77,20 +78,31 @@ void ParseSize(const std::string& option, const std::string& text, int* width, i
     h = static_cast<int>(lh);
   }
   if (!ok) throw InputError(option + ": expected WIDTHxHEIGHT such as 640x360, got '" + text + "'");
-  if (w < 16 || h < 16 || w > 8192 || h > 8192) {
-    throw InputError(option + ": width and height must be in 16..8192, got " + text);
+  if (w < kMinImageSide || h < kMinImageSide || w > kMaxImageSide || h > kMaxImageSide) {
+    throw InputError(option + ": width and height must be in " + std::to_string(kMinImageSide) + ".." +
+                     std::to_string(kMaxImageSide) + ", got " + text);
   }
   *width = w;
   *height = h;
 }
 
-int ParseInt(const std::string& option, const std::string& text, int min, int max) {
+namespace {
+
+// `text` as a whole number, or InputError "--x: expected a whole number, got '...'"
+long ParseWhole(const std::string& option, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const long value = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0' || errno != 0) {
     throw InputError(option + ": expected a whole number, got '" + text + "'");
   }
+  return value;
+}
+
+}  // namespace
+
+int ParseInt(const std::string& option, const std::string& text, int min, int max) {
+  const long value = ParseWhole(option, text);
   if (value < min || value > max) {
     throw InputError(option + ": must be in " + std::to_string(min) + ".." + std::to_string(max) +
                      ", got " + text);
@@ -111,6 +123,12 @@ double ParseDouble(const std::string& option, const std::string& text, double mi
     throw InputError(option + ": must be in " + range + ", got " + text);
   }
   return value;
+}
+
+int ParseMsaa(const std::string& option, const std::string& text) {
+  const long samples = ParseWhole(option, text);
+  if (!IsMsaaSamples(samples)) throw InputError(option + ": must be " + kMsaaChoices + ", got " + text);
+  return static_cast<int>(samples);
 }
 
 }  // namespace unfurl

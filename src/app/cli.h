@@ -31,5 +31,8 @@ ParsedArgs ParseArgs(const std::vector<std::string>& args, const std::vector<Opt
 void ParseSize(const std::string& option, const std::string& text, int* width, int* height);
 int ParseInt(const std::string& option, const std::string& text, int min, int max);
 double ParseDouble(const std::string& option, const std::string& text, double min, double max);
+// the samples a pixel takes: exactly what [render] msaa accepts, with its message
+// ("--msaa: must be 1, 2, 4 or 8, got 3")
+int ParseMsaa(const std::string& option, const std::string& text);
 
 }  // namespace unfurl

@@ -43,6 +43,7 @@
 #include "plot/diagram.h"
 #include "plot/plot.h"
 #include "render/renderer.h"
+#include "scene/scene_limits.h"
 #include "scene/scene_parser.h"
 
 namespace unfurl {
@@ -123,7 +124,7 @@ RenderOptions ReadRenderOptions(const SceneDesc& scene, const ParsedArgs& parsed
   options.height = scene.render.height.value;
   options.msaa = scene.render.msaa.value;
   if (parsed.Has("--size")) ParseSize("--size", parsed.Get("--size"), &options.width, &options.height);
-  if (parsed.Has("--msaa")) options.msaa = ParseInt("--msaa", parsed.Get("--msaa"), 1, 16);
+  if (parsed.Has("--msaa")) options.msaa = ParseMsaa("--msaa", parsed.Get("--msaa"));
   if (parsed.Has("--gl")) {
     const std::optional<GlBackend> backend = ParseGlBackend(parsed.Get("--gl"));
     if (!backend) throw InputError("--gl " + parsed.Get("--gl") + ": must be osmesa or egl");
@@ -659,12 +660,12 @@ int RunRender(const std::vector<std::string>& args) {
   // the timeline: N frames evenly spaced from stowed to deployed; with an fps, as many as the
   // duration holds at that rate (and the video plays at it), else [render] frames
   const double duration_s = animation.TimeAt(1.0) - animation.TimeAt(0.0);
-  const double fps = parsed.Has("--fps") ? ParseDouble("--fps", parsed.Get("--fps"), 1e-3, 1000.0) : scene.render.fps.value;
+  const double fps = parsed.Has("--fps") ? ParseDouble("--fps", parsed.Get("--fps"), kMinFps, kMaxFps) : scene.render.fps.value;
   const std::string frames_arg = parsed.Get("--frames", "");
   const bool frames_is_range = frames_arg.find(':') != std::string::npos;
   FrameSelection sel;
   if (parsed.Has("--frames") && !frames_is_range) {
-    sel.count = ParseInt("--frames", frames_arg, 1, 100000);
+    sel.count = ParseInt("--frames", frames_arg, 1, kMaxFrames);
   } else if (fps > 0) {
     sel.count = static_cast<int>(std::min(100000.0, std::round(duration_s * fps) + 1));
   } else {

@@ -3,11 +3,12 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
-#include <regex>
+#include <optional>
 #include <string_view>
 
 #include "core/error.h"
@@ -53,7 +54,42 @@ std::string Subscript(const std::string& digits) {
   return out;
 }
 
+// the digits of `text` between `prefix` and `suffix` when it is exactly prefix, digits, suffix
+// ("theta12_dot" with "theta" and "_dot": "12"), else nothing
+std::optional<std::string> DigitsBetween(std::string_view text, std::string_view prefix, std::string_view suffix) {
+  if (text.size() <= prefix.size() + suffix.size()) return std::nullopt;
+  if (text.substr(0, prefix.size()) != prefix || text.substr(text.size() - suffix.size()) != suffix) {
+    return std::nullopt;
+  }
+  const std::string_view digits = text.substr(prefix.size(), text.size() - prefix.size() - suffix.size());
+  if (!std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) return std::nullopt;
+  return std::string(digits);
+}
+
 }  // namespace
+
+bool GlobMatch(std::string_view pattern, std::string_view text) {
+  constexpr std::size_t kNone = std::string_view::npos;
+  std::size_t p = 0, t = 0;
+  // the last '*' seen and the text position it was tried at: on a mismatch it takes one more character
+  std::size_t star = kNone, star_text = 0;
+  while (t < text.size()) {
+    if (p < pattern.size() && pattern[p] == '*') {
+      star = p++;
+      star_text = t;
+    } else if (p < pattern.size() && pattern[p] == text[t]) {
+      ++p;
+      ++t;
+    } else if (star != kNone) {
+      p = star + 1;
+      t = ++star_text;
+    } else {
+      return false;
+    }
+  }
+  while (p < pattern.size() && pattern[p] == '*') ++p;
+  return p == pattern.size();
+}
 
 ColumnMeaning MeaningOfColumn(const std::string& column) {
   // the unit is the name's tail, longest first
@@ -72,31 +108,30 @@ ColumnMeaning MeaningOfColumn(const std::string& column) {
   }
   // the symbols of the thesis (Fig. 3.2, App. A.3) and the words of the release's columns
   struct Rule {
-    const char* pattern;
+    const char* prefix;  // the name is prefix, a number, suffix
+    const char* suffix;
     const char* before;  // the text before the number, which is subscripted when `sub`
     const char* after;
     bool sub;
   };
   static const Rule kRules[] = {
-      {"theta([0-9]+)", "\xCE\xB8", "", true},
-      {"theta([0-9]+)_dot", "d\xCE\xB8", "/dt", true},
-      {"theta([0-9]+)_ddot", "d\xC2\xB2\xCE\xB8", "/dt\xC2\xB2", true},
-      {"p([0-9]+)_x", "p", " x", true},
-      {"p([0-9]+)_y", "p", " y", true},
-      {"ring_rib([0-9]+)", "ring rib ", "", false},
-      {"ring_slider([0-9]+)", "ring slider ", "", false},
-      {"rib([0-9]+)", "rib ", "", false},
-      {"rib([0-9]+)_rate", "rib ", " rate", false},
-      {"rope([0-9]+)", "rope ", " tension", false},
-      {"spring([0-9]+)", "spring ", " torque", false},
-      {"energy([0-9]+)", "energy ", "", false},
-      {"latched([0-9]+)", "rib ", " latched", false},
+      {"theta", "", "\xCE\xB8", "", true},
+      {"theta", "_dot", "d\xCE\xB8", "/dt", true},
+      {"theta", "_ddot", "d\xC2\xB2\xCE\xB8", "/dt\xC2\xB2", true},
+      {"p", "_x", "p", " x", true},
+      {"p", "_y", "p", " y", true},
+      {"ring_rib", "", "ring rib ", "", false},
+      {"ring_slider", "", "ring slider ", "", false},
+      {"rib", "", "rib ", "", false},
+      {"rib", "_rate", "rib ", " rate", false},
+      {"rope", "", "rope ", " tension", false},
+      {"spring", "", "spring ", " torque", false},
+      {"energy", "", "energy ", "", false},
+      {"latched", "", "rib ", " latched", false},
   };
   for (const Rule& rule : kRules) {
-    std::smatch m;
-    if (std::regex_match(base, m, std::regex(rule.pattern))) {
-      const std::string k = m[1].str();
-      return {rule.before + (rule.sub ? Subscript(k) : k) + rule.after, unit};
+    if (const std::optional<std::string> k = DigitsBetween(base, rule.prefix, rule.suffix)) {
+      return {rule.before + (rule.sub ? Subscript(*k) : *k) + rule.after, unit};
     }
   }
   static const std::pair<const char*, const char*> kNames[] = {
@@ -126,20 +161,8 @@ std::vector<std::string> ExpandColumns(const std::vector<std::string>& names, co
     if (name.find('*') == std::string::npos) {
       if (table.Column(name) >= 0) matched.push_back(name);
     } else {
-      std::string pattern;
-      for (char c : name) {
-        if (c == '*') {
-          pattern += ".*";
-        } else if (std::string_view("\\^$.|?+()[]{}").find(c) != std::string_view::npos) {
-          pattern += '\\';
-          pattern += c;
-        } else {
-          pattern += c;
-        }
-      }
-      const std::regex re(pattern);
       for (const std::string& column : table.columns) {
-        if (std::regex_match(column, re)) matched.push_back(column);
+        if (GlobMatch(name, column)) matched.push_back(column);
       }
     }
     if (matched.empty()) {
@@ -156,7 +179,15 @@ namespace {
 
 // "rib 0" -> "rib", "rope 3 tension" -> "rope tension": a quantity without its instance number
 std::string WithoutNumber(const std::string& quantity) {
-  std::string out = std::regex_replace(quantity, std::regex(" [0-9]+"), "");
+  std::string out;
+  for (std::size_t i = 0; i < quantity.size(); ++i) {
+    // a space and the digits after it are left out
+    if (quantity[i] == ' ' && i + 1 < quantity.size() && std::isdigit(static_cast<unsigned char>(quantity[i + 1]))) {
+      while (i + 1 < quantity.size() && std::isdigit(static_cast<unsigned char>(quantity[i + 1]))) ++i;
+      continue;
+    }
+    out += quantity[i];
+  }
   return out == "rib" ? "rib angle" : out;
 }
 

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -35,6 +36,11 @@ struct ColumnMeaning {
   std::string unit;      // "" for a pure number
 };
 ColumnMeaning MeaningOfColumn(const std::string& column);
+
+// Whether `text` matches `pattern`, where each '*' stands for any run of characters (none
+// included) and every other character for itself. Iterative (two pointers and the last '*'), so a
+// pattern of any length uses no stack and no regex; O(pattern * text) at worst.
+bool GlobMatch(std::string_view pattern, std::string_view text);
 
 // The columns a plot's y names: each as given, or, with '*' in it, every column it matches in
 // table order ("rib*_deg": rib0_deg, rib1_deg, ...). Throws InputError at `loc` for a name or

@@ -47,6 +47,14 @@ inline constexpr double kMaxAngleDeg = 3600.0;
 // point): 1 km from the antenna, where a float still resolves 0.1 mm
 inline constexpr double kMaxCoordinateMm = 1e6;
 
+// a picture's side in pixels, the frames of a render and their rate: [render] and the command
+// line's --size, --frames and --fps alike
+inline constexpr int kMinImageSide = 16;
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr int kMaxFrames = 100000;
+inline constexpr double kMinFps = 0.001;
+inline constexpr double kMaxFps = 1000.0;
+
 // the samples a pixel may take, on the command line (--msaa) and in [render] msaa alike
 inline constexpr bool IsMsaaSamples(std::int64_t samples) {
   return samples == 1 || samples == 2 || samples == 4 || samples == 8;

@@ -225,8 +225,10 @@ class TableReader {
     return {values, Loc(*node)};
   }
 
-  // an array of non-empty strings (may be empty); absent: empty
-  Param<std::vector<std::string>> Strings(std::string_view key) const {
+  // an array of non-empty strings (may be empty), each at most `max_length` long (`why` says
+  // why, in the message); absent: empty
+  Param<std::vector<std::string>> Strings(std::string_view key, std::size_t max_length = kMaxStringLength,
+                                          std::string_view why = "") const {
     const toml::node* node = Find(key);
     if (node == nullptr) return {{}, loc_};
     const toml::array* array = node->as_array();
@@ -236,7 +238,7 @@ class TableReader {
     for (const toml::node& element : *array) {
       const std::optional<std::string> v = element.value<std::string>();
       if (!v || v->empty()) Fail(Loc(element), Quoted(key) + " must be an array of non-empty strings");
-      RequireLength(Loc(element), key, *v, kMaxStringLength);
+      RequireLength(Loc(element), key, *v, max_length, why);
       values.push_back(*v);
     }
     return {values, Loc(*node)};
@@ -926,18 +928,19 @@ class SceneParser {
     r.RejectUnknownKeys();
     RenderDesc d;
     d.loc = r.loc();
-    d.width = r.Integer("width", 960, 16, 8192);
-    d.height = r.Integer("height", 540, 16, 8192);
-    d.frames = r.Integer("frames", 24, 1, 100000);
+    d.width = r.Integer("width", 960, kMinImageSide, kMaxImageSide);
+    d.height = r.Integer("height", 540, kMinImageSide, kMaxImageSide);
+    d.frames = r.Integer("frames", 24, 1, kMaxFrames);
     const Param<int64_t> msaa = r.Integer64("msaa", 4);
-    if (msaa.value != 1 && msaa.value != 2 && msaa.value != 4 && msaa.value != 8) {
-      Fail(msaa.loc, "'msaa' must be 1, 2, 4 or 8, got " + std::to_string(msaa.value));
+    if (!IsMsaaSamples(msaa.value)) {
+      Fail(msaa.loc, std::string("'msaa' must be ") + kMsaaChoices + ", got " + std::to_string(msaa.value));
     }
     d.msaa = {static_cast<int>(msaa.value), msaa.loc};
     d.png_level = r.Integer("png_level", 1, 0, 9);
     d.fps = r.Number("fps", 0.0);
-    if (r.Has("fps") && !(d.fps.value > 0.0 && d.fps.value <= 1000.0)) {
-      Fail(d.fps.loc, "'fps' must be within (0, 1000], got " + FormatNumber(d.fps.value));
+    if (r.Has("fps") && !(d.fps.value >= kMinFps && d.fps.value <= kMaxFps)) {
+      Fail(d.fps.loc, "'fps' must be within [" + FormatNumber(kMinFps) + ", " + FormatNumber(kMaxFps) + "], got " +
+                          FormatNumber(d.fps.value));
     }
     if (r.Has("fps") && r.Has("frames")) {
       Fail(d.fps.loc, "give 'frames' or 'fps', not both: with 'fps' the frames are as many as the timeline holds at it");
@@ -1177,10 +1180,7 @@ class SceneParser {
         plot.loc = p.loc();
         plot.x = p.String("x", "t_s");
         RequireLength(plot.x.loc, "x", plot.x.value, kMaxPatternLength, " (a column of `unfurl solve`)");
-        plot.y = p.Strings("y");
-        for (const std::string& y : plot.y.value) {
-          RequireLength(plot.y.loc, "y", y, kMaxPatternLength, " (a column of `unfurl solve`, or a pattern with '*')");
-        }
+        plot.y = p.Strings("y", kMaxPatternLength, " (a column of `unfurl solve`, or a pattern with '*')");
         if (plot.y.value.empty()) {
           Fail(p.Has("y") ? plot.y.loc : plot.loc,
                "a [[composite.plot]] needs 'y', the columns it draws (as `unfurl solve` names them), e.g. y = [\"theta0_deg\"]");
