@@ -728,7 +728,9 @@ class SceneParser {
     l.loc = r.loc();
     l.ribs = r.Integer("ribs", 8, 1, 64);
     l.p1_radius_mm = PositiveNumber(r, "p1_radius_mm", 270.0);
+    RequireClosedRange(l.p1_radius_mm, "p1_radius_mm", 0.0, kMaxCoordinateMm);
     l.p1_height_mm = r.Number("p1_height_mm", 50.0);
+    RequireClosedRange(l.p1_height_mm, "p1_height_mm", -kMaxCoordinateMm, kMaxCoordinateMm);
     l.azimuth0_deg = Angle(r, "azimuth0_deg", 0.0);
     return l;
   }

@@ -59,5 +59,19 @@ TEST(CompositeGlobTest, AHundredThousandStarsMatchEveryColumn) {
   EXPECT_TRUE(GlobMatch(stars + "a" + stars, "bab"));
 }
 
+TEST(CompositeGlobTest, ColumnMeaningsWithoutRegex) {
+  // the thesis's symbols, read as prefix, number, suffix (they were std::regex rules)
+  EXPECT_EQ(MeaningOfColumn("theta12_deg").quantity, "\xCE\xB8\xE2\x82\x81\xE2\x82\x82");  // θ₁₂
+  EXPECT_EQ(MeaningOfColumn("theta2_dot_deg_s").quantity, "d\xCE\xB8\xE2\x82\x82/dt");
+  EXPECT_EQ(MeaningOfColumn("p3_x_mm").quantity, "p\xE2\x82\x83 x");
+  EXPECT_EQ(MeaningOfColumn("ring_rib2_deg").quantity, "ring rib 2");
+  EXPECT_EQ(MeaningOfColumn("rib10_rate_deg_s").quantity, "rib 10 rate");
+  EXPECT_EQ(MeaningOfColumn("rope3_N").quantity, "rope 3 tension");
+  EXPECT_EQ(MeaningOfColumn("latched4").quantity, "rib 4 latched");
+  // no number, or not only digits: the words
+  EXPECT_EQ(MeaningOfColumn("p_x_mm").quantity, "p x");
+  EXPECT_EQ(MeaningOfColumn("rib1a_deg").quantity, "rib1a");
+}
+
 }  // namespace
 }  // namespace unfurl

@@ -68,6 +68,10 @@ TEST(SceneBoundsTest, CoordinatesAreWithinAKilometre) {
             "s.toml:5:16: error: 'position_mm' components must be in [-1000000, 1000000], got 10000000");
   EXPECT_EQ(ErrorOf("[[label]]\ntext = \"x\"\npoint_mm = [0, 0, 1e9]\n"),
             "s.toml:3:19: error: 'point_mm' components must be in [-1000000, 1000000], got 1000000000");
+  EXPECT_EQ(ErrorOf("[layout]\np1_radius_mm = 1e20\n"),
+            "s.toml:2:16: error: 'p1_radius_mm' must be in [0, 1000000], got 1e+20");
+  EXPECT_EQ(ErrorOf("[layout]\np1_height_mm = -1e20\n"),
+            "s.toml:2:16: error: 'p1_height_mm' must be in [-1000000, 1000000], got -1e+20");
   EXPECT_EQ(ErrorOf(kView + "position_mm = [0, -1e6, 0]\n"), "no error");
 }
 
