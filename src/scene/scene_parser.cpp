@@ -313,6 +313,7 @@ class TableReader {
     for (auto&& [name, value] : *table) {
       ViewDesc::PartRibs entry;
       entry.name = {std::string(name.str()), LocOf(path_, name.source())};
+      RequireLength(entry.name.loc, key, entry.name.value, kMaxStringLength);
       const toml::array* array = value.as_array();
       if (array == nullptr) Fail(Loc(value), Quoted(key) + ": '" + entry.name.value + "' must be an array of integers");
       RequireCount(Loc(value), Quoted(key) + ": '" + entry.name.value + "'", array->size(), ListLimit(key));
