@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <set>
+#include <chrono>
 
 #include "core/error.h"
 
@@ -36,26 +36,43 @@ void Fill(int i, Image* image) {
 
 std::string Name(int i) { return "frames/f_" + std::to_string(i) + ".png"; }
 
+// the frame whose picture `image` holds (Fill's first byte is 13 i mod 256, distinct for i < 256)
+int FrameOf(const Image& image) {
+  for (int i = 0; i < 256; ++i) {
+    if (static_cast<std::uint8_t>(i * 13) == image.rgba[0]) return i;
+  }
+  return -1;
+}
+
 TEST(FramePipelineTest, WritesEveryFrameAsEncodedWithFewImages) {
   for (const int depth : {0, 1, 2}) {
     const fs::path dir = Scratch("all_" + std::to_string(depth));
     OutputFolder out(dir.string());
     std::vector<std::uint8_t> kept;
-    std::set<const std::uint8_t*> buffers;
+    int fresh = 0;  // Images TakeImage made new rather than recycled: the frame buffers allocated
     {
       FramePipeline pipeline(&out, PngOptions{}, depth);
       for (int i = 0; i < 40; ++i) {
         Image image = pipeline.TakeImage();
+        if (image.rgba.empty()) {
+          ++fresh;
+        } else {
+          // a recycled Image is handed back only once its frame is written, whole
+          const int held = FrameOf(image);
+          ASSERT_GE(held, 0) << depth << " " << i;
+          EXPECT_LT(held, i) << depth;
+          EXPECT_EQ(Slurp(dir / Name(held)), EncodePng(image)) << depth << " frame " << held << " before " << i;
+        }
         Fill(i, &image);
-        buffers.insert(image.rgba.data());
         pipeline.Submit(std::move(image), Name(i), i == 7 ? std::vector<std::vector<std::uint8_t>*>{&kept}
                                                           : std::vector<std::vector<std::uint8_t>*>{});
       }
       pipeline.Finish();
-      EXPECT_GE(pipeline.times().encode_s, 0.0);
     }
-    // memory stays flat: the Images are recycled, at most depth + 2 of them
-    EXPECT_LE(buffers.size(), static_cast<std::size_t>(depth + 2)) << depth;
+    // memory stays flat: 40 frames need at most depth + 2 buffers (one rendering, depth waiting,
+    // one encoding), whatever the allocator does with freed ones
+    EXPECT_GE(fresh, 1) << depth;
+    EXPECT_LE(fresh, depth + 2) << depth;
     ASSERT_EQ(out.entries().size(), 40u);
     for (int i = 0; i < 40; ++i) {
       Image image;
@@ -65,6 +82,31 @@ TEST(FramePipelineTest, WritesEveryFrameAsEncodedWithFewImages) {
     Image seventh;
     Fill(7, &seventh);
     EXPECT_EQ(kept, EncodePng(seventh));
+  }
+}
+
+TEST(FramePipelineTest, TimesAreMeasuredInSeconds) {
+  // Times are the second thread's (the caller's, at depth 0) encode and write stages, which run
+  // one after the other inside the span from the pipeline's construction to Finish(): so each is
+  // positive (each stage ran 40 times; steady_clock counts nanoseconds) and their sum is at most
+  // that span. A time never summed stays 0; one in milliseconds, or counted twice, exceeds the span.
+  // Only a logical bound: no time limit on how long the work may take.
+  for (const int depth : {0, 2}) {
+    const fs::path dir = Scratch("times_" + std::to_string(depth));
+    OutputFolder out(dir.string());
+    const auto start = std::chrono::steady_clock::now();
+    FramePipeline pipeline(&out, PngOptions{}, depth);
+    for (int i = 0; i < 40; ++i) {
+      Image image = pipeline.TakeImage();
+      Fill(i, &image);
+      pipeline.Submit(std::move(image), Name(i));
+    }
+    pipeline.Finish();
+    const FramePipeline::Times times = pipeline.times();
+    const double span_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_GT(times.encode_s, 0.0) << depth;
+    EXPECT_GT(times.write_s, 0.0) << depth;
+    EXPECT_LE(times.encode_s + times.write_s, span_s) << depth;
   }
 }
 
