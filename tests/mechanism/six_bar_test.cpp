@@ -183,11 +183,51 @@ TEST(SixBarRatesTest, SliderDriveAtTheDeadCentreIsAValue) {
 }
 
 TEST(SixBarRatesTest, ToggleIsAValueNotAnInfinity) {
-  const SixBarGeometry g;
-  const Theta1Interval interval = FeasibleTheta1(g, 0.0);
-  const SixBarSolution s = SolveSixBarMotion(g, interval.hi_rad, 0.1, 0.0);
-  EXPECT_TRUE(s.status == SixBarStatus::kToggle || s.status == SixBarStatus::kFourBarOpen) << s.detail;
-  EXPECT_TRUE(SolveSixBarMotion(g, interval.hi_rad - 1e-3, 0.1, 0.0).ok());
+  // A geometry whose toggle floating point reaches exactly, so that the toggle branch itself is
+  // what runs (at the default geometry's toggle, theta1 = interval.hi_rad, rounding may land a hair
+  // outside, kFourBarOpen, or inside, kOk with rates ~1e6): C4 = 0 puts p6 = (200, 0) on the slider
+  // line, theta1 = -gamma puts p4 = L1 (1, 0) = (175, 0) exactly, so |p6 - p4| = 25 = |L4 - L5|
+  // with L4 = 35, L5 = 10: a = -L5 exactly, h = 0, p5 = (210, 0), coupler and rocker both at 0,
+  // folded in line. 25 is |p6 - p4|'s least value, so every theta1 near this one closes.
+  SixBarGeometry g;
+  g.C4_mm = 0;
+  g.L4_mm = 35;
+  g.L5_mm = 10;
+  const SixBarSolution s = SolveSixBarMotion(g, -g.gamma_rad, 0.1, 0.0);
+  ASSERT_EQ(s.status, SixBarStatus::kToggle) << s.detail;
+  EXPECT_EQ(s.detail,
+            "four-bar toggle at theta1 = -70.000 deg: coupler and rocker in line, rates are unbounded "
+            "(joints p4, p5, p6)");
+  // the pose is a value: the folded linkage, its transmission angle 0
+  EXPECT_NEAR(s.pose.p5_mm.x(), 210.0, 1e-12);
+  EXPECT_NEAR(s.pose.p5_mm.y(), 0.0, 1e-12);
+  EXPECT_NEAR(s.pose.transmission_rad, 0.0, 1e-12);
+  // and the rates are not infinities: left at zero, never computed
+  EXPECT_EQ(s.rates.theta0_dot, 0.0);
+  EXPECT_EQ(s.rates.coupler_dot, 0.0);
+  // a little way from it the linkage moves, fast but finite
+  const SixBarSolution near = SolveSixBarMotion(g, -g.gamma_rad + 0.05, 0.1, 0.0);
+  ASSERT_TRUE(near.ok()) << near.detail;
+  EXPECT_TRUE(std::isfinite(near.rates.theta0_dot));
+  // the default geometry's toggle ends its feasible interval, and just inside it is an ordinary pose
+  const Theta1Interval interval = FeasibleTheta1(SixBarGeometry{}, 0.0);
+  EXPECT_TRUE(SolveSixBarMotion(SixBarGeometry{}, interval.hi_rad - 1e-3, 0.1, 0.0).ok());
+}
+
+TEST(SixBarRatesTest, RodPerpendicularToTheSliderIsAValue) {
+  // L2 = L0 = 60 and theta1 = 90 deg: sin(theta2) = 1 exactly, the rod stands on the slider line
+  // (cos(theta2) = 6e-17) and theta2's rate is unbounded. gamma = 0 keeps the four-bar closed there:
+  // p4 = (0, 175), |p6 - p4| = 201.6 mm, inside [60, 360].
+  SixBarGeometry g;
+  g.L2_mm = 60;
+  g.gamma_rad = 0;
+  const SixBarSolution s = SolveSixBarMotion(g, 3.14159265358979323846 / 2, 0.1, 0.0);
+  ASSERT_EQ(s.status, SixBarStatus::kToggle) << s.detail;
+  EXPECT_EQ(s.detail,
+            "slider-crank: the rod stands perpendicular to the slider line at theta1 = 90.000 deg; "
+            "rates are unbounded (joints p2, p3)");
+  EXPECT_NEAR(s.pose.p3_mm.x(), 0.0, 1e-9);
+  EXPECT_EQ(s.rates.theta2_dot, 0.0);
 }
 
 TEST(SixBarIntervalTest, ClosedFormBoundsMatchTheCosineLaw) {
