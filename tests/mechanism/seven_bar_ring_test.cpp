@@ -220,23 +220,57 @@ TEST(SevenBarRing, SliderRateAgreesWithCentralDifferences) {
   }
 }
 
-TEST(SevenBarRing, ReportsSliderPositionAndRateAtStowedHalfAndDeployed) {
-  for (const int ribs : {8, 48}) {
+TEST(SevenBarRing, SliderPositionAndRateFollowTheChordOfTheMounts) {
+  // Independent of the solver: with every rib at the bay angle beta, the two universal-joint
+  // centres of a loop sit at the same height and at the same distance from the axis,
+  //   r = R + d_m cos(beta) - h_m sin(beta)        (the rib frame's x and y, docs/seven-bar.md),
+  // in the radial planes of two neighbouring ribs, 2 pi / N apart, each moved o_m toward the other
+  // across its plane. The leg is the chord between them,
+  //   L = 2 [r sin(pi / N) - o_m cos(pi / N)],
+  // and, as only r moves, L' = 2 sin(pi / N) (-d_m sin(beta) - h_m cos(beta)) beta'.
+  // The ring's closure holds to 1e-9 mm and its velocity solve is linear algebra on the same
+  // Jacobian, so both agree with the closed form to rounding: 1e-8 mm and 1e-8 mm/s, a million
+  // times under the 0.01 mm a mis-placed mount or a wrong rate sign would give.
+  struct Case {
+    int ribs;
+    double offset_mm, height_mm;
+  };
+  for (const Case c : {Case{8, 0, 0}, Case{48, 0, 0}, Case{8, 25, 30}}) {
     SevenBarParams params;
-    params.ribs = ribs;
-    std::vector<RibDriveSample> drive = LinearDeployment(params, 17);
+    params.ribs = c.ribs;
+    params.mount_offset_mm = c.offset_mm;
+    params.mount_height_mm = c.height_mm;
+    const std::vector<RibDriveSample> drive = LinearDeployment(params, 17);
     const RingRun run = RunSevenBar(BuildSevenBarRing(params), params, drive);
     ASSERT_TRUE(run.ok());
-    for (const RingSample& sample : run.samples) {
-      std::printf("%d ribs: t %5.2f s  rib %8.4f deg  slider %9.4f mm  %9.4f mm/s\n", ribs, sample.t_s,
-                  sample.rib_deg[0], sample.slider_mm[0], sample.slider_mm_s[0]);
-    }
-    // the leg lengthens as the ribs open (Fig. 4.5): monotone over the deployment
-    for (size_t i = 1; i < run.samples.size(); ++i) {
-      EXPECT_GT(run.samples[i].slider_mm[0], run.samples[i - 1].slider_mm[0]);
-      EXPECT_GT(run.samples[i].slider_mm_s[0], 0.0);
+    ASSERT_EQ(run.samples.size(), drive.size());
+    const double half_bay = kPi / params.ribs;
+    const double rate_rad_s = (params.deployed_deg - params.stowed_deg) / params.duration_s * kDegToRad;
+    for (std::size_t i = 0; i < run.samples.size(); ++i) {
+      const RingSample& sample = run.samples[i];
+      const double t_s = params.duration_s * i / (drive.size() - 1);
+      const double beta = (params.stowed_deg + (params.deployed_deg - params.stowed_deg) * t_s / params.duration_s) *
+                          kDegToRad;
+      const double r = params.hinge_radius_mm + params.mount_distance_mm * std::cos(beta) -
+                       params.mount_height_mm * std::sin(beta);
+      const double leg_mm = 2 * (r * std::sin(half_bay) - params.mount_offset_mm * std::cos(half_bay));
+      const double leg_mm_s = 2 * std::sin(half_bay) *
+                              (-params.mount_distance_mm * std::sin(beta) - params.mount_height_mm * std::cos(beta)) *
+                              rate_rad_s;
+      EXPECT_NEAR(sample.t_s, t_s, 1e-12);
+      for (int k = 0; k < params.ribs; ++k) {
+        EXPECT_NEAR(sample.rib_deg[k] * kDegToRad, beta, 1e-9) << c.ribs << " ribs, t " << t_s << ", rib " << k;
+        EXPECT_NEAR(sample.slider_mm[k], leg_mm, 1e-8) << c.ribs << " ribs, t " << t_s << ", loop " << k;
+        EXPECT_NEAR(sample.slider_mm_s[k], leg_mm_s, 1e-8) << c.ribs << " ribs, t " << t_s << ", loop " << k;
+      }
     }
   }
+  // docs/seven-bar.md's table, N = 8, stowed: 124.0931 mm at 49.4686 mm/s
+  SevenBarParams params;
+  const RingRun run = RunSevenBar(BuildSevenBarRing(params), params, LinearDeployment(params, 3));
+  ASSERT_TRUE(run.ok());
+  EXPECT_NEAR(run.samples[0].slider_mm[0], 124.0931, 1e-4);
+  EXPECT_NEAR(run.samples[0].slider_mm_s[0], 49.4686, 1e-4);
 }
 
 // a 0.1 deg tilt of one universal-joint axis on loop 3 puts ribs 4 ... 7 out of step
