@@ -55,3 +55,6 @@ unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
 target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
+# the seven-bar scene's ring: all that differs from the six-bar's picture, and only where it runs
+unfurl_test(seven_bar_render_gl_test seven_bar_render_gl_test.cpp unfurl_image)
+add_dependencies(seven_bar_render_gl_test unfurl)

@@ -312,22 +312,6 @@ TEST(StillTest, OneThreadAndTwoThreadsGiveTheSameBytes) {
   EXPECT_EQ(Bytes(dir / "a.png"), Bytes(dir / "b.png"));
 }
 
-// The seven-bar scene draws its ring: the same antenna as six_bar.toml plus the ring's parts, so the
-// two deployed pictures differ where the legs run between the ribs, and only there (the same camera
-// frames both within a few pixels, since the ring stays inside the antenna's bounds).
-TEST(SevenBarRenderTest, RingPartsAreDrawnBetweenTheRibs) {
-  const fs::path dir = ScratchDir("seven_bar");
-  const RunResult a = RunUnfurl("still scenes/six_bar.toml --at 0.5 --size 320x180 -o " + (dir / "six.png").string());
-  const RunResult b = RunUnfurl("still scenes/seven_bar.toml --at 0.5 --size 320x180 -o " + (dir / "seven.png").string());
-  ASSERT_EQ(a.exit_code, 0) << a.err;
-  ASSERT_EQ(b.exit_code, 0) << b.err;
-  DiffOptions options;
-  options.fail = 0.1;
-  const DiffResult d = CompareImages(ReadPng((dir / "six.png").string()), ReadPng((dir / "seven.png").string()), options);
-  EXPECT_GT(d.failing_percent, 0.1);
-  EXPECT_LT(d.failing_percent, 15.0);
-}
-
 // The two-rib fixture renders its release: ribs up when stowed, out when deployed.
 TEST(ReleaseRenderTest, FixtureRibsSwingOpen) {
   const fs::path dir = ScratchDir("fixture_render");
