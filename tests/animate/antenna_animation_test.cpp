@@ -35,29 +35,44 @@ TEST(AntennaAnimationTest, PerRibPartsAreInstancedEightTimes) {
 }
 
 // The deployed rib's upper edge must lie on the paraboloid z = r^2 / (4 f) + z0 (f = 1600 mm):
-// the scene mounts it 0.5715 deg off the rocker for that. Sample the rib mesh's top vertices.
+// the scene mounts it 0.5715 deg off the rocker for that. z0 comes from the scene's numbers, not
+// from the rib: the hinge p6 stands at p1_height + C4 = 250 mm, at radius p1_radius - C3 = 70 mm,
+// and the edge passes 22 mm above it there (thesis_parts.h), so z0 = 272 - 70^2 / 6400 =
+// 271.234375 mm (the reflector's vertex_height_mm). Every vertex of the upper edge is checked at
+// its own radius. What separates them from the paraboloid, and so the tolerance of 0.02 mm:
+//  - the panel's faces stand 10 mm either side of the radial plane, so a face's edge vertex lies
+//    at radius sqrt(x^2 + 10^2), where the paraboloid is 10^2 / (4 f) = 0.0156 mm higher;
+//  - the mount's 0.5715 deg is rounded to 5e-5 deg: 1e-3 mm of tilt over the rib's 1.1 m;
+//  - the mesh stores float positions: 1e-4 mm at a metre.
+// (It was 3 mm with the highest vertex in a 30 mm band of radius standing for the edge.)
 TEST(AntennaAnimationTest, DeployedRibFollowsTheParaboloid) {
   const AntennaAnimation animation(DefaultScene());
   const DrawList list = animation.FrameAt(animation.TimeAt(1.0), Camera{});
-  const DrawItem* rib = nullptr;
+  int ribs = 0;
   for (const DrawItem& item : list.items) {
-    if (item.mesh->name == "rib") rib = &item;
-  }
-  ASSERT_NE(rib, nullptr);
-  // the highest world z at each radius band is the rib's upper edge
-  auto top_at = [&](double radius) {
-    double top = -1e9;
-    for (const Eigen::Vector3f& p_M : rib->mesh->positions_mm) {
-      const Eigen::Vector3d p_W = rib->X_WM * p_M.cast<double>();
-      if (std::abs(std::hypot(p_W.x(), p_W.y()) - radius) < 15.0) top = std::max(top, p_W.z());
+    if (item.mesh->name != "rib") continue;
+    ++ribs;
+    // the edge's vertices in the rib's frame M (origin at p6, x along the rib, y up): y is the
+    // design's lift above the hinge, ((70 + x)^2 - 70^2) / (4 f) + 22
+    const double f = 1600.0, r0 = 70.0, z0 = 250.0 + 22.0 - r0 * r0 / (4 * f);
+    double worst = 0, r_min = 1e9, r_max = 0;
+    int on_edge = 0;
+    for (const Eigen::Vector3f& p_M : item.mesh->positions_mm) {
+      const double x = p_M.x();
+      if (std::abs(p_M.y() - (((r0 + x) * (r0 + x) - r0 * r0) / (4 * f) + 22.0)) > 0.01) continue;
+      const Eigen::Vector3d p_W = item.X_WM * p_M.cast<double>();
+      const double r = std::hypot(p_W.x(), p_W.y());
+      worst = std::max(worst, std::abs(p_W.z() - (r * r / (4 * f) + z0)));
+      r_min = std::min(r_min, r), r_max = std::max(r_max, r);
+      ++on_edge;
     }
-    return top;
-  };
-  const double f = 1600.0;
-  const double z0 = top_at(300.0) - 300.0 * 300.0 / (4 * f);
-  for (double r : {600.0, 900.0, 1150.0}) {
-    EXPECT_NEAR(top_at(r) - z0, r * r / (4 * f), 3.0) << "radius " << r;
+    EXPECT_LT(worst, 0.02) << "rib " << ribs;
+    // the edge runs from the root to the rim, many vertices along it
+    EXPECT_GT(on_edge, 100) << "rib " << ribs;
+    EXPECT_LT(r_min, 300.0) << "rib " << ribs;
+    EXPECT_GT(r_max, 1150.0) << "rib " << ribs;
   }
+  EXPECT_EQ(ribs, 8);
 }
 
 // the ribs' bounds at a deployment fraction (the feed above them is not a rib)
