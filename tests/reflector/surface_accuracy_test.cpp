@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "reflector/flat_gore_accuracy.h"
@@ -217,10 +218,28 @@ TEST(SurfaceAccuracyTest, TheReportCombinesMeasurementClosedFormsAndGain) {
   EXPECT_NEAR(r.ideal_gain_dBi, 43.900021, 1e-6);
   EXPECT_EQ(r.ruze_loss_best_fit_dB, RuzeLossDb(r.measured.best_fit_path_rms_mm, 8.4));
   EXPECT_EQ(r.gain_dBi, r.ideal_gain_dBi - r.ruze_loss_best_fit_dB);
+  // the measured rms against an independent figure: the ruled gores' exact closed form with the
+  // hub cut out (docs/surface-accuracy.md 3.1, no small-angle step),
+  //   delta_G^2 = sin^4(a) (R^6 - r0^6) / (90 F^2 (R^2 - r0^2)) = 13.916843^2 mm^2  (a = pi / N),
+  // plus what the facets between rows h = 1130 / 113 = 10 mm apart add (3.4),
+  //   2 E[G q] = sin^2(a) (R^2 + r0^2) h^2 / (144 F^2),  E[q^2] = h^4 / (480 F^2),
+  // so 13.918906 mm. That facet term is first order, good to 2 % of itself (0.002 mm here; test
+  // FlatGoresMatchTheExactIntegral... checks it at 2 %) and the float mesh adds ~1e-7 relative:
+  // 1e-4 mm covers both, while a hub cut-out left out is off by 0.024 mm (and 9 ribs by 2.8 mm).
+  const double a = kTestPi / 8, r0 = 70, h = 10, sin2 = std::sin(a) * std::sin(a);
+  const double delta_g2 = sin2 * sin2 * (std::pow(kR, 6) - std::pow(r0, 6)) / (90 * kF * kF * (kR * kR - r0 * r0));
+  const double facets = sin2 * (kR * kR + r0 * r0) * h * h / (144 * kF * kF) + std::pow(h, 4) / (480 * kF * kF);
+  EXPECT_NEAR(r.measured.design_rms_mm, std::sqrt(delta_g2 + facets), 1e-4);
+  // and the small-angle closed form the report quotes, pi^2 D^2 / (4 sqrt(90) N^2 F) (3.1)
+  const double small_angle = kTestPi * kTestPi * 2400 * 2400 / (4 * std::sqrt(90.0) * 64 * kF);
+  EXPECT_NEAR(r.closed_form_design_rms_mm, small_angle, 1e-9);
+  // the text quotes both, to four decimals
+  char quoted[160];
+  std::snprintf(quoted, sizeof quoted,
+                "axial deviation from the design paraboloid: rms %.4f mm (flat gores, small-angle: %.4f)",
+                std::sqrt(delta_g2 + facets), small_angle);
   const std::string text = FormatSurfaceAccuracyReport(r);
-  EXPECT_NE(text.find("axial deviation from the design paraboloid: rms 13.9189 mm (flat gores, small-angle: 14.6299)"),
-            std::string::npos)
-      << text;
+  EXPECT_NE(text.find(quoted), std::string::npos) << quoted << "\n" << text;
   EXPECT_NE(text.find("ideal 43.90 dBi"), std::string::npos) << text;
   // 5.7 mm at 35.7 mm: far past Ruze's small-error range, and the report says so
   EXPECT_FALSE(r.ruze_in_range);
