@@ -98,6 +98,8 @@ def main():
     mode = sys.argv[1] if len(sys.argv) > 1 else ""
     tests = "\n".join(open(p, encoding="utf-8", errors="replace").read()
                       for p in source_files("tests", (".cpp", ".h", ".sh", ".py", ".toml", ".txt")))
+    # a test's expected text split over adjacent literals ("...has no "\n "[reflector] table") joins
+    tests = re.sub(r'"\s*"', "", tests)
     rows = []
     for path in source_files("src", (".cpp", ".h")):
         text = strip_comments(open(path, encoding="utf-8", errors="replace").read())
