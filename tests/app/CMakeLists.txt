@@ -58,3 +58,6 @@ target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
 # the seven-bar scene's ring: all that differs from the six-bar's picture, and only where it runs
 unfurl_test(seven_bar_render_gl_test seven_bar_render_gl_test.cpp unfurl_image)
 add_dependencies(seven_bar_render_gl_test unfurl)
+# argument and scene mistakes no other test reached (tools/untested-throws.py): exit 2, the message
+unfurl_test(cli_messages_test cli_messages_test.cpp unfurl_core)
+add_dependencies(cli_messages_test unfurl)

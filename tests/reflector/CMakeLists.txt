@@ -3,3 +3,5 @@ unfurl_test(surface_accuracy_test surface_accuracy_test.cpp unfurl_reflector)
 unfurl_test(flat_gore_accuracy_test flat_gore_accuracy_test.cpp unfurl_reflector)
 unfurl_test(ruze_test ruze_test.cpp unfurl_reflector)
 unfurl_test(triangle_quadrature_test triangle_quadrature_test.cpp unfurl_reflector)
+# BindGoreMesh refusals no scene reaches, on the function itself
+unfurl_test(bound_gore_messages_test bound_gore_messages_test.cpp unfurl_reflector)
