@@ -61,3 +61,6 @@ add_dependencies(seven_bar_render_gl_test unfurl)
 # argument and scene mistakes no other test reached (tools/untested-throws.py): exit 2, the message
 unfurl_test(cli_messages_test cli_messages_test.cpp unfurl_core)
 add_dependencies(cli_messages_test unfurl)
+# render-folder mistakes that need a render first: a damaged frame to assemble, --compare without frame 0
+unfurl_test(render_messages_gl_test render_messages_gl_test.cpp unfurl_core)
+add_dependencies(render_messages_gl_test unfurl)
