@@ -99,14 +99,40 @@ TEST(CliMessagesTest, AReflectorNeedsThreeRibs) {
                                               "the scene has 1\n");
 }
 
+// the six-bar scene with a [ring] and `more` after it: the seven-bar ring between its ribs
+std::string RingScene(const std::string& ring) {
+  std::string text = SceneText("six_bar");
+  text.replace(text.find("name = \"six_bar\""), 16, "name = \"ring\"");
+  return text + "\n[ring]\nmount_distance_mm = 400.0\n" + ring;
+}
+
+TEST(CliMessagesTest, ARingWhoseLegsLeaveTheStrokeNamesTheSlider) {
+  const fs::path dir = ScratchDir("cli_messages_stroke");
+  // the design's legs run 124.09 .. 359.71 mm (docs/seven-bar.md): a stroke from 200 mm cannot hold them
+  std::string text = RingScene("stroke_min_mm = 200.0\n");
+  std::string path = WriteText(dir / "design.toml", text);
+  ExpectError(RunUnfurl("check " + path),
+              path + ":" + std::to_string(LineOf(text, "[ring]")) +
+                  ":1: error: joint 'loop0_slider': the leg needs 124.0937 mm (at 76.68 deg) to 359.7072 mm (at "
+                  "0.5715 deg), outside the stroke [200, 400] mm\n");
+  // a tilted joint lengthens loop 3's leg past the stroke late in the deployment
+  text = RingScene("mobility = 1\n\n[[ring_perturbation]]\njoint = \"loop3_u1\"\nkind = \"axis_tilt\"\n"
+                   "direction = [1.0, 0.0, 0.0]\namount = 89.0\n");
+  path = WriteText(dir / "tilted.toml", text);
+  const RunResult r = RunUnfurl("check " + path);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind(path + ":" + std::to_string(LineOf(text, "[ring]")) + ":1: error: joint 'loop3_slider': leg ", 0), 0u)
+      << r.err;
+  EXPECT_NE(r.err.find(" is outside the stroke [15, 400] mm\n"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 TEST(CliMessagesTest, ARingThatCannotCloseNamesItsTableAndJoints) {
   // loop 3's first universal-joint axis tilted 89 deg toward the rib's normal: the ring's loops
   // cannot all close once the ribs start to move
-  std::string text = SceneText("six_bar");
-  text.replace(text.find("name = \"six_bar\""), 16, "name = \"tilt\"");
-  text += "\n[ring]\nmount_distance_mm = 400.0\nmobility = 1\nstroke_max_mm = 5000.0\n\n"
-          "[[ring_perturbation]]\njoint = \"loop3_u1\"\nkind = \"axis_tilt\"\ndirection = [0.0, 0.0, 1.0]\n"
-          "amount = 89.0\n";
+  const std::string text = RingScene("mobility = 1\nstroke_max_mm = 5000.0\n\n[[ring_perturbation]]\n"
+                                     "joint = \"loop3_u1\"\nkind = \"axis_tilt\"\ndirection = [0.0, 0.0, 1.0]\n"
+                                     "amount = 89.0\n");
   const std::string path = WriteText(ScratchDir("cli_messages_ring") / "tilt.toml", text);
   const RunResult r = RunUnfurl("check " + path);
   EXPECT_EQ(r.exit_code, 2) << r.err;
