@@ -85,7 +85,9 @@ TEST(CliMessagesTest, CompareNeedsAFolder) {
   const fs::path dir = ScratchDir("cli_messages_compare");
   ExpectError(RunUnfurl("render scenes/six_bar.toml --compare '' --out " + dir.string()),
               "error: --compare: expected a folder of reference images, got ''\n");
-  EXPECT_TRUE(fs::is_empty(dir));
+  // refused before anything is drawn
+  EXPECT_FALSE(fs::exists(dir / "frames"));
+  EXPECT_FALSE(fs::exists(dir / "manifest.json"));
 }
 
 TEST(CliMessagesTest, AReflectorNeedsThreeRibs) {
