@@ -63,3 +63,12 @@ target_link_libraries(composite_glob_test PRIVATE PkgConfig::CAIRO)
 # the scene's bounds and the command line's numeric options, through build/unfurl (no GL)
 unfurl_test(scene_bounds_cli_test scene_bounds_cli_test.cpp)
 add_dependencies(scene_bounds_cli_test unfurl)
+# the seven-bar scene's ring: all that differs from the six-bar's picture, and only where it runs
+unfurl_test(seven_bar_render_gl_test seven_bar_render_gl_test.cpp unfurl_image)
+add_dependencies(seven_bar_render_gl_test unfurl)
+# argument and scene mistakes no other test reached (tools/untested-throws.py): exit 2, the message
+unfurl_test(cli_messages_test cli_messages_test.cpp unfurl_core)
+add_dependencies(cli_messages_test unfurl)
+# render-folder mistakes that need a render first: a damaged frame to assemble, --compare without frame 0
+unfurl_test(render_messages_gl_test render_messages_gl_test.cpp unfurl_core)
+add_dependencies(render_messages_gl_test unfurl)
