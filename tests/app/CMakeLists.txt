@@ -6,7 +6,7 @@ add_dependencies(render_gl_test unfurl)
 # unfurl diff from the command line: files, folders, the report, --json and every bad input
 unfurl_test(diff_cli_test diff_cli_test.cpp unfurl_image)
 add_dependencies(diff_cli_test unfurl)
-# unfurl diff and OpenImageIO's idiff agree on pass / fail (skipped where idiff is not installed)
+# unfurl diff and OpenImageIO's idiff agree on pass / fail (idiff missing: a skip, with CI set a failure)
 unfurl_test(diff_idiff_test diff_idiff_test.cpp unfurl_image)
 add_dependencies(diff_idiff_test unfurl)
 # render --compare: a changed link length fails naming its figures, alternates, --update-golden

@@ -74,7 +74,7 @@ TEST(CompositeRenderTest, TheViewIsTheStillsAndThePlotsMove) {
   const std::string manifest = ReadText(dir / "manifest.json");
   EXPECT_NE(manifest.find("\"path\": \"frames/matlab_animation_00001.png\""), std::string::npos);
   EXPECT_NE(manifest.find("\"composite\": true"), std::string::npos);
-  if (!testing::Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
+  UNFURL_REQUIRE_TOOL("ffprobe", "ffmpeg");
   ASSERT_TRUE(fs::exists(dir / "video" / "matlab_animation.mp4")) << r.out << r.err;
   EXPECT_EQ(testing::ProbeVideo(dir / "video" / "matlab_animation.mp4"), "h264,640,360,yuv420p,3\n");
 }

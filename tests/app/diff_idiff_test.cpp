@@ -1,7 +1,7 @@
 // `unfurl diff` and OpenImageIO's idiff agree on pass / warn / fail for the same options, on images
 // made here: one pixel changed by a known amount, an anti-aliased edge shifted by a pixel, a changed
 // alpha, colour changes below and above each threshold. Skipped where idiff is not installed
-// (Debian: openimageio-tools, not in tools/setup-debian.sh: docs/diff.md says why).
+// (Debian: openimageio-tools, which tools/setup-debian.sh installs), a failure where CI is set.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -54,9 +54,7 @@ const char* Name(Verdict v) {
 }
 
 TEST(DiffIdiffAgreementTest, SameVerdictForTheSameOptions) {
-  if (std::system("command -v idiff >/dev/null 2>&1") != 0) {
-    GTEST_SKIP() << "idiff is not installed (Debian: apt-get install openimageio-tools)";
-  }
+  UNFURL_REQUIRE_TOOL("idiff", "openimageio-tools");
   const fs::path dir = ScratchDir("diff_idiff");
   const Image grey = Flat(10, 10, 100);
   const Image plus10 = WithPixel(grey, 3, 4, 0, 110);   // one pixel, red + 10 levels (0.039)

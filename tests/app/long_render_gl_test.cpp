@@ -95,13 +95,13 @@ TEST_F(LongRenderTest, VideoIsH264Yuv420pWithEveryFrame) {
               std::string::npos)
         << whole_->err;
     EXPECT_FALSE(fs::exists(*dir_ / "video"));
-    GTEST_SKIP() << "ffmpeg is not installed";
+    UNFURL_MISSING("ffmpeg is not installed", "Debian: apt-get install ffmpeg");
   }
   const fs::path video = *dir_ / "video" / "iso.mp4";
   ASSERT_TRUE(fs::exists(video)) << whole_->out << whole_->err;
   EXPECT_NE(whole_->out.find("video/iso.mp4: 6 frames at 0.625 frames/s"), std::string::npos) << whole_->out;
   EXPECT_NE(ReadText(*dir_ / "manifest.json").find("\"path\": \"video/iso.mp4\""), std::string::npos);
-  if (!Have("ffprobe")) GTEST_SKIP() << "ffprobe is not installed";
+  UNFURL_REQUIRE_TOOL("ffprobe", "ffmpeg");
   EXPECT_EQ(testing::ProbeVideo(video), "h264,160,90,yuv420p,6\n");
 }
 
@@ -152,7 +152,8 @@ TEST_F(LongRenderTest, ShardsAssembledEqualTheWholeRender) {
 
 TEST_F(LongRenderTest, ShardsRunByGnuParallelAssembleToTheWholeRender) {
   ASSERT_EQ(whole_->exit_code, 0) << whole_->err;
-  if (std::system("parallel --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed";
+  UNFURL_REQUIRE(Have("parallel", "--version"), "GNU parallel is not installed",
+                 "Debian: apt-get install parallel");
   const fs::path dir = ScratchDir("long_parallel");
   const std::string command = "cd '" UNFURL_SOURCE_DIR "' && parallel --halt now,fail=1 '" UNFURL_BINARY_DIR "/unfurl' " +
                               std::string(kRender) + " --quiet --shard {}/3 --out '" + dir.string() +

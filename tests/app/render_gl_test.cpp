@@ -260,7 +260,7 @@ RunResult RunUnfurlAfter(const std::string& setup, const std::string& args) {
 }
 
 TEST(PipelineErrorTest, DiskFullInTheWriterThreadExitsThreeAsSerial) {
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  UNFURL_REQUIRE(fs::exists("/dev/full"), "no /dev/full", "the kernel's full device; a container must provide it");
   for (const char* depth : {"0", "1", "3"}) {
     const fs::path dir = ScratchDir(std::string("disk_full_") + depth);
     fs::create_directories(dir / "frames");

@@ -11,6 +11,8 @@
 #include <iterator>
 #include <string>
 
+#include "tool_check.h"  // Have(): whether a program is installed
+
 namespace unfurl::testing {
 
 struct RunResult {
@@ -50,11 +52,6 @@ inline RunResult RunUnfurl(const std::string& args, const std::string& env = "")
   std::filesystem::remove(stem + ".out");
   std::filesystem::remove(stem + ".err");
   return result;
-}
-
-// whether `program` (ffmpeg, ffprobe, idiff) is on PATH and answers -version
-inline bool Have(const std::string& program) {
-  return std::system((program + " -version >/dev/null 2>&1").c_str()) == 0;
 }
 
 // ffprobe's view of a video's first stream, "codec,width,height,pix_fmt,frames\n" (frames counted

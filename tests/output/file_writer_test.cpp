@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "output/sha256.h"
+#include "tool_check.h"
 
 namespace unfurl {
 namespace {
@@ -63,7 +64,7 @@ TEST(FileWriterTest, FolderBlockedByAFileCannotBeCreated) {
 
 TEST(FileWriterTest, FullDiskIsAMachineFailure) {
   // /dev/full answers every write with ENOSPC; rename then never happens
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  UNFURL_REQUIRE(fs::exists("/dev/full"), "no /dev/full", "the kernel's full device; a container must provide it");
   // write to /dev/full through a symlink target is not possible with rename, so write directly
   // into a folder on a full device is simulated by the device itself: the temporary is the device
   const fs::path dir = Scratch("full");

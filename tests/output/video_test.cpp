@@ -10,6 +10,7 @@
 
 #include "core/error.h"
 #include "image/png.h"
+#include "tool_check.h"
 
 namespace unfurl {
 namespace {
@@ -55,8 +56,6 @@ std::string Capture(const std::string& command) {
   return out;
 }
 
-bool HaveFfprobe() { return std::system("ffprobe -version >/dev/null 2>&1") == 0; }
-
 // no temporary file of ours is left in `dir`
 void ExpectNoTemporaries(const fs::path& dir) {
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -101,7 +100,7 @@ TEST(VideoTest, BadFormatAndJobAreInputErrors) {
 
 TEST(VideoTest, Mp4IsH264Yuv420pWithEveryFrameAndTheSameBytesTwice) {
   const std::string ffmpeg = FindFfmpeg();
-  if (ffmpeg.empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
   const fs::path dir = Scratch("mp4");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 7);
@@ -112,7 +111,7 @@ TEST(VideoTest, Mp4IsH264Yuv420pWithEveryFrameAndTheSameBytesTwice) {
   ASSERT_GT(a.size(), 100u);
   EXPECT_EQ(a, b);
   ExpectNoTemporaries(dir);
-  if (!HaveFfprobe()) GTEST_SKIP() << "ffprobe is not installed";
+  UNFURL_REQUIRE_TOOL("ffprobe", "ffmpeg");
   const fs::path file = dir / "v.mp4";
   std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(a.data()), a.size());
   const std::string probe = Capture("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
@@ -124,7 +123,7 @@ TEST(VideoTest, Mp4IsH264Yuv420pWithEveryFrameAndTheSameBytesTwice) {
 
 TEST(VideoTest, GifHasItsFrames) {
   const std::string ffmpeg = FindFfmpeg();
-  if (ffmpeg.empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
   const fs::path dir = Scratch("gif");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 5);
@@ -133,7 +132,7 @@ TEST(VideoTest, GifHasItsFrames) {
   const std::vector<std::uint8_t> gif = EncodeVideo(ffmpeg, job, dir.string());
   ASSERT_GT(gif.size(), 6u);
   EXPECT_EQ(std::string(gif.begin(), gif.begin() + 6), "GIF89a");
-  if (!HaveFfprobe()) GTEST_SKIP() << "ffprobe is not installed";
+  UNFURL_REQUIRE_TOOL("ffprobe", "ffmpeg");
   const fs::path file = dir / "v.gif";
   std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(gif.data()), gif.size());
   EXPECT_EQ(Capture("ffprobe -v error -count_frames -show_entries stream=codec_name,nb_read_frames -of csv=p=0 '" +
@@ -143,7 +142,7 @@ TEST(VideoTest, GifHasItsFrames) {
 
 TEST(VideoTest, FfmpegFailingIsReportedWithItsMessageAndLeavesNothing) {
   const std::string ffmpeg = FindFfmpeg();
-  if (ffmpeg.empty()) GTEST_SKIP() << "ffmpeg is not installed";
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
   const fs::path dir = Scratch("fail");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 3);

@@ -1,6 +1,6 @@
 // The GL backends: an EGL context and its description, OSMesa and EGL drawing the same pixels,
 // renderers of both backends alive at once, and the messages of a library that cannot be loaded.
-// EGL tests skip, saying why, where libEGL.so.1 cannot be opened.
+// EGL tests skip, saying why, where libEGL.so.1 cannot be opened (fail, where CI is set).
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
+#include "tool_check.h"
 
 namespace unfurl {
 namespace {
@@ -23,10 +24,11 @@ std::string EglMissing() {
   return reason != nullptr ? reason : "libEGL.so.1 cannot be loaded";
 }
 
-#define SKIP_WITHOUT_EGL()                                                     \
-  do {                                                                         \
-    const std::string missing = EglMissing();                                  \
-    if (!missing.empty()) GTEST_SKIP() << "no EGL on this machine: " << missing; \
+#define SKIP_WITHOUT_EGL()                                                            \
+  do {                                                                                \
+    const std::string missing = EglMissing();                                         \
+    UNFURL_REQUIRE(missing.empty(), "no EGL on this machine: " + missing,             \
+                   "Debian: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");   \
   } while (false)
 
 bool EndsWith(const std::string& text, const std::string& tail) {
