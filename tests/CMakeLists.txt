@@ -25,3 +25,5 @@ foreach(stage core scene mechanism reflector assets animate render image plot ou
 endforeach()
 # the golden suite: every scene's figures against tests/golden/<scene>/ (tests/golden/README.md)
 add_subdirectory(golden)
+# the scene parser under libFuzzer, built with clang++ by the test itself (tests/fuzz/README.md)
+add_subdirectory(fuzz)
