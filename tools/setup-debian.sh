@@ -19,6 +19,9 @@ packages=(
   libbenchmark-dev           # Google Benchmark: build/mechanism_bench
   ffmpeg                     # ffmpeg: the MP4 and GIF videos (optional at run time: without it, frames only)
   parallel                   # GNU parallel: the test that renders shards side by side and assembles them
+  openimageio-tools          # idiff: the test that unfurl diff and idiff agree (tests/app/diff_idiff_test.cpp)
+  clang                      # clang++: the scene parser's libFuzzer target (ctest scene_parser_fuzz, tests/fuzz/)
+  libclang-rt-14-dev         # libclang_rt.fuzzer and the ASan/UBSan runtimes that target links (clang's only recommend it)
 )
 
 missing=()
