@@ -79,8 +79,9 @@ corpus="$out/corpus"
 mkdir -p "$corpus" "$out/artifacts"
 cp "$source_dir"/scenes/*.toml "$seeds"/small/* "$corpus"/
 
+# $1: what found it, $2: where its reproducer is
 finding() {
-  echo "scene_parser_fuzz: FINDING ($1): reproducers in $out/artifacts/ (rerun one with: $fuzzer FILE)" >&2
+  echo "scene_parser_fuzz: FINDING ($1): the reproducer is $2 (rerun it with: $fuzzer FILE)" >&2
   exit 1
 }
 # a finding is any crash, sanitizer report, leak, timeout (-timeout s on one input) or memory
@@ -88,11 +89,11 @@ finding() {
 options=(-timeout=20 -rss_limit_mb=2560 -error_exitcode=1 -timeout_exitcode=1 -artifact_prefix="$out/artifacts/")
 cd "$out"
 start=$SECONDS
-"$fuzzer" "${options[@]}" "$seeds"/big/* "$seeds"/small/* >"$out/replay.log" 2>&1 || { cat "$out/replay.log" >&2; finding "a hostile seed"; }
+"$fuzzer" "${options[@]}" "$seeds"/big/* "$seeds"/small/* >"$out/replay.log" 2>&1 || { cat "$out/replay.log" >&2; finding "a hostile seed" "the last seed named above, under $seeds/"; }
 echo "scene_parser_fuzz: $(ls "$seeds"/big "$seeds"/small | grep -c toml) hostile seeds replayed in $((SECONDS - start)) s"
 start=$SECONDS
 "$fuzzer" "${options[@]}" -max_total_time="$seconds" -print_final_stats=1 "$@" "$corpus" >"$out/fuzz.log" 2>&1 ||
-  { tail -n 80 "$out/fuzz.log" >&2; finding "fuzzing"; }
+  { tail -n 80 "$out/fuzz.log" >&2; finding "fuzzing" "the file named above, under $out/artifacts/"; }
 grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^stat::new_units_added' "$out/fuzz.log" | tr '\n' ' '
 echo
 echo "scene_parser_fuzz: fuzzed $((SECONDS - start)) s, no finding; corpus $(ls "$corpus" | wc -l) inputs (log: $out/fuzz.log)"
