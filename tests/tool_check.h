@@ -25,32 +25,34 @@ inline bool InCi() {
 }
 
 // the message for a test that cannot run: `what` is missing ("idiff is not installed"), `remedy`
-// says how to get it ("Debian: apt-get install openimageio-tools")
+// says how to get it (UNFURL_DEBIAN("openimageio-tools"))
 inline std::string MissingMessage(const std::string& what, const std::string& remedy, bool ci) {
-  return ci ? what + ", and CI is set, so this test fails instead of skipping (" + remedy +
-                  "; tools/setup-debian.sh installs it)"
+  return ci ? what + ", and CI is set, so this test fails instead of skipping (" + remedy + ")"
             : what + " (" + remedy + "; skipped here, a failure where CI is set)";
 }
 
 }  // namespace unfurl::testing
 
+// The remedy for a missing Debian package (names: a string literal, "ffmpeg" or "a b c").
+#define UNFURL_DEBIAN(names) "Debian: apt-get install " names ", as tools/setup-debian.sh does"
+
 // Ends the test: a skip saying `what` is missing and `remedy`, or a failure when CI is set.
-#define UNFURL_MISSING(what, remedy)                                                      \
-  do {                                                                                    \
-    if (::unfurl::testing::InCi()) {                                                      \
-      GTEST_FAIL() << ::unfurl::testing::MissingMessage(what, remedy, true);              \
-    } else {                                                                              \
-      GTEST_SKIP() << ::unfurl::testing::MissingMessage(what, remedy, false);             \
-    }                                                                                     \
+#define UNFURL_MISSING(what, remedy)                                          \
+  do {                                                                        \
+    if (::unfurl::testing::InCi()) {                                          \
+      GTEST_FAIL() << ::unfurl::testing::MissingMessage(what, remedy, true);  \
+    } else {                                                                  \
+      GTEST_SKIP() << ::unfurl::testing::MissingMessage(what, remedy, false); \
+    }                                                                         \
   } while (false)
 
 // Ends the test as UNFURL_MISSING unless `present` holds.
-#define UNFURL_REQUIRE(present, what, remedy)   \
-  do {                                          \
+#define UNFURL_REQUIRE(present, what, remedy)     \
+  do {                                            \
     if (!(present)) UNFURL_MISSING(what, remedy); \
   } while (false)
 
 // Ends the test as UNFURL_MISSING unless `program` (a string literal) answers -version; `package`
 // is the Debian package that holds it.
 #define UNFURL_REQUIRE_TOOL(program, package) \
-  UNFURL_REQUIRE(::unfurl::testing::Have(program), program " is not installed", "Debian: apt-get install " package)
+  UNFURL_REQUIRE(::unfurl::testing::Have(program), program " is not installed", UNFURL_DEBIAN(package))

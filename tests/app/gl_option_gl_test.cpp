@@ -19,13 +19,13 @@ using testing::RunResult;
 using testing::RunUnfurl;
 using testing::ScratchDir;
 
-#define SKIP_WITHOUT_EGL()                                                                      \
-  do {                                                                                          \
-    if (dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL) == nullptr) {                              \
-      const char* reason = dlerror();                                                           \
+#define SKIP_WITHOUT_EGL()                                                                         \
+  do {                                                                                             \
+    if (dlopen("libEGL.so.1", RTLD_NOW | RTLD_LOCAL) == nullptr) {                                 \
+      const char* reason = dlerror();                                                              \
       UNFURL_MISSING(std::string("no EGL on this machine: ") + (reason != nullptr ? reason : "?"), \
-                     "Debian: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");           \
-    }                                                                                           \
+                     UNFURL_DEBIAN("libegl1 libegl-mesa0 libgl1-mesa-dri"));                       \
+    }                                                                                              \
   } while (false)
 
 const char kStill[] = "still scenes/six_bar.toml --at 1 --size 96x64 --msaa 2 -o ";

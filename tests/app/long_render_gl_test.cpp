@@ -95,7 +95,7 @@ TEST_F(LongRenderTest, VideoIsH264Yuv420pWithEveryFrame) {
               std::string::npos)
         << whole_->err;
     EXPECT_FALSE(fs::exists(*dir_ / "video"));
-    UNFURL_MISSING("ffmpeg is not installed", "Debian: apt-get install ffmpeg");
+    UNFURL_MISSING("ffmpeg is not installed", UNFURL_DEBIAN("ffmpeg"));
   }
   const fs::path video = *dir_ / "video" / "iso.mp4";
   ASSERT_TRUE(fs::exists(video)) << whole_->out << whole_->err;
@@ -152,8 +152,7 @@ TEST_F(LongRenderTest, ShardsAssembledEqualTheWholeRender) {
 
 TEST_F(LongRenderTest, ShardsRunByGnuParallelAssembleToTheWholeRender) {
   ASSERT_EQ(whole_->exit_code, 0) << whole_->err;
-  UNFURL_REQUIRE(Have("parallel", "--version"), "GNU parallel is not installed",
-                 "Debian: apt-get install parallel");
+  UNFURL_REQUIRE(Have("parallel", "--version"), "GNU parallel is not installed", UNFURL_DEBIAN("parallel"));
   const fs::path dir = ScratchDir("long_parallel");
   const std::string command = "cd '" UNFURL_SOURCE_DIR "' && parallel --halt now,fail=1 '" UNFURL_BINARY_DIR "/unfurl' " +
                               std::string(kRender) + " --quiet --shard {}/3 --out '" + dir.string() +

@@ -100,7 +100,7 @@ TEST(VideoTest, BadFormatAndJobAreInputErrors) {
 
 TEST(VideoTest, Mp4IsH264Yuv420pWithEveryFrameAndTheSameBytesTwice) {
   const std::string ffmpeg = FindFfmpeg();
-  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", UNFURL_DEBIAN("ffmpeg"));
   const fs::path dir = Scratch("mp4");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 7);
@@ -123,7 +123,7 @@ TEST(VideoTest, Mp4IsH264Yuv420pWithEveryFrameAndTheSameBytesTwice) {
 
 TEST(VideoTest, GifHasItsFrames) {
   const std::string ffmpeg = FindFfmpeg();
-  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", UNFURL_DEBIAN("ffmpeg"));
   const fs::path dir = Scratch("gif");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 5);
@@ -142,7 +142,7 @@ TEST(VideoTest, GifHasItsFrames) {
 
 TEST(VideoTest, FfmpegFailingIsReportedWithItsMessageAndLeavesNothing) {
   const std::string ffmpeg = FindFfmpeg();
-  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", "Debian: apt-get install ffmpeg");
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", UNFURL_DEBIAN("ffmpeg"));
   const fs::path dir = Scratch("fail");
   VideoJob job;
   job.frame_pattern = WriteFrames(dir, 3);

@@ -24,11 +24,11 @@ std::string EglMissing() {
   return reason != nullptr ? reason : "libEGL.so.1 cannot be loaded";
 }
 
-#define SKIP_WITHOUT_EGL()                                                            \
-  do {                                                                                \
-    const std::string missing = EglMissing();                                         \
-    UNFURL_REQUIRE(missing.empty(), "no EGL on this machine: " + missing,             \
-                   "Debian: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri");   \
+#define SKIP_WITHOUT_EGL()                                                 \
+  do {                                                                     \
+    const std::string missing = EglMissing();                              \
+    UNFURL_REQUIRE(missing.empty(), "no EGL on this machine: " + missing,  \
+                   UNFURL_DEBIAN("libegl1 libegl-mesa0 libgl1-mesa-dri")); \
   } while (false)
 
 bool EndsWith(const std::string& text, const std::string& tail) {
