@@ -410,7 +410,7 @@ void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animatio
   PrintReflectorReport(scene, animation);
 }
 
-// the CSV to --csv FILE (atomically) or to standard output
+// the CSV to --csv FILE (atomically, or through a device or FIFO) or to standard output (none, -)
 int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   if (!parsed.Has("--csv")) {
     std::fputs(csv.c_str(), stdout);
@@ -419,7 +419,7 @@ int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   const std::string path = parsed.Get("--csv");
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
-  WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
+  if (WriteOutputFile(path, std::vector<std::uint8_t>(csv.begin(), csv.end())) == WrittenTo::kStdout) return 0;
   std::printf("%s: %ld samples\n", path.c_str(), static_cast<long>(std::count(csv.begin(), csv.end(), '\n')) - 1);
   return 0;
 }
@@ -931,7 +931,8 @@ int RunStill(const std::vector<std::string>& args) {
       "axial deviation, with a colour bar. --png-level 0..9 is the PNG's zlib level\n"
       "(default 1, the fastest; higher levels give smaller files, slower). --gl egl renders through\n"
       "EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL also reaches a GPU). --figure NAME\n"
-      "draws one of the scene's [[figure]]s, its view at its instant.\n";
+      "draws one of the scene's [[figure]]s, its view at its instant. -o - writes the PNG to\n"
+      "standard output; a device or FIFO is written through, a link to a file replaces its target.\n";
   const ParsedArgs parsed = ParseArgs(args,
                                       {{"--at", true, ""},
                                        {"--view", true, ""},
@@ -1006,7 +1007,8 @@ int RunStill(const std::vector<std::string>& args) {
   }
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
-  WriteFileAtomically(path, EncodePng(image, png));
+  // -o - (or /dev/stdout): the PNG alone on standard output
+  if (WriteOutputFile(path, EncodePng(image, png)) == WrittenTo::kStdout) return 0;
   std::printf("%s: %s at %.3f (t = %.3f s)\n", path.c_str(),
               composite != nullptr ? composite->name.value.c_str() : view.name.value.c_str(), fraction,
               animation.TimeAt(fraction));
@@ -1134,11 +1136,12 @@ int RunCheck(const std::vector<std::string>& args) {
 
 int RunSolve(const std::vector<std::string>& args) {
   static const char kHelp[] =
-      "usage: unfurl solve SCENE [--csv FILE] [--samples N]\n"
+      "usage: unfurl solve SCENE [--csv FILE|-] [--samples N]\n"
       "\n"
       "Solves the six-bar over the drive and writes positions, velocities and accelerations as CSV,\n"
-      "to FILE or standard output: every [drive] sample_interval_s (the thesis's run: t = 0, 0.05,\n"
-      "..., 8 s), or N samples evenly spaced with --samples. Columns: t_s, theta1_deg, theta2_deg,\n"
+      "to FILE or standard output (with no --csv, or --csv -; a device or FIFO is written through):\n"
+      "every [drive] sample_interval_s (the thesis's run: t = 0, 0.05, ..., 8 s), or N samples\n"
+      "evenly spaced with --samples. Columns: t_s, theta1_deg, theta2_deg,\n"
       "theta3_deg, theta0_deg (App. A.3's output angle), x_mm, x_dot_mm_s, x_ddot_mm_s2,\n"
       "theta0_dot_deg_s, theta0_ddot_deg_s2, transmission_deg, p2..p6 x and y in mm (thesis frame:\n"
       "p1 at the origin, slider on +x, +y up), rocker_deg (the rocker's and rib's direction),\n"

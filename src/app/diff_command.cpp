@@ -132,7 +132,7 @@ int RunDiff(const std::vector<std::string>& args) {
     }
     entries.push_back(CompareEntry(fs::path(path_b).filename().string(), path_a, a, path_b, b, options));
     if (parsed.Has("--diff-image")) {
-      WriteFileAtomically(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
+      WriteOutputFile(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
     }
   }
   if (!report.empty()) WriteHtmlReport(report, "unfurl diff " + path_a + " " + path_b, path_a, path_b, entries, options);

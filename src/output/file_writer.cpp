@@ -2,6 +2,9 @@
 #include "output/file_writer.h"
 
 #include <fcntl.h>
+#include <limits.h>
+#include <poll.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,11 +31,130 @@ bool IsMachineFailure(int error) { return error == ENOSPC || error == EDQUOT || 
   throw InputError(SourceLoc{path, 0, 0}, std::string("cannot write file: ") + std::strerror(error));
 }
 
+// "a FIFO", "a folder", ... for messages
+std::string KindOf(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISLNK(mode)) return "a symbolic link";
+  return "a special file";
+}
+
+// whether a regular file is at `path` (false: nothing is); anything else there is refused
+bool RegularOrNothing(const std::string& path) {
+  struct stat st;
+  if (::lstat(path.c_str(), &st) != 0) return false;  // ENOENT; other errors surface at open or rename
+  if (S_ISREG(st.st_mode)) return true;
+  throw InputError(SourceLoc{path, 0, 0}, KindOf(st.st_mode) + " is in the way: unfurl replaces only regular files");
+}
+
+// writes all of `bytes` to `fd`; 0 or the errno of the failure
+int WriteAll(int fd, const std::vector<std::uint8_t>& bytes) {
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      if (errno == EAGAIN) {
+        // a descriptor someone else made non-blocking (a pipe on standard output): wait for room
+        pollfd wait_for{fd, POLLOUT, 0};
+        ::poll(&wait_for, 1, -1);
+        continue;
+      }
+      return errno;
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
+// fsync, where the file system can: EINVAL and EROFS mean it cannot sync this file, not a failure
+int Sync(int fd) {
+  if (::fsync(fd) == 0 || errno == EINVAL || errno == EROFS) return 0;
+  return errno;
+}
+
+// the rename in `path`'s folder made durable: its folder's entry fsync'ed
+void SyncFolder(const std::string& path) {
+  const fs::path parent = fs::path(path).parent_path();
+  const std::string dir = parent.empty() ? "." : parent.string();
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) return;  // a folder we may write but not read: the file is in place, only not synced
+  const int error = Sync(fd);
+  ::close(fd);
+  if (error != 0) throw SystemError(path, std::strerror(error));
+}
+
+// creates "<path>.tmp-<pid>" afresh: O_EXCL, so a leftover of that name (a killed run's, or a FIFO
+// or link someone put there) is never written through; a leftover is unlinked once
+int OpenTemporary(const std::string& temp) {
+  for (int attempt = 0;; ++attempt) {
+    const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd >= 0 || errno != EEXIST || attempt == 1) return fd;
+    if (::unlink(temp.c_str()) != 0) return -1;
+  }
+}
+
+// the descriptor of this process that `path` names through /proc/<pid>/fd/N (as /dev/stdout,
+// /dev/fd/N and /proc/self/fd/N do), following up to 40 links; -1 when it names none
+int OwnDescriptor(const std::string& path) {
+  const std::string own = "/proc/" + std::to_string(::getpid()) + "/fd";
+  std::string current = path;
+  for (int hop = 0; hop < 40; ++hop) {
+    const fs::path p(current);
+    const std::string dir = p.has_parent_path() ? p.parent_path().string() : ".";
+    const std::string name = p.filename().string();
+    char real[PATH_MAX];
+    if (::realpath(dir.c_str(), real) != nullptr && own == real && !name.empty() && name.size() < 9 &&
+        name.find_first_not_of("0123456789") == std::string::npos) {
+      return std::stoi(name);
+    }
+    char target[PATH_MAX];
+    const ssize_t n = ::readlink(current.c_str(), target, sizeof target - 1);
+    if (n < 0) return -1;
+    target[n] = '\0';
+    current = target[0] == '/' ? std::string(target) : dir + "/" + target;
+  }
+  return -1;
+}
+
+void WriteToDescriptor(const std::string& path, int fd, const std::vector<std::uint8_t>& bytes) {
+  // what stdio holds for that descriptor goes first
+  if (fd == 1) std::fflush(stdout);
+  if (fd == 2) std::fflush(stderr);
+  if (const int error = WriteAll(fd, bytes); error != 0) ThrowWriteError(path, error);
+}
+
+// an existing character device or FIFO: opened and written, never replaced. A FIFO no one reads
+// would block open(2) for ever, so it is opened non-blocking first: ENXIO means no reader.
+void WriteThrough(const std::string& path, mode_t mode, const std::vector<std::uint8_t>& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0) {
+    if (errno == ENXIO && S_ISFIFO(mode)) {
+      throw InputError(SourceLoc{path, 0, 0}, "a FIFO with no reader (start the process that reads it first)");
+    }
+    ThrowWriteError(path, errno);
+  }
+  struct stat st;
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (::fstat(fd, &st) != 0 || !(S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) || flags < 0 ||
+      ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) {
+    ::close(fd);
+    throw InputError(SourceLoc{path, 0, 0}, "changed while unfurl opened it; not written");
+  }
+  const int error = WriteAll(fd, bytes);
+  ::close(fd);
+  if (error != 0) ThrowWriteError(path, error);
+}
+
 }  // namespace
 
 void CreateDirectories(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
+  if (ec && IsMachineFailure(ec.value())) throw SystemError(dir, "cannot create output folder: " + ec.message());
   if (ec || !fs::is_directory(dir)) {
     const std::string why = ec ? ec.message() : "a file of that name is in the way";
     throw InputError(SourceLoc{dir, 0, 0}, "cannot create output folder: " + why);
@@ -40,32 +162,84 @@ void CreateDirectories(const std::string& dir) {
 }
 
 void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  RegularOrNothing(path);
   const std::string temp = path + ".tmp-" + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  const int fd = OpenTemporary(temp);
   if (fd < 0) ThrowWriteError(path, errno);
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int error = errno;
-      ::close(fd);
+  auto fail = [&](int error) {
+    ::unlink(temp.c_str());
+    ThrowWriteError(path, error);
+  };
+  // the bytes on the disk before the name: without the fsync a power cut after the rename can
+  // leave the final name with no data (ext4, xfs); close reports delayed write errors (NFS, quotas)
+  int error = WriteAll(fd, bytes);
+  if (error == 0) error = Sync(fd);
+  if (::close(fd) != 0 && error == 0) error = errno;
+  if (error != 0) fail(error);
+  // rename only over a regular file or nothing. Where nothing is there, RENAME_NOREPLACE closes
+  // the race with a FIFO or link made meanwhile. Over a regular file a residual race remains
+  // between the lstat and the rename (no system call renames "only over a regular file"): another
+  // process of the same user would have to swap a node in at that instant, and even then rename
+  // only unlinks that name: it never writes through a device, FIFO or link. The folder's lock
+  // keeps unfurl's own runs apart.
+  for (int attempt = 0;; ++attempt) {
+    bool replacing = false;
+    try {
+      replacing = RegularOrNothing(path);
+    } catch (const InputError&) {
       ::unlink(temp.c_str());
-      ThrowWriteError(path, error);
+      throw;
     }
-    done += static_cast<std::size_t>(n);
+    int renamed = replacing ? ::rename(temp.c_str(), path.c_str())
+                            : ::renameat2(AT_FDCWD, temp.c_str(), AT_FDCWD, path.c_str(), RENAME_NOREPLACE);
+    if (renamed != 0 && !replacing && (errno == EINVAL || errno == ENOSYS)) {
+      renamed = ::rename(temp.c_str(), path.c_str());  // a file system without RENAME_NOREPLACE
+    }
+    if (renamed == 0) break;
+    if (errno != EEXIST || attempt == 1) fail(errno);
   }
-  // close reports delayed write errors (NFS, quotas); a failed close leaves no file behind either
-  if (::close(fd) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    ThrowWriteError(path, error);
+  // the new name on the disk too
+  SyncFolder(path);
+}
+
+WrittenTo WriteOutputFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
+  const int own = path == "-" ? 1 : OwnDescriptor(path);
+  if (own >= 0) {
+    WriteToDescriptor(path, own, bytes);
+    return own == 1 ? WrittenTo::kStdout : WrittenTo::kThrough;
   }
-  if (::rename(temp.c_str(), path.c_str()) != 0) {
-    const int error = errno;
-    ::unlink(temp.c_str());
-    ThrowWriteError(path, error);
+  struct stat link, st;
+  const bool is_link = ::lstat(path.c_str(), &link) == 0 && S_ISLNK(link.st_mode);
+  if (::stat(path.c_str(), &st) != 0) {
+    if (errno == ELOOP) {
+      throw InputError(SourceLoc{path, 0, 0}, "a symbolic link that loops (too many levels of symbolic links)");
+    }
+    if (errno == ENOENT && is_link) {
+      char target[PATH_MAX];
+      const ssize_t n = ::readlink(path.c_str(), target, sizeof target - 1);
+      target[n < 0 ? 0 : n] = '\0';
+      throw InputError(SourceLoc{path, 0, 0}, std::string("a symbolic link to '") + target + "', which does not exist");
+    }
+    WriteFileAtomically(path, bytes);  // nothing there yet, or a folder that is missing: its message
+    return WrittenTo::kFile;
   }
+  if (S_ISFIFO(st.st_mode) || S_ISCHR(st.st_mode)) {
+    WriteThrough(path, st.st_mode, bytes);
+    return WrittenTo::kThrough;
+  }
+  if (!S_ISREG(st.st_mode)) {
+    const std::string what = is_link ? "a symbolic link to " + KindOf(st.st_mode) : KindOf(st.st_mode);
+    throw InputError(SourceLoc{path, 0, 0}, what + ": unfurl writes a regular file, a character device or a FIFO");
+  }
+  if (!is_link) {
+    WriteFileAtomically(path, bytes);
+    return WrittenTo::kFile;
+  }
+  // a link to a regular file: its final target is replaced, beside it, and the link stays
+  char target[PATH_MAX];
+  if (::realpath(path.c_str(), target) == nullptr) ThrowWriteError(path, errno);
+  WriteFileAtomically(target, bytes);
+  return WrittenTo::kFile;
 }
 
 std::vector<std::uint8_t> ReadFileBytes(const std::string& path) {

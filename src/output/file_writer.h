@@ -9,13 +9,42 @@
 namespace unfurl {
 
 // Creates `dir` and its parents. Throws InputError "<dir>: error: cannot create output folder: <why>"
-// (an output folder that cannot be created is bad input, DESIGN.md).
+// (an output folder that cannot be created is bad input, DESIGN.md), or SystemError
+// "<dir>: error: cannot create output folder: <strerror>" when the machine fails (ENOSPC, EDQUOT,
+// EIO, ENOMEM), as a file write that fills the disk does.
 void CreateDirectories(const std::string& dir);
 
 // Writes bytes to `path` through "<path>.tmp-<pid>" and rename(2), so readers never see a partial
-// file and a failure leaves nothing behind. A folder that is missing or not writable is an
-// InputError; a disk that fills (ENOSPC, EDQUOT, EIO) a SystemError "<path>: error: <strerror>".
+// file and a failure leaves nothing behind: the temporary is fsync'ed before the rename and its
+// folder after it, so this holds across a power cut too. Renames only over a regular file or
+// nothing: a FIFO, device, socket, folder or symbolic link already at `path` is never replaced
+// (InputError "<path>: error: a FIFO is in the way; unfurl replaces only regular files"). This is
+// the mode for files inside an output folder (frames, figures, manifest). A folder that is missing
+// or not writable is an InputError; a disk that fills or fails (ENOSPC, EDQUOT, EIO, also from
+// fsync) a SystemError "<path>: error: <strerror>".
 void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t>& bytes);
+
+// Where WriteOutputFile put the bytes.
+enum class WrittenTo {
+  kFile,      // a regular file, atomically (WriteFileAtomically), perhaps a symbolic link's target
+  kThrough,   // an existing character device or FIFO, opened and written, not replaced
+  kStdout,    // standard output ("-", /dev/stdout, /dev/fd/1): print nothing else there
+};
+
+// A single output file a user named on the command line (solve --csv, still -o, diff
+// --diff-image). The rule for what `path` names:
+//   "-", /dev/stdout, /dev/fd/N, /proc/self/fd/N: that descriptor of this process (written as
+//       it is, at its offset, like a shell redirection);
+//   a character device or FIFO (or a link to one): written through, never replaced; a FIFO no
+//       process reads is InputError "<path>: error: a FIFO with no reader" (it never waits);
+//   a symbolic link to a regular file: followed, and its final target replaced atomically, so the
+//       link stays a link;
+//   a dangling or looping link, a link to a folder, a folder, a block device, a socket: InputError
+//       naming the path and what it is;
+//   otherwise (a regular file or nothing): WriteFileAtomically.
+// Throws as WriteFileAtomically; a write error on a device is an InputError, ENOSPC/EIO a
+// SystemError.
+WrittenTo WriteOutputFile(const std::string& path, const std::vector<std::uint8_t>& bytes);
 
 // The whole file. Throws InputError "<path>: error: cannot read: <why>".
 std::vector<std::uint8_t> ReadFileBytes(const std::string& path);

@@ -55,3 +55,6 @@ unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
 target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
+# single output files a user names that are devices, FIFOs, links, folders or `-`; a full disk
+unfurl_test(special_files_cli_test special_files_cli_test.cpp unfurl_core)
+add_dependencies(special_files_cli_test unfurl)

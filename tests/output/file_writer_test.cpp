@@ -61,21 +61,7 @@ TEST(FileWriterTest, FolderBlockedByAFileCannotBeCreated) {
   }
 }
 
-TEST(FileWriterTest, FullDiskIsAMachineFailure) {
-  // /dev/full answers every write with ENOSPC; rename then never happens
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
-  // write to /dev/full through a symlink target is not possible with rename, so write directly
-  // into a folder on a full device is simulated by the device itself: the temporary is the device
-  const fs::path dir = Scratch("full");
-  fs::create_symlink("/dev/full", dir / ("a.bin.tmp-" + std::to_string(::getpid())));
-  try {
-    WriteFileAtomically((dir / "a.bin").string(), std::vector<std::uint8_t>(4096, 7));
-    FAIL();
-  } catch (const SystemError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "a.bin").string() + ": error: No space left on device");
-  }
-  EXPECT_FALSE(fs::exists(dir / "a.bin"));
-}
+// a full disk: special_files_test.cpp, on a tiny tmpfs
 
 TEST(FileWriterTest, ManifestListsSortedFilesWithHashes) {
   const fs::path dir = Scratch("manifest");
