@@ -58,3 +58,5 @@ target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
 # single output files a user names that are devices, FIFOs, links, folders or `-`; a full disk
 unfurl_test(special_files_cli_test special_files_cli_test.cpp unfurl_core)
 add_dependencies(special_files_cli_test unfurl)
+unfurl_test(special_files_gl_test special_files_gl_test.cpp unfurl_core)
+add_dependencies(special_files_gl_test unfurl)

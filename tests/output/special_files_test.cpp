@@ -1,6 +1,7 @@
 // What the writers do with what is already at a path: regular files are replaced atomically, never
 // a FIFO, device, folder or link inside an output folder; a full disk is a machine failure.
 #include <sys/socket.h>
+#include <sys/syscall.h>
 #include <sys/stat.h>
 #include <sys/sysmacros.h>
 #include <sys/un.h>
@@ -16,6 +17,29 @@
 #include "core/error.h"
 #include "output/file_writer.h"
 #include "output/tiny_disk.h"
+
+// fsync seen by the writer: this definition in the test program takes the place of the C
+// library's for the statically linked unfurl_output. It records, for each call, whether the
+// descriptor is a folder and whether the file being written already has its final name, and can
+// be made to fail.
+namespace {
+std::string g_watched;      // the final path to watch ("" : pass through, record nothing)
+int g_fail_with = 0;        // an errno to fail every fsync with, 0 for none
+std::string g_calls;        // per call: 'F' a file, 'D' a folder, then '+' if g_watched existed
+}  // namespace
+
+extern "C" int fsync(int fd) {
+  if (!g_watched.empty()) {
+    struct stat st;
+    g_calls += ::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode) ? 'D' : 'F';
+    g_calls += ::access(g_watched.c_str(), F_OK) == 0 ? "+" : "-";
+  }
+  if (g_fail_with != 0) {
+    errno = g_fail_with;
+    return -1;
+  }
+  return static_cast<int>(::syscall(SYS_fsync, fd));
+}
 
 namespace unfurl {
 namespace {
@@ -49,6 +73,35 @@ TEST(SpecialFilesTest, ReplacesARegularFileWhollyAndLeavesNoTemporary) {
   WriteFileAtomically((dir / "a.bin").string(), bytes);
   EXPECT_EQ(ReadText(dir / "a.bin"), std::string(bytes.begin(), bytes.end()));
   EXPECT_EQ(Count(dir), 1u);
+}
+
+TEST(SpecialFilesTest, TheFileIsSyncedBeforeTheRenameAndItsFolderAfter) {
+  // a power cut cannot be made here; what makes the file survive one can be seen: the data
+  // fsync'ed while it has only its temporary name, then the folder with the new name in it
+  const fs::path dir = Scratch("fsync_order");
+  g_watched = (dir / "a.bin").string();
+  g_calls.clear();
+  WriteFileAtomically(g_watched, {1, 2, 3});
+  const std::string calls = g_calls;
+  g_watched.clear();
+  EXPECT_EQ(calls, "F-D+");
+}
+
+TEST(SpecialFilesTest, AnFsyncErrorIsAMachineFailureAndLeavesNothing) {
+  const fs::path dir = Scratch("fsync_error");
+  const std::string path = (dir / "a.bin").string();
+  g_watched = path;
+  g_fail_with = EIO;
+  std::string message;
+  try {
+    WriteFileAtomically(path, {1, 2, 3});
+  } catch (const SystemError& e) {
+    message = e.what();
+  }
+  g_fail_with = 0;
+  g_watched.clear();
+  EXPECT_EQ(message, path + ": error: Input/output error");
+  EXPECT_EQ(Count(dir), 0u);
 }
 
 TEST(SpecialFilesTest, ALeftoverTemporaryThatIsALinkIsNotWrittenThrough) {
