@@ -35,7 +35,8 @@ const char kDiffHelp[] =
     "  --alpha premultiplied|channel   colours premultiplied by alpha, and alpha (default: what\n"
     "                     a viewer sees, and what idiff compares), or every channel as stored\n"
     "Outputs: a summary line per pair on stdout (--json: one JSON document instead);\n"
-    "--diff-image D.png (two files) the differences in red over a faded copy of A; --report DIR\n"
+    "--diff-image D.png (two files) the differences in red over a faded copy of A (-: on stdout,\n"
+    "instead of the summary line); --report DIR\n"
     "an HTML report with each failing pair and its diff picture (folders: default diff_report/).\n"
     "Exit 0 same within tolerance (or warnings only), 1 different, 2 unreadable, different sizes\n"
     "(two files) or bad options.\n";
@@ -115,6 +116,7 @@ int RunDiff(const std::vector<std::string>& args) {
                      std::string("not a folder, while ") + (dir_a ? path_a : path_b) + " is one; compare two files or two folders");
   }
   std::vector<DiffEntry> entries;
+  bool diff_on_stdout = false;
   std::string report = parsed.Get("--report");
   if (dir_a) {
     if (parsed.Has("--diff-image")) {
@@ -132,11 +134,17 @@ int RunDiff(const std::vector<std::string>& args) {
     }
     entries.push_back(CompareEntry(fs::path(path_b).filename().string(), path_a, a, path_b, b, options));
     if (parsed.Has("--diff-image")) {
-      WriteOutputFile(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options)));
+      if (parsed.Get("--diff-image") == "-" && parsed.Has("--json")) {
+        throw InputError("--diff-image - and --json would both go to standard output; write the image to a file");
+      }
+      // --diff-image - (or /dev/stdout): the PNG alone on standard output, the verdict the exit code
+      diff_on_stdout = WriteOutputFile(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options))) ==
+                       WrittenTo::kStdout;
     }
   }
   if (!report.empty()) WriteHtmlReport(report, "unfurl diff " + path_a + " " + path_b, path_a, path_b, entries, options);
   const DiffVerdict verdict = OverallVerdict(entries);
+  if (diff_on_stdout) return verdict == DiffVerdict::kFail ? 1 : 0;  // nothing else on standard output
   if (parsed.Has("--json")) {
     std::fputs(DiffJson(entries, options).c_str(), stdout);
   } else if (!dir_a) {

@@ -164,6 +164,18 @@ TEST(SpecialFilesCliTest, DiffImageToADeviceIsWrittenThrough) {
   EXPECT_TRUE(fs::is_character_file(fs::symlink_status(dir / "null")));
 }
 
+TEST(SpecialFilesCliTest, DiffImageToDashIsThePngAloneOnStandardOutput) {
+  const std::string png = "tests/golden/six_bar_linkage/deployed_iso.png";
+  const testing::RunResult r = RunUnfurl("diff " + png + " " + png + " --diff-image -");
+  fs::remove(fs::path(UNFURL_SOURCE_DIR) / "-");  // what a writer that took '-' for a name leaves
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.compare(0, 8, "\x89PNG\r\n\x1a\n"), 0);
+  EXPECT_EQ(r.out.find("PASS"), std::string::npos);
+  const testing::RunResult json = RunUnfurl("diff " + png + " " + png + " --diff-image - --json");
+  EXPECT_EQ(json.exit_code, 2);
+  EXPECT_EQ(json.err, "error: --diff-image - and --json would both go to standard output; write the image to a file\n");
+}
+
 TEST(SpecialFilesCliTest, AFifoInsideAnOutputFolderIsNeverReplaced) {
   // assets --out writes files inside a folder: there nothing but a regular file is replaced
   const fs::path dir = ScratchDir("special_assets");
