@@ -9,6 +9,7 @@
 #include "image/diff.h"
 #include "image/png.h"
 #include "output/sha256.h"
+#include "output/tiny_disk.h"
 
 namespace unfurl {
 namespace {
@@ -243,31 +244,18 @@ TEST(StatsTest, RenderPrintsTheStagesAfterTheRun) {
   EXPECT_TRUE(std::regex_search(r.err, std::regex("peak memory: [0-9.]+ MiB \\(ru_maxrss\\)"))) << r.err;
 }
 
-// A disk that fills while the writer thread writes frame 2 (its temporary is /dev/full): exit 3
-// with the same message as the serial run, no partial file, no temporary, nothing written after
-// it, and no hang. The temporary's name carries the pid: the shell that creates it execs unfurl.
-RunResult RunUnfurlAfter(const std::string& setup, const std::string& args) {
-  const fs::path stem = fs::path(UNFURL_BINARY_DIR) / "test_scratch" / ("after" + std::to_string(::getpid()));
-  const std::string command = std::string("cd '" UNFURL_SOURCE_DIR "' && sh -c '") + setup +
-                              " && exec \"$0\" \"$@\"' '" UNFURL_BINARY_DIR "/unfurl' " + args + " >'" +
-                              stem.string() + ".out' 2>'" + stem.string() + ".err'";
-  const int status = std::system(command.c_str());
-  RunResult result;
-  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  result.out = ReadText(stem.string() + ".out");
-  result.err = ReadText(stem.string() + ".err");
-  return result;
-}
-
+// A disk that fills while the writer thread writes frame 2 (frames/ is a tmpfs with room for two
+// files): exit 3 with the same message as the serial run, no partial file, no temporary, nothing
+// written after it, and no hang
 TEST(PipelineErrorTest, DiskFullInTheWriterThreadExitsThreeAsSerial) {
-  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
   for (const char* depth : {"0", "1", "3"}) {
     const fs::path dir = ScratchDir(std::string("disk_full_") + depth);
-    fs::create_directories(dir / "frames");
+    testing::TinyDisk disk(dir / "frames", "size=4m,nr_inodes=3");
+    if (!disk.mounted()) GTEST_SKIP() << disk.why;
     const std::string frame = (dir / "frames/iso_00002.png").string();
-    const RunResult r = RunUnfurlAfter("ln -s /dev/full " + frame + ".tmp-$$",
-                                       "render scenes/six_bar.toml --size 160x90 --frames 6 --pipeline-depth " +
-                                           std::string(depth) + " --out " + dir.string());
+    // --quiet: no progress line on stderr, however slow the machine
+    const RunResult r = RunUnfurl("render scenes/six_bar.toml --size 160x90 --frames 6 --quiet --pipeline-depth " +
+                                  std::string(depth) + " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 3) << depth << ": " << r.err;
     EXPECT_EQ(r.err, frame + ": error: No space left on device\n") << depth;
     EXPECT_TRUE(fs::exists(dir / "frames/iso_00001.png")) << depth;

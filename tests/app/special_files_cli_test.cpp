@@ -188,8 +188,9 @@ TEST(SpecialFilesCliTest, AFifoInsideAnOutputFolderIsNeverReplaced) {
 
 TEST(SpecialFilesCliTest, AFolderThatCannotBeMadeForWantOfSpaceIsExit3) {
   const fs::path dir = ScratchDir("special_full");
-  testing::TinyFullDisk disk(dir / "disk");
+  testing::TinyDisk disk(dir / "disk", "size=64k,nr_inodes=8");
   if (!disk.mounted()) GTEST_SKIP() << disk.why;
+  disk.Fill();
   const fs::path folder = dir / "disk" / "results";
   const testing::RunResult r = RunUnfurl(Solve((folder / "six_bar.csv").string()));
   EXPECT_EQ(r.exit_code, 3);

@@ -178,8 +178,9 @@ TEST(SpecialFilesTest, OutputFolderRefusesAFifoAtAFramesName) {
 
 TEST(SpecialFilesTest, AFullDiskIsAMachineFailureForFilesAndFolders) {
   const fs::path dir = Scratch("full");
-  testing::TinyFullDisk disk(dir / "disk");
+  testing::TinyDisk disk(dir / "disk", "size=64k,nr_inodes=8");
   if (!disk.mounted()) GTEST_SKIP() << disk.why;
+  disk.Fill();
   const std::string file = (dir / "disk" / "a.bin").string();
   try {
     WriteFileAtomically(file, std::vector<std::uint8_t>(100, 7));
