@@ -47,6 +47,16 @@ TEST(SpecialFilesCliTest, ACharacterDeviceIsWrittenThroughNotReplaced) {
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
 }
 
+TEST(SpecialFilesCliTest, ADeviceThatIsFullIsAMachineFailure) {
+  // a private copy of /dev/full: every write ENOSPC, which is exit 3, and the node stays
+  const fs::path dir = ScratchDir("special_full_device");
+  ASSERT_EQ(::mknod((dir / "full").c_str(), S_IFCHR | 0666, makedev(1, 7)), 0) << "mknod needs root";
+  const testing::RunResult r = RunUnfurl(Solve((dir / "full").string()));
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.err, (dir / "full").string() + ": error: No space left on device\n");
+  EXPECT_TRUE(fs::is_character_file(fs::symlink_status(dir / "full")));
+}
+
 TEST(SpecialFilesCliTest, AFifoWithAReaderGetsTheCsv) {
   const fs::path dir = ScratchDir("special_fifo");
   const fs::path fifo = dir / "csv";
