@@ -61,13 +61,14 @@ TEST(SpecialFilesCliTest, AFifoWithAReaderGetsTheCsv) {
   const fs::path dir = ScratchDir("special_fifo");
   const fs::path fifo = dir / "csv";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
-  // the reader never blocks: it opens non-blocking and reads until unfurl has exited and the
-  // FIFO is drained (so a writer that replaced the FIFO leaves it with nothing, not hanging)
+  // the reader never blocks: it is open (non-blocking) before unfurl starts, and reads until
+  // unfurl has exited and the FIFO is drained (so a writer that replaced the FIFO leaves it with
+  // nothing, not hanging)
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
   std::atomic<bool> finished{false};
   std::string got;
   std::thread reader([&] {
-    const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
-    if (fd < 0) return;
     char buffer[65536];
     for (;;) {
       const bool done = finished.load();
