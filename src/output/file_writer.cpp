@@ -179,9 +179,9 @@ void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t
   // rename only over a regular file or nothing. Where nothing is there, RENAME_NOREPLACE closes
   // the race with a FIFO or link made meanwhile. Over a regular file a residual race remains
   // between the lstat and the rename (no system call renames "only over a regular file"): another
-  // process of the same user would have to swap a node in at that instant, and even then rename
-  // only unlinks that name: it never writes through a device, FIFO or link. The folder's lock
-  // keeps unfurl's own runs apart.
+  // process with write access to the folder would have to swap a node in at that instant, and even
+  // then rename only unlinks that name: it never writes through a device, FIFO or link, and the
+  // device itself is untouched. unfurl's own runs into one folder are kept apart by its lock.
   for (int attempt = 0;; ++attempt) {
     bool replacing = false;
     try {
