@@ -72,3 +72,8 @@ add_dependencies(cli_messages_test unfurl)
 # render-folder mistakes that need a render first: a damaged frame to assemble, --compare without frame 0
 unfurl_test(render_messages_gl_test render_messages_gl_test.cpp unfurl_core)
 add_dependencies(render_messages_gl_test unfurl)
+# single output files a user names that are devices, FIFOs, links, folders or `-`; a full disk
+unfurl_test(special_files_cli_test special_files_cli_test.cpp unfurl_core)
+add_dependencies(special_files_cli_test unfurl)
+unfurl_test(special_files_gl_test special_files_gl_test.cpp unfurl_core)
+add_dependencies(special_files_gl_test unfurl)
