@@ -28,6 +28,7 @@
 #include "app/scene_sampling.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
+#include "core/count_text.h"
 #include "core/error.h"
 #include "core/suggest.h"
 #include "image/diff.h"
@@ -307,7 +308,7 @@ void PrintStats(const StageTimes& gl, const FramePipeline::Times& writer, int fr
                                                    {"PNG encode", writer.encode_s},    {"write", writer.write_s}};
   double sum = 0.0;
   for (const auto& stage : stages) sum += stage.second;
-  std::fprintf(stderr, "stats: %d frames and %d drawn in all (figures included); %s\n", frames, gl.drawn,
+  std::fprintf(stderr, "stats: %s and %d drawn in all (figures included); %s\n", CountText(frames, "frame").c_str(), gl.drawn,
                pipelined ? "PNG encode and write on a second thread, beside the GL thread" : "one thread");
   std::fprintf(stderr, "  %-18s %9s %9s %7s\n", "stage", "total s", "ms/frame", "share");
   for (const auto& stage : stages) {
@@ -363,8 +364,9 @@ void PrintReflectorReport(const SceneDesc& scene, const AntennaAnimation& animat
   settings.aperture_efficiency = scene.reflector.aperture_efficiency.value;
   const SurfaceAccuracyReport report = ReportSurfaceAccuracy(reflector.deployed_drawn(), reflector.design(), settings);
   if (reflector.bound_gore()) {
-    std::printf("  reflector: the gore of %s on every gore, %zu vertices, at most %s mm off the gores' surface\n",
-                scene.reflector.gore_file.value.c_str(), reflector.bound_gore()->mesh.vertex_count(),
+    std::printf("  reflector: the gore of %s on every gore, %s, at most %s mm off the gores' surface\n",
+                scene.reflector.gore_file.value.c_str(),
+                CountText(reflector.bound_gore()->mesh.vertex_count(), "vertex", "vertices").c_str(),
                 Fixed(reflector.bound_gore()->max_offset_mm, 3).c_str());
   }
   std::fputs(FormatSurfaceAccuracyReport(report).c_str(), stdout);
@@ -375,8 +377,8 @@ void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animatio
   const ReleaseResult& release = *animation.release();
   const ReleaseFixture& fixture = animation.release_fixture();
   const SpringFigures spring = TorsionSpringRate(fixture.ribs.front().spring);
-  std::printf("%s: ok: %d ribs, %zu parts, %zu view%s\n", scene.path.c_str(), scene.layout.ribs.value,
-              scene.parts.size(), scene.views.size(), scene.views.size() == 1 ? "" : "s");
+  std::printf("%s: ok: %s, %s, %s\n", scene.path.c_str(), CountText(scene.layout.ribs.value, "rib").c_str(),
+              CountText(scene.parts.size(), "part").c_str(), CountText(scene.views.size(), "view").c_str());
   std::printf("  spring: C = %s, %s active turns, k = %s N mm/rad (%s N mm/deg)\n",
               Fixed(spring.spring_index, 3).c_str(), Fixed(spring.active_turns, 4).c_str(),
               Fixed(spring.rate_Nmm_rad, 2).c_str(), Fixed(spring.rate_Nmm_rad * kDeg, 3).c_str());
@@ -402,11 +404,11 @@ void PrintReleaseReport(const SceneDesc& scene, const AntennaAnimation& animatio
   }
   double peak = 0;
   for (double p : release.peak_rope_N) peak = std::max(peak, p);
-  std::printf("  release at t = %s s; %d of %zu ribs latched, the last at t = %s s; peak rope tension %s N\n",
-              Fixed(fixture.settings.t_release_s, 3).c_str(), latched, fixture.ribs.size(),
+  std::printf("  release at t = %s s; %d of %s latched, the last at t = %s s; peak rope tension %s N\n",
+              Fixed(fixture.settings.t_release_s, 3).c_str(), latched, CountText(fixture.ribs.size(), "rib").c_str(),
               Fixed(last_latch, 3).c_str(), Fixed(peak, 3).c_str());
-  std::printf("  %zu events, %d steps (%d rejected)\n", release.events.size(), release.steps_accepted,
-              release.steps_rejected);
+  std::printf("  %s, %s (%d rejected)\n", CountText(release.events.size(), "event").c_str(),
+              CountText(release.steps_accepted, "step").c_str(), release.steps_rejected);
   PrintReflectorReport(scene, animation);
 }
 
@@ -420,7 +422,7 @@ int WriteCsv(const ParsedArgs& parsed, const std::string& csv) {
   const fs::path parent = fs::path(path).parent_path();
   if (!parent.empty()) CreateDirectories(parent.string());
   WriteFileAtomically(path, std::vector<std::uint8_t>(csv.begin(), csv.end()));
-  std::printf("%s: %ld samples\n", path.c_str(), static_cast<long>(std::count(csv.begin(), csv.end(), '\n')) - 1);
+  std::printf("%s: %s\n", path.c_str(), CountText(std::count(csv.begin(), csv.end(), '\n') - 1, "sample").c_str());
   return 0;
 }
 
@@ -480,7 +482,7 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
 // manifest again with them. No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
 // message, exit 3, the frames and their manifest kept.
 void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, int frames, double fps,
-                VideoFormat format, const std::vector<std::pair<std::string, std::string>>& fields) {
+                VideoFormat format, const std::vector<std::pair<std::string, std::string>>& fields, bool quiet = false) {
   const std::string ffmpeg = FindFfmpeg();
   if (ffmpeg.empty()) {
     Warn(SourceLoc{}, "ffmpeg is not installed (Debian: ffmpeg): no video made; the frames are in " + out->root() +
@@ -500,7 +502,10 @@ void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, i
     out->Write(path, bytes,
                JsonFields({{"kind", JsonString("video")}, {"view", JsonString(name)},
                            {"frames", std::to_string(frames)}, {"fps", JsonNumber(fps)}}));
-    std::printf("%s/%s: %d frames at %s frames/s\n", out->root().c_str(), path.c_str(), frames, JsonNumber(fps).c_str());
+    if (!quiet) {
+      std::printf("%s/%s: %s at %s frames/s\n", out->root().c_str(), path.c_str(), CountText(frames, "frame").c_str(),
+                  JsonNumber(fps).c_str());
+    }
   }
   out->WriteManifest(fields);
 }
@@ -610,7 +615,7 @@ int RunRender(const std::vector<std::string>& args) {
   // thread (the serial reference), 1 or more lets that many frames wait for the writer thread
   // --compare GOLDEN_DIR and its tolerances are taken out first (golden.h); the rest as before
   std::vector<std::string> render_args = args;
-  const GoldenRequest golden = TakeGoldenOptions(&render_args);
+  GoldenRequest golden = TakeGoldenOptions(&render_args);
   const ParsedArgs parsed = ParseArgs(render_args,
                                       {{"--out", true, ""},
                                        {"--size", true, ""},
@@ -629,6 +634,9 @@ int RunRender(const std::vector<std::string>& args) {
                                        {"--pipeline-depth", true, ""}},
                                       "render");
   if (WantsHelp(parsed, kRenderHelp)) return 0;
+  // --quiet: nothing on stdout or stderr for a run that succeeds; warnings and errors still on stderr
+  const bool quiet = parsed.Has("--quiet");
+  golden.quiet = quiet;
 
   // every input is read and checked before the first file is written
   const SceneDesc scene = LoadScene(SceneArgument(parsed, "render", true));
@@ -682,8 +690,7 @@ int RunRender(const std::vector<std::string>& args) {
   const int frames = sel.count;
   const double video_fps = fps > 0 ? fps : (duration_s > 0 && frames > 1 ? (frames - 1) / duration_s : 24.0);
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : scene.render.video.value;
-  const bool want_video = video_name != "none";
-  const VideoFormat video_format = want_video ? ParseVideoFormat("--video", video_name) : VideoFormat::kMp4;
+  const std::optional<VideoFormat> video_format = ParseVideoFormat("--video", video_name);  // none: no video
   const std::string scene_sha256 = Sha256Hex(ReadFileBytes(scene.path));
   const std::string size_text = std::to_string(options.width) + "x" + std::to_string(options.height);
 
@@ -729,7 +736,7 @@ int RunRender(const std::vector<std::string>& args) {
   std::copy_if(views.begin(), views.end(), std::back_inserter(animated),
                [](const ViewDesc& v) { return !v.figures_only.value; });
   const int selected = sel.selected() * static_cast<int>(animated.size() + composites.size());
-  Progress progress(out.root(), selected, parsed.Has("--quiet") ? ProgressMode::kQuiet : ProgressMode::kAuto);
+  Progress progress(out.root(), selected, quiet ? ProgressMode::kQuiet : ProgressMode::kAuto);
   int submitted = 0, written_new = 0;
   const std::chrono::steady_clock::time_point loop_start = std::chrono::steady_clock::now();
   // the GL thread renders frame i + 1 while the writer thread encodes and writes frame i
@@ -869,34 +876,35 @@ int RunRender(const std::vector<std::string>& args) {
   out.WriteManifest(fields);
   if (stop.requested()) {
     std::fprintf(stderr,
-                 "%s: stopped: %d frames written this run, each complete and in manifest.json; add --resume to the "
+                 "%s: stopped: %s written this run, each complete and in manifest.json; add --resume to the "
                  "same command to finish\n",
-                 out.root().c_str(), written_new);
+                 out.root().c_str(), CountText(written_new, "frame").c_str());
     return 130;  // 128 + SIGINT, as shells report an interrupted command
   }
-  const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
-                                                         (named_figures == 1 ? "" : "s");
-  const std::string composites_text =
-      composites.empty() ? "" : ", " + std::to_string(composites.size()) + " composite" + (composites.size() == 1 ? "" : "s");
-  if (animated.empty() && !composites.empty()) {
+  const std::string named = named_figures == 0 ? "" : ", " + CountText(named_figures, "named figure");
+  const std::string composites_text = composites.empty() ? "" : ", " + CountText(composites.size(), "composite");
+  const std::string views_text = CountText(animated.size(), "view");
+  if (quiet) {
+    // the summary is success's news: --quiet says nothing
+  } else if (animated.empty() && !composites.empty()) {
     // a composite alone (--view chose one)
-    std::printf("%s: %d%s frames (%s, %s) and manifest.json\n", out.root().c_str(),
-                sel.whole() ? frames : sel.selected(), sel.whole() ? "" : (" of " + std::to_string(frames)).c_str(),
-                composites_text.c_str() + 2, size_text.c_str());
+    std::printf("%s: %d%s %s (%s, %s) and manifest.json\n", out.root().c_str(), sel.whole() ? frames : sel.selected(),
+                sel.whole() ? "" : (" of " + std::to_string(frames)).c_str(),
+                Noun(sel.whole() ? frames : sel.selected(), "frame").c_str(), composites_text.c_str() + 2,
+                size_text.c_str());
   } else if (animated.empty()) {
     // figures_only views alone (--view chose one): their figures, no frames
-    std::printf("%s: %d named figure%s (%zu figures_only view%s, %s) and manifest.json\n", out.root().c_str(),
-                named_figures, named_figures == 1 ? "" : "s", views.size(), views.size() == 1 ? "" : "s",
+    std::printf("%s: %s (%s, %s) and manifest.json\n", out.root().c_str(),
+                CountText(named_figures, "named figure").c_str(), CountText(views.size(), "figures_only view").c_str(),
                 size_text.c_str());
   } else if (sel.whole()) {
-    std::printf("%s: %d frames and 3 figures per view (%zu view%s%s, %s)%s and manifest.json\n", out.root().c_str(),
-                frames, animated.size(), animated.size() == 1 ? "" : "s", composites_text.c_str(), size_text.c_str(),
+    std::printf("%s: %s and 3 figures per view (%s%s, %s)%s and manifest.json\n", out.root().c_str(),
+                CountText(frames, "frame").c_str(), views_text.c_str(), composites_text.c_str(), size_text.c_str(),
                 named.c_str());
   } else {
-    std::printf("%s: %d of %d frames per view (%s; %zu view%s%s, %s)%s%s and manifest.json\n", out.root().c_str(),
-                sel.selected(), frames, sel.spec.c_str(), animated.size(), animated.size() == 1 ? "" : "s",
-                composites_text.c_str(), size_text.c_str(), sel.owns_figures() ? ", 3 figures per view" : "",
-                named.c_str());
+    std::printf("%s: %d of %s per view (%s; %s%s, %s)%s%s and manifest.json\n", out.root().c_str(), sel.selected(),
+                CountText(frames, "frame").c_str(), sel.spec.c_str(), views_text.c_str(), composites_text.c_str(),
+                size_text.c_str(), sel.owns_figures() ? ", 3 figures per view" : "", named.c_str());
   }
   if (parsed.Has("--stats")) {
     PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(animated.size() + composites.size()),
@@ -907,8 +915,8 @@ int RunRender(const std::vector<std::string>& args) {
   for (const ViewDesc& view : animated) names.push_back(view.name.value);
   for (const auto& c : composites) names.push_back(c.first->name.value);
   if (sel.whole() && !names.empty()) WriteContactSheet(&out, names, frames, fields);
-  if (sel.whole() && want_video && frames > 1 && !names.empty()) {
-    MakeVideos(&out, names, frames, video_fps, video_format, fields);
+  if (sel.whole() && video_format && frames > 1 && !names.empty()) {
+    MakeVideos(&out, names, frames, video_fps, *video_format, fields, quiet);
   }
   if (golden.requested()) {
     std::vector<std::string> figure_paths;
@@ -1069,7 +1077,7 @@ int RunCheck(const std::vector<std::string>& args) {
     if (mobility.mobility != scene.ring.mobility.value) {
       throw InputError(scene.ring.mobility.loc,
                        "the seven-bar ring's Jacobian has rank " + std::to_string(mobility.rank_without_drivers) +
-                           " of " + std::to_string(mobility.coordinates) + " coordinates: mobility " +
+                           " of " + CountText(mobility.coordinates, "coordinate") + ": mobility " +
                            std::to_string(mobility.mobility) + ", not the " +
                            std::to_string(scene.ring.mobility.value) + " the scene expects");
     }
@@ -1077,9 +1085,9 @@ int RunCheck(const std::vector<std::string>& args) {
     for (const RingSample& sample : run.samples) {
       for (double lag : sample.out_of_step_deg) spread = std::max(spread, std::abs(lag));
     }
-    ring_report = "  seven-bar ring: " + std::to_string(scene.layout.ribs.value) + " loops, " +
-                  std::to_string(mobility.coordinates) + " coordinates, " +
-                  std::to_string(mobility.constraint_rows) + " joint equations: Kutzbach " +
+    ring_report = "  seven-bar ring: " + CountText(scene.layout.ribs.value, "loop") + ", " +
+                  CountText(mobility.coordinates, "coordinate") + ", " +
+                  CountText(mobility.constraint_rows, "joint equation") + ": Kutzbach " +
                   std::to_string(mobility.kutzbach) + ", rank " + std::to_string(mobility.rank_without_drivers) +
                   ", mobility " + std::to_string(mobility.mobility) + " (" +
                   std::to_string(mobility.redundant_constraints) + " redundant)\n" +
@@ -1088,9 +1096,9 @@ int RunCheck(const std::vector<std::string>& args) {
                   Fixed(spread, 6) + " deg" +
                   (scene.ring.perturbations.empty() ? "" : " (perturbed, the ring opened at rib 0)") + "\n";
   }
-  std::printf("%s: ok: %d ribs, %zu parts (%zu triangles drawn), %zu view%s\n", scene.path.c_str(),
-              scene.layout.ribs.value, scene.parts.size(), triangles, scene.views.size(),
-              scene.views.size() == 1 ? "" : "s");
+  std::printf("%s: ok: %s, %s (%s drawn), %s\n", scene.path.c_str(), CountText(scene.layout.ribs.value, "rib").c_str(),
+              CountText(scene.parts.size(), "part").c_str(), CountText(triangles, "triangle").c_str(),
+              CountText(scene.views.size(), "view").c_str());
   const DriveDesc& drive = scene.drive;
   const bool shaped = drive.profile.value != "constant" || drive.hold_stowed_s.value > 0 || drive.hold_deployed_s.value > 0;
   const std::string shape = !shaped ? std::string()
@@ -1182,7 +1190,8 @@ int RunPlot(const std::vector<std::string>& args) {
   OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
   for (const PlotFile& f : files) out.Write(f.path, f.bytes, f.meta);
   out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
-  std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(), count);
+  std::printf("%s: %s (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(),
+              CountText(count, "plot").c_str());
   return 0;
 }
 
@@ -1204,8 +1213,8 @@ int RunAssets(const std::vector<std::string>& args) {
     const std::string path = (fs::path(dir) / (part.file_stem + ".glb")).string();
     const std::vector<std::uint8_t> bytes = ExportGlb(part.mesh);
     WriteFileAtomically(path, bytes);
-    std::printf("%s: %zu triangles, %zu bytes (body %s)\n", path.c_str(), part.mesh.triangle_count(),
-                bytes.size(), part.body.c_str());
+    std::printf("%s: %s, %s (body %s)\n", path.c_str(), CountText(part.mesh.triangle_count(), "triangle").c_str(),
+                CountText(bytes.size(), "byte").c_str(), part.body.c_str());
   }
   return 0;
 }
@@ -1225,6 +1234,7 @@ int RunAssemble(const std::vector<std::string>& args) {
   if (parsed.positional.empty()) throw InputError("'unfurl assemble' needs the render folders to merge");
   if (!parsed.Has("--out")) throw InputError("'unfurl assemble' needs --out DIR");
   const std::string out_dir = parsed.Get("--out");
+  if (parsed.Has("--video")) ParseVideoFormat("--video", parsed.Get("--video"));  // checked before any file is written
 
   struct Part {
     std::string dir;
@@ -1293,8 +1303,8 @@ int RunAssemble(const std::vector<std::string>& args) {
       const std::string path = "frames/" + FrameName(view, i);
       const bool found = std::any_of(sources.begin(), sources.end(), [&](const Source& s) { return s.entry.path == path; });
       if (!found) {
-        throw InputError(path + " is in none of the " + std::to_string(parts.size()) +
-                         " folders: a shard or range is missing (each view has " + std::to_string(frames) + " frames)");
+        throw InputError(path + " is in none of the " + CountText(parts.size(), "folder") +
+                         ": a shard or range is missing (each view has " + CountText(frames, "frame") + ")");
       }
     }
   }
@@ -1313,14 +1323,15 @@ int RunAssemble(const std::vector<std::string>& args) {
     if (field.first != "selection") fields.push_back(field);
   }
   out.WriteManifest(fields);
-  std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
-              sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
+  std::printf("%s: %s from %s (%s, %s each) and manifest.json\n", out.root().c_str(),
+              CountText(sources.size(), "file").c_str(), CountText(parts.size(), "folder").c_str(),
+              CountText(views.size(), "view").c_str(), CountText(frames, "frame").c_str());
   WriteContactSheet(&out, views, frames, fields);
   const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);
-  if (video_name != "none" && frames > 1) {
-    const VideoFormat format = ParseVideoFormat("--video", video_name);
-    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format, fields);
+  const std::optional<VideoFormat> format = ParseVideoFormat("--video", video_name);
+  if (format && frames > 1) {
+    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), *format, fields);
   }
   return 0;
 }

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <system_error>
 
 #include "app/cli.h"
 #include "app/commands.h"
 #include "app/diff_report.h"
+#include "core/count_text.h"
 #include "core/error.h"
 #include "image/png.h"
 #include "output/file_writer.h"
@@ -36,9 +38,10 @@ const char kDiffHelp[] =
     "                     a viewer sees, and what idiff compares), or every channel as stored\n"
     "Outputs: a summary line per pair on stdout (--json: one JSON document instead);\n"
     "--diff-image D.png (two files) the differences in red over a faded copy of A; --report DIR\n"
-    "an HTML report with each failing pair and its diff picture (folders: default diff_report/).\n"
+    "an HTML report with each failing pair and its diff picture (written only when asked for).\n"
     "Exit 0 same within tolerance (or warnings only), 1 different, 2 unreadable, different sizes\n"
-    "(two files) or bad options.\n";
+    "(two files) or bad options. In folders an unreadable PNG is its pair's error (on stderr, in\n"
+    "the summary, JSON and report); the rest are compared, and the exit is 2.\n";
 
 // the PNGs under dir, by path relative to it ('/'-separated), sorted; the report folder is skipped
 std::vector<std::string> PngsUnder(const std::string& dir, const fs::path& skip) {
@@ -62,6 +65,20 @@ std::vector<std::string> PngsUnder(const std::string& dir, const fs::path& skip)
   return names;
 }
 
+// One file of a folder pair, read; an unreadable one (not a PNG, corrupt, cannot be opened) is that
+// pair's error, not the end of the comparison: its one-line message goes to stderr now and into
+// `why` ("b/x.png: not a PNG file") for the summary, JSON and report. The one catch outside main(),
+// so that one bad file among many still lets the rest be compared.
+std::optional<Image> ReadPair(const std::string& path, std::string* why) {
+  try {
+    return ReadPng(path);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    *why += (why->empty() ? "" : "; ") + e.loc().ToString() + ": " + e.message();
+    return std::nullopt;
+  }
+}
+
 std::vector<DiffEntry> CompareFolders(const std::string& dir_a, const std::string& dir_b, const DiffOptions& options,
                                       const fs::path& skip) {
   const std::vector<std::string> a = PngsUnder(dir_a, skip);
@@ -76,17 +93,24 @@ std::vector<DiffEntry> CompareFolders(const std::string& dir_a, const std::strin
     const std::string path_b = (fs::path(dir_b) / name).string();
     const bool in_a = std::binary_search(a.begin(), a.end(), name);
     const bool in_b = std::binary_search(b.begin(), b.end(), name);
-    if (in_a && in_b) {
-      entries.push_back(CompareEntry(name, path_a, ReadPng(path_a), path_b, ReadPng(path_b), options));
+    std::string why;
+    const std::optional<Image> a_image = in_a ? ReadPair(path_a, &why) : std::nullopt;
+    const std::optional<Image> b_image = in_b ? ReadPair(path_b, &why) : std::nullopt;
+    if (in_a && in_b && a_image && b_image) {
+      entries.push_back(CompareEntry(name, path_a, *a_image, path_b, *b_image, options));
       continue;
     }
-    // a file in one folder only: a failure, shown in the report as it is (and checked readable)
+    // a file in one folder only: a failure, shown in the report as it is; an unreadable file: its
+    // pair's error, the readable one of the pair shown
     DiffEntry e;
     e.name = name;
-    e.kind = in_a ? DiffEntry::Kind::kMissing : DiffEntry::Kind::kExtra;
-    const std::string& path = in_a ? path_a : path_b;
-    (in_a ? e.path_a : e.path_b) = path;
-    (in_a ? e.png_a : e.png_b) = EncodePng(ReadPng(path));
+    e.kind = !why.empty() ? DiffEntry::Kind::kUnreadable : in_a ? DiffEntry::Kind::kMissing : DiffEntry::Kind::kExtra;
+    if (in_a) e.path_a = path_a;
+    if (in_b) e.path_b = path_b;
+    if (!why.empty() && !(in_a && in_b)) why = "only in " + (in_a ? path_a : path_b) + ", and " + why;
+    e.note = why;
+    if (a_image) e.png_a = EncodePng(*a_image);
+    if (b_image) e.png_b = EncodePng(*b_image);
     entries.push_back(std::move(e));
   }
   return entries;
@@ -120,8 +144,7 @@ int RunDiff(const std::vector<std::string>& args) {
     if (parsed.Has("--diff-image")) {
       throw InputError("--diff-image is for two files; with folders the diff pictures go in the --report folder");
     }
-    if (report.empty()) report = "diff_report";
-    entries = CompareFolders(path_a, path_b, options, fs::weakly_canonical(report, ec));
+    entries = CompareFolders(path_a, path_b, options, report.empty() ? fs::path() : fs::weakly_canonical(report, ec));
   } else {
     const Image a = ReadPng(path_a);
     const Image b = ReadPng(path_b);
@@ -149,10 +172,17 @@ int RunDiff(const std::vector<std::string>& args) {
       if (e.failed() || e.warned()) std::printf("%s\n", EntryLine(e, options).c_str());
       failed += e.failed() ? 1 : 0;
     }
-    std::printf("%s: %zu images compared, %lld failing; report %s\n",
-                verdict == DiffVerdict::kFail ? "FAIL" : verdict == DiffVerdict::kWarn ? "WARN" : "PASS", entries.size(),
-                failed, (fs::path(report) / "index.html").string().c_str());
+    const long long unreadable = UnreadableCount(entries);
+    const char* word = unreadable > 0                    ? "ERROR"
+                       : verdict == DiffVerdict::kFail ? "FAIL"
+                       : verdict == DiffVerdict::kWarn ? "WARN"
+                                                       : "PASS";
+    std::printf("%s: %s compared, %lld failing%s%s\n", word, CountText(static_cast<long long>(entries.size()), "image").c_str(),
+                failed, unreadable > 0 ? (" (" + std::to_string(unreadable) + " unreadable)").c_str() : "",
+                report.empty() ? "" : ("; report " + (fs::path(report) / "index.html").string()).c_str());
   }
+  // an unreadable image is bad input: it wins over a difference
+  if (UnreadableCount(entries) > 0) return 2;
   return verdict == DiffVerdict::kFail ? 1 : 0;
 }
 

@@ -1,11 +1,13 @@
 // Tolerance options, set comparisons, the HTML report and the JSON result of image diffs.
 #include "app/diff_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <system_error>
 
+#include "core/count_text.h"
 #include "core/error.h"
 #include "image/png.h"
 #include "output/file_writer.h"
@@ -31,11 +33,19 @@ const char* KindName(DiffEntry::Kind kind) {
     case DiffEntry::Kind::kSizeMismatch: return "size mismatch";
     case DiffEntry::Kind::kMissing: return "missing";
     case DiffEntry::Kind::kExtra: return "extra";
+    case DiffEntry::Kind::kUnreadable: return "unreadable";
   }
   return "compared";
 }
 
-const char* EntryStatus(const DiffEntry& e) { return e.failed() ? "fail" : e.warned() ? "warn" : "pass"; }
+const char* EntryStatus(const DiffEntry& e) {
+  return e.unreadable() ? "error" : e.failed() ? "fail" : e.warned() ? "warn" : "pass";
+}
+
+// the set's result: "error" where an image could not be read, else the verdict's name
+std::string ResultName(const std::vector<DiffEntry>& entries) {
+  return UnreadableCount(entries) > 0 ? "error" : VerdictName(OverallVerdict(entries));
+}
 
 }  // namespace
 
@@ -115,6 +125,7 @@ std::string EntryLine(const DiffEntry& e, const DiffOptions& options) {
     case DiffEntry::Kind::kSizeMismatch: return "FAIL " + e.name + ": " + e.note;
     case DiffEntry::Kind::kMissing: return "MISSING " + e.name + ": only in " + e.path_a + (e.note.empty() ? "" : " (" + e.note + ")");
     case DiffEntry::Kind::kExtra: return "EXTRA " + e.name + ": only in " + e.path_b + (e.note.empty() ? "" : " (" + e.note + ")");
+    case DiffEntry::Kind::kUnreadable: return "ERROR " + e.name + ": " + e.note;
   }
   return e.name;
 }
@@ -126,6 +137,10 @@ DiffVerdict OverallVerdict(const std::vector<DiffEntry>& entries) {
     if (e.warned()) v = DiffVerdict::kWarn;
   }
   return v;
+}
+
+long long UnreadableCount(const std::vector<DiffEntry>& entries) {
+  return std::count_if(entries.begin(), entries.end(), [](const DiffEntry& e) { return e.unreadable(); });
 }
 
 std::string HtmlEscape(const std::string& text) {
@@ -144,7 +159,7 @@ std::string HtmlEscape(const std::string& text) {
 }
 
 std::string DiffJson(const std::vector<DiffEntry>& entries, const DiffOptions& o) {
-  std::string json = "{\n  \"result\": " + JsonString(VerdictName(OverallVerdict(entries))) + ",\n";
+  std::string json = "{\n  \"result\": " + JsonString(ResultName(entries)) + ",\n";
   json += "  \"options\": {" +
           JsonFields({{"mode", JsonString(o.perceptual ? "perceptual" : "numeric")},
                       {"fail", Number(o.fail)},
@@ -194,18 +209,20 @@ void WriteHtmlReport(const std::string& report_dir, const std::string& title, co
   CreateDirectories(images.string());
   long long failed = 0, warned = 0;
   for (const DiffEntry& e : entries) failed += e.failed() ? 1 : 0, warned += e.warned() ? 1 : 0;
+  const long long unreadable = UnreadableCount(entries);
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + HtmlEscape(title) +
       "</title>\n<style>\n"
       "body { font-family: sans-serif; margin: 1.5em; }\n"
       "table { border-collapse: collapse; }\n"
       "td, th { border: 1px solid #bbb; padding: 0.2em 0.5em; text-align: left; vertical-align: top; }\n"
-      ".fail { color: #b00; font-weight: bold; } .warn { color: #b60; } .pass { color: #070; }\n"
+      ".fail, .error { color: #b00; font-weight: bold; } .warn { color: #b60; } .pass { color: #070; }\n"
       "figure { display: inline-block; margin: 0.3em; } img { max-width: 640px; border: 1px solid #888; }\n"
       "</style>\n</head>\n<body>\n<h1>" + HtmlEscape(title) + "</h1>\n<p>A: " + HtmlEscape(label_a) +
-      "<br>B: " + HtmlEscape(label_b) + "</p>\n<p class=\"" + VerdictName(OverallVerdict(entries)) + "\">" +
-      std::to_string(entries.size()) + " images: " + std::to_string(failed) + " failing, " +
-      std::to_string(warned) + " with warnings</p>\n";
+      "<br>B: " + HtmlEscape(label_b) + "</p>\n<p class=\"" + ResultName(entries) + "\">" +
+      CountText(static_cast<long long>(entries.size()), "image") + ": " + std::to_string(failed) + " failing, " +
+      std::to_string(warned) + " with warnings" + (unreadable > 0 ? ", " + std::to_string(unreadable) + " unreadable" : "") +
+      "</p>\n";
   html += "<table>\n<tr><th>image</th><th>status</th><th>result</th></tr>\n";
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const DiffEntry& e = entries[i];

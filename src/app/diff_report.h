@@ -25,6 +25,7 @@ struct DiffEntry {
     kSizeMismatch,  // both present, sizes differ: a failure
     kMissing,       // in A (the reference) only: a failure
     kExtra,         // in B only: a failure
+    kUnreadable,    // a file of the pair cannot be read as a PNG: bad input (note says why)
   };
   std::string name;
   Kind kind = Kind::kCompared;
@@ -36,6 +37,7 @@ struct DiffEntry {
 
   bool failed() const { return kind != Kind::kCompared || result.verdict == DiffVerdict::kFail; }
   bool warned() const { return kind == Kind::kCompared && result.verdict == DiffVerdict::kWarn; }
+  bool unreadable() const { return kind == Kind::kUnreadable; }
 };
 
 // Compares two decoded images into an entry (of the same size or not) and keeps the PNGs the
@@ -43,7 +45,8 @@ struct DiffEntry {
 DiffEntry CompareEntry(const std::string& name, const std::string& path_a, const Image& a,
                        const std::string& path_b, const Image& b, const DiffOptions& options);
 
-// The one-line text of an entry: "FAIL figures/x.png: 12 of ... ", "MISSING x.png (in A only)".
+// The one-line text of an entry: "FAIL figures/x.png: 12 of ... ", "MISSING x.png (in A only)",
+// "ERROR x.png: b/x.png: not a PNG file".
 std::string EntryLine(const DiffEntry& entry, const DiffOptions& options);
 
 // Writes report_dir/index.html and the images it shows under report_dir/images/ (copies, so the
@@ -53,11 +56,15 @@ std::string EntryLine(const DiffEntry& entry, const DiffOptions& options);
 void WriteHtmlReport(const std::string& report_dir, const std::string& title, const std::string& label_a,
                      const std::string& label_b, const std::vector<DiffEntry>& entries, const DiffOptions& options);
 
-// The machine-readable result: {"result": "pass"|"warn"|"fail", "options": {...}, "entries": [...]}.
+// The machine-readable result: {"result": "pass"|"warn"|"fail"|"error", "options": {...}, "entries": [...]};
+// "error" (and an entry's "status": "error") where an image could not be read.
 std::string DiffJson(const std::vector<DiffEntry>& entries, const DiffOptions& options);
 
-// The worst verdict of the entries.
+// The worst verdict of the entries (an unreadable one fails).
 DiffVerdict OverallVerdict(const std::vector<DiffEntry>& entries);
+
+// How many entries could not be read.
+long long UnreadableCount(const std::vector<DiffEntry>& entries);
 
 // &, <, >, " and ' as HTML entities.
 std::string HtmlEscape(const std::string& text);

@@ -11,6 +11,7 @@
 
 #include "app/cli.h"
 #include "app/diff_report.h"
+#include "core/count_text.h"
 #include "core/error.h"
 #include "image/png.h"
 #include "output/file_writer.h"
@@ -220,14 +221,14 @@ int CompareWithGolden(const GoldenRequest& request, const std::string& out_root,
     for (const Update& u : updates) {
       WriteFileAtomically((fs::path(golden) / u.name).string(), EncodePng(ReadPng(u.figure), small));
       records[u.name] = {UNFURL_VERSION, renderer, size};
-      std::printf("golden: wrote %s\n", (fs::path(golden) / u.name).string().c_str());
+      if (!request.quiet) std::printf("golden: wrote %s\n", (fs::path(golden) / u.name).string().c_str());
     }
     for (const std::string& r : orphans) {
       std::error_code ec;
       fs::remove(fs::path(golden) / r, ec);
       if (ec) throw InputError(SourceLoc{(fs::path(golden) / r).string(), 0, 0}, "cannot remove: " + ec.message());
       records.erase(r);
-      std::printf("golden: removed %s (no such figure)\n", (fs::path(golden) / r).string().c_str());
+      if (!request.quiet) std::printf("golden: removed %s (no such figure)\n", (fs::path(golden) / r).string().c_str());
     }
     // the record lists the references on disk, and no others
     for (auto it = records.begin(); it != records.end();) {
@@ -235,8 +236,11 @@ int CompareWithGolden(const GoldenRequest& request, const std::string& out_root,
       it = fs::exists(fs::path(golden) / it->first, ec) ? std::next(it) : records.erase(it);
     }
     WriteRecord(record_path, records);
-    std::printf("golden: %zu figures, %zu references written, %zu removed, %zu unchanged: %s\n", figures.size(),
-                updates.size(), orphans.size(), figures.size() - updates.size(), golden.c_str());
+    if (!request.quiet) {
+      std::printf("golden: %s, %s written, %zu removed, %zu unchanged: %s\n", CountText(figures.size(), "figure").c_str(),
+                  CountText(updates.size(), "reference").c_str(), orphans.size(), figures.size() - updates.size(),
+                  golden.c_str());
+    }
     return 0;
   }
   long long failing = 0;
@@ -244,8 +248,10 @@ int CompareWithGolden(const GoldenRequest& request, const std::string& out_root,
     if (e.failed() || e.warned()) std::printf("compare: %s\n", EntryLine(e, request.diff).c_str());
     failing += e.failed() ? 1 : 0;
   }
-  std::printf("compare: %zu figures against %s: %lld failing; report %s\n", figures.size(), golden.c_str(), failing,
-              index.c_str());
+  if (failing > 0 || !request.quiet) {
+    std::printf("compare: %s against %s: %lld failing; report %s\n", CountText(figures.size(), "figure").c_str(),
+                golden.c_str(), failing, index.c_str());
+  }
   return failing > 0 ? 1 : 0;
 }
 

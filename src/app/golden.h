@@ -15,6 +15,7 @@ struct GoldenRequest {
   bool update = false;      // --update-golden: replace failing or missing references
   bool add_alternate = false;  // --add-alternate: a failing figure becomes name_N.png beside the others
   DiffOptions diff;
+  bool quiet = false;       // render --quiet: nothing on stdout unless a figure fails
   bool requested() const { return !golden_dir.empty(); }
 };
 
@@ -25,7 +26,8 @@ struct GoldenRequest {
 GoldenRequest TakeGoldenOptions(std::vector<std::string>* args);
 
 // Compares out_root/<figure> for each figure path ("figures/x.png") with golden_dir/x.png or its
-// alternates; writes out_root/compare/index.html; prints one line a failing figure and a summary.
+// alternates; writes out_root/compare/index.html; prints one line a failing figure and a summary
+// (with `quiet`, only when one fails).
 // A figure with no reference fails, and so does a reference with no figure when `all_views` (a
 // render of every view). With --update-golden the failing and missing references are written (PNG
 // at zlib level 9: the same pixels in a few per cent fewer bytes), references of figures no longer drawn removed

@@ -32,7 +32,13 @@ const char kUsage[] =
     "130 a render stopped by Ctrl-C (every written frame whole; --resume finishes it).\n";
 
 int Dispatch(const std::vector<std::string>& words) {
-  if (words.empty() || words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
+  // no command is a wrong invocation: the usage on stderr, exit 2, as for a wrong argument;
+  // asked for, it is the answer: stdout, exit 0
+  if (words.empty()) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  if (words[0] == "--help" || words[0] == "-h" || words[0] == "help") {
     std::fputs(kUsage, stdout);
     return 0;
   }

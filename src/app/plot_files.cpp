@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 
 #include "app/scene_sampling.h"
+#include "core/count_text.h"
 #include "core/error.h"
 #include "mechanism/rope_pulley.h"
 #include "mechanism/seven_bar_ring.h"
@@ -23,9 +24,13 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 
-Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<double> y) {
+// `column` names the series in data/<plot>.csv: ASCII, the quantity and its unit as `solve` names
+// its columns (theta0_deg, x_dot_mm_s, rope3_N), so that a column says what it holds whatever the
+// legend says
+Series MakeSeries(const std::string& label, const std::string& column, std::vector<double> x, std::vector<double> y) {
   Series series;
   series.label = label;
+  series.column = column;
   series.x = std::move(x);
   series.y = std::move(y);
   return series;
@@ -33,12 +38,13 @@ Series MakeSeries(const std::string& label, std::vector<double> x, std::vector<d
 
 // One look for every plot: with `tight_x` the x axis spans the data exactly (a drive from its first
 // sample to its last, not to the next round number), else it and the y axis are the data's widened
-// to whole ticks.
-PlotSpec MakePlot(const std::string& title, const std::string& x_label, const std::string& y_label,
-                  std::vector<Series> series, bool tight_x = true) {
+// to whole ticks. `x_column` is the x axis's CSV column, named as MakeSeries's.
+PlotSpec MakePlot(const std::string& title, const std::string& x_label, const std::string& x_column,
+                  const std::string& y_label, std::vector<Series> series, bool tight_x = true) {
   PlotSpec spec;
   spec.title = title;
   spec.x.label = x_label;
+  spec.x.column = x_column;
   spec.y.label = y_label;
   spec.series = std::move(series);
   double lo = HUGE_VAL, hi = -HUGE_VAL;
@@ -111,9 +117,11 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
         roles.push_back(" (" + role + ")");
       }
     }
-    note = " (" + std::to_string(ribs) + " ribs)";
+    note = " (" + CountText(ribs, "rib") + ")";
   }
-  auto series_of = [&](const std::vector<std::vector<double>>& columns) {
+  // `quantity` and `unit` name the CSV columns as `solve` does: rib3_deg, rope3_N, energy3_Nmm
+  auto series_of = [&](const std::vector<std::vector<double>>& columns, const std::string& quantity,
+                       const std::string& unit) {
     std::vector<Series> out;
     if (ribs > kEveryRib) {
       std::vector<double> lo(t.size(), HUGE_VAL), hi(t.size(), -HUGE_VAL);
@@ -121,9 +129,8 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
         for (std::size_t k = 0; k < t.size(); ++k) lo[k] = std::min(lo[k], column[k]), hi[k] = std::max(hi[k], column[k]);
       }
       for (int end = 0; end < 2; ++end) {
-        Series s = MakeSeries(end == 0 ? "least of all " + std::to_string(ribs) + " ribs"
-                                       : "greatest of all " + std::to_string(ribs) + " ribs",
-                              t, end == 0 ? lo : hi);
+        Series s = MakeSeries((end == 0 ? "least of all " : "greatest of all ") + CountText(ribs, "rib"),
+                              quantity + (end == 0 ? "_min_" : "_max_") + unit, t, end == 0 ? lo : hi);
         s.colour = Rgb{0.62, 0.62, 0.62};
         s.line_width_px = 1.2;
         s.dashed = end == 0;
@@ -131,15 +138,16 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
       }
     }
     for (std::size_t n = 0; n < shown.size(); ++n) {
-      Series s = MakeSeries("rib " + std::to_string(shown[n]) + roles[n], t, columns[shown[n]]);
+      Series s = MakeSeries("rib " + std::to_string(shown[n]) + roles[n],
+                            quantity + std::to_string(shown[n]) + "_" + unit, t, columns[shown[n]]);
       s.colour_index = static_cast<int>(n);
       out.push_back(std::move(s));
     }
     return out;
   };
   // the first second, where ropes of different lengths take up the rib at different instants
-  PlotSpec start = MakePlot("Rope tension as the ropes take up the ribs" + note, "t (s)", "rope tension T (N)",
-                            series_of(tension));
+  PlotSpec start = MakePlot("Rope tension as the ropes take up the ribs" + note, "t (s)", "t_s", "rope tension T (N)",
+                            series_of(tension, "rope", "N"));
   start.x.min = 0.0;
   start.x.max = std::min(1.0, t.back());
   for (Series& series : start.series) {
@@ -148,17 +156,17 @@ std::vector<std::pair<std::string, PlotSpec>> ReleasePlots(const ReleaseResult& 
     series.x.resize(n);
     series.y.resize(n);
   }
-  PlotSpec angle_plot = MakePlot("Rib angle during the torsion-spring release" + note, "t (s)", "rib elevation (°)",
-                                 series_of(angle));
-  PlotSpec tension_plot = MakePlot("Rope tension during the release" + note, "t (s)", "rope tension T (N)",
-                                   series_of(tension));
+  PlotSpec angle_plot = MakePlot("Rib angle during the torsion-spring release" + note, "t (s)", "t_s",
+                                 "rib elevation (°)", series_of(angle, "rib", "deg"));
+  PlotSpec tension_plot = MakePlot("Rope tension during the release" + note, "t (s)", "t_s", "rope tension T (N)",
+                                   series_of(tension, "rope", "N"));
   // a latched rib (0 deg) and a slack rope (0 N) stay in sight above the axis
   for (PlotSpec* spec : {&angle_plot, &tension_plot, &start}) RoomBelow(spec, 0.04);
   return {{"release_angle", std::move(angle_plot)},
           {"release_tension", std::move(tension_plot)},
           {"release_tension_start", start},
-          {"release_energy", MakePlot("Energy of each rib: kinetic + spring + gravity" + note, "t (s)",
-                                      "energy (N·mm)", series_of(energy))}};
+          {"release_energy", MakePlot("Energy of each rib: kinetic + spring + gravity" + note, "t (s)", "t_s",
+                                      "energy (N·mm)", series_of(energy, "energy", "Nmm"))}};
 }
 
 // the six-bar's plots: Fig. 3.3, the MATLAB listing's (App. A.3), Fig. 3.12, and the rope's and
@@ -210,29 +218,38 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
   std::vector<std::pair<std::string, PlotSpec>> plots;
   plots.push_back({"fig3_3_displacement",
                    MakePlot("Displacement relationship: output angle against slider position (thesis Fig. 3.3)",
-                            "x (mm)", "θ₀ (°)", {MakeSeries(drive, x, theta0)})});
+                            "x (mm)", "x_mm", "θ₀ (°)", {MakeSeries(drive, "theta0_deg", x, theta0)})});
   plots.push_back({"a3_velocity", MakePlot("Velocity relationship: output against slider velocity (App. A.3)",
-                                           "ẋ (mm/s)", "dθ₀/dt (°/s)", {MakeSeries(drive, x_dot, theta0_dot)}, false)});
+                                           "ẋ (mm/s)", "x_dot_mm_s", "dθ₀/dt (°/s)",
+                                           {MakeSeries(drive, "theta0_dot_deg_s", x_dot, theta0_dot)}, false)});
   const char* names[6] = {"L₆ = |p₁p₆|", "L₄ = |p₄p₅|", "L₁ = |p₁p₄|", "L₅ = |p₅p₆|", "L₂ = |p₂p₃|", "L₀ = |p₁p₂|"};
+  const char* columns[6] = {"L6_mm", "L4_mm", "L1_mm", "L5_mm", "L2_mm", "L0_mm"};
   std::vector<Series> length_series;
-  for (int k = 0; k < 6; ++k) length_series.push_back(MakeSeries(names[k], theta1, lengths[static_cast<std::size_t>(k)]));
+  for (int k = 0; k < 6; ++k) {
+    length_series.push_back(MakeSeries(names[k], columns[k], theta1, lengths[static_cast<std::size_t>(k)]));
+  }
   PlotSpec link_lengths = MakePlot("Link lengths over the drive, from the joints' positions (App. A.3)", "θ₁ (°)",
-                                   "link length (mm)", std::move(length_series));
+                                   "theta1_deg", "link length (mm)", std::move(length_series));
   LegendRoomAbove(&link_lengths, 0.0, 0.45);
   plots.push_back({"a3_link_lengths", std::move(link_lengths)});
   plots.push_back({"a3_acceleration", MakePlot("Acceleration relationship: output against slider acceleration (App. A.3)",
-                                               "ẍ (mm/s²)", "d²θ₀/dt² (°/s²)", {MakeSeries(drive, x_ddot, theta0_ddot)}, false)});
-  plots.push_back({"a3_x_acceleration", MakePlot("Slider acceleration over the drive (App. A.3)", "t (s)", "ẍ (mm/s²)",
-                                                 {MakeSeries(drive, t, x_ddot)})});
-  plots.push_back({"a3_theta0_acceleration", MakePlot("Output angular acceleration over the drive (App. A.3)", "t (s)",
-                                                      "d²θ₀/dt² (°/s²)", {MakeSeries(drive, t, theta0_ddot)})});
+                                               "ẍ (mm/s²)", "x_ddot_mm_s2", "d²θ₀/dt² (°/s²)",
+                                               {MakeSeries(drive, "theta0_ddot_deg_s2", x_ddot, theta0_ddot)}, false)});
+  plots.push_back({"a3_x_acceleration", MakePlot("Slider acceleration over the drive (App. A.3)", "t (s)", "t_s",
+                                                 "ẍ (mm/s²)", {MakeSeries(drive, "x_ddot_mm_s2", t, x_ddot)})});
+  plots.push_back({"a3_theta0_acceleration",
+                   MakePlot("Output angular acceleration over the drive (App. A.3)", "t (s)", "t_s", "d²θ₀/dt² (°/s²)",
+                            {MakeSeries(drive, "theta0_ddot_deg_s2", t, theta0_ddot)})});
   plots.push_back({"fig3_12_torque",
-                   MakePlot("Torque at the crank p₁ that holds one rib (thesis Fig. 3.12)", "θ₁ (°)",
+                   MakePlot("Torque at the crank p₁ that holds one rib (thesis Fig. 3.12)", "θ₁ (°)", "theta1_deg",
                             "τ at p₁, counter-clockwise positive (N·mm)",
-                            {MakeSeries(load.gravity ? "rib under gravity, no counterweight" : "zero g", theta1, torque)})});
+                            {MakeSeries(load.gravity ? "rib under gravity, no counterweight" : "zero g",
+                                        "crank_torque_Nmm", theta1, torque)})});
   if (scene.rope.present) {
-    plots.push_back({"rope_speed", MakePlot("Rate of the rope loop's length at the drum (App. A.2)", "t (s)", "dL/dt (mm/s)",
-                                            {MakeSeries("loop length L; negative: the drum winds rope in", t, rope_speed)})});
+    plots.push_back({"rope_speed", MakePlot("Rate of the rope loop's length at the drum (App. A.2)", "t (s)", "t_s",
+                                            "dL/dt (mm/s)",
+                                            {MakeSeries("loop length L; negative: the drum winds rope in",
+                                                        "rope_speed_mm_s", t, rope_speed)})});
   }
   if (scene.ring.present) {
     const RingRun ring = SolveRing(scene, animation, rate_times);
@@ -243,14 +260,14 @@ std::vector<std::pair<std::string, PlotSpec>> SixBarPlots(const SceneDesc& scene
     }
     // a nominal ring's loops all move alike; a perturbed one's differ, and loop 0 is one of them
     const std::string loops = scene.ring.perturbations.empty()
-                                  ? "loop 0 (all " + std::to_string(animation.ring()->ribs) + " loops alike)"
+                                  ? "loop 0 (all " + CountText(animation.ring()->ribs, "loop") + " alike)"
                                   : "loop 0";
     plots.push_back({"fig4_5_slider_position",
-                     MakePlot("Position of the seven-bar's slider against time (thesis Fig. 4.5)", "t (s)",
-                              "slider position s = |AB| (mm)", {MakeSeries(loops, t, slider)})});
+                     MakePlot("Position of the seven-bar's slider against time (thesis Fig. 4.5)", "t (s)", "t_s",
+                              "slider position s = |AB| (mm)", {MakeSeries(loops, "ring_slider0_mm", t, slider)})});
     plots.push_back({"fig4_6_slider_velocity",
-                     MakePlot("Velocity of the seven-bar's slider against time (thesis Fig. 4.6)", "t (s)",
-                              "slider velocity ds/dt (mm/s)", {MakeSeries(loops, t, slider_rate)})});
+                     MakePlot("Velocity of the seven-bar's slider against time (thesis Fig. 4.6)", "t (s)", "t_s",
+                              "slider velocity ds/dt (mm/s)", {MakeSeries(loops, "ring_slider0_mm_s", t, slider_rate)})});
   }
   return plots;
 }

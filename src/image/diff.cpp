@@ -142,9 +142,9 @@ std::string DiffResult::Summary(double fail) const {
   if (!same_size) return "images differ in size";
   char buffer[256];
   std::snprintf(buffer, sizeof(buffer),
-                "%lld of %lld pixels (%.4f%%) differ by more than %.4f; max %.4f at (%d, %d), "
+                "%lld of %lld pixel%s (%.4f%%) differ by more than %.4f; max %.4f at (%d, %d), "
                 "mean %.6f",
-                failing_pixels, pixels, failing_percent, fail, max_error, worst_x, worst_y,
+                failing_pixels, pixels, pixels == 1 ? "" : "s", failing_percent, fail, max_error, worst_x, worst_y,
                 mean_error);
   return buffer;
 }
@@ -161,9 +161,9 @@ std::string DiffResult::Summary(const DiffOptions& options) const {
   }
   char buffer[320];
   std::snprintf(buffer, sizeof(buffer),
-                "%lld of %lld pixels (%.4f%%) differ perceptually (YIQ threshold %.3f), %lld "
+                "%lld of %lld pixel%s (%.4f%%) differ perceptually (YIQ threshold %.3f), %lld "
                 "anti-aliased ignored; max %.4f at (%d, %d), mean %.6f",
-                failing_pixels, pixels, failing_percent, options.threshold, aa_pixels, max_error,
+                failing_pixels, pixels, pixels == 1 ? "" : "s", failing_percent, options.threshold, aa_pixels, max_error,
                 worst_x, worst_y, mean_error);
   return buffer;
 }

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <exception>
 
+#include "core/count_text.h"
+
 namespace unfurl {
 
 Progress::Progress(std::string what, int total, ProgressMode mode, std::FILE* stream, Clock clock)
@@ -78,14 +80,14 @@ void Progress::Report(bool final) {
     const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
     std::string bar = std::string(static_cast<std::size_t>(filled), '#') + std::string(static_cast<std::size_t>(kWidth - filled), '.');
     // \r and erase-to-end: the line is rewritten in place; the final one ends it
-    std::fprintf(stream_, "\r%s [%s] %d/%d frames, %s%s%s\033[K%s", what_.c_str(), bar.c_str(), done_, total_,
-                 rate_text, skipped.c_str(), final ? "" : eta.c_str(), final ? "\n" : "");
+    std::fprintf(stream_, "\r%s [%s] %d/%d %s, %s%s%s\033[K%s", what_.c_str(), bar.c_str(), done_, total_,
+                 Noun(total_, "frame").c_str(), rate_text, skipped.c_str(), final ? "" : eta.c_str(), final ? "\n" : "");
   } else if (final) {
-    std::fprintf(stream_, "%s: %d/%d frames in %s (%s%s)\n", what_.c_str(), done_, total_, Duration(elapsed).c_str(),
-                 rate_text, skipped.c_str());
+    std::fprintf(stream_, "%s: %d/%d %s in %s (%s%s)\n", what_.c_str(), done_, total_, Noun(total_, "frame").c_str(),
+                 Duration(elapsed).c_str(), rate_text, skipped.c_str());
   } else {
-    std::fprintf(stream_, "%s: %d/%d frames (%d %%), %s%s%s\n", what_.c_str(), done_, total_, percent, rate_text,
-                 skipped.c_str(), eta.c_str());
+    std::fprintf(stream_, "%s: %d/%d %s (%d %%), %s%s%s\n", what_.c_str(), done_, total_, Noun(total_, "frame").c_str(),
+                 percent, rate_text, skipped.c_str(), eta.c_str());
   }
   std::fflush(stream_);
 }

@@ -24,10 +24,11 @@ namespace unfurl {
 
 namespace fs = std::filesystem;
 
-VideoFormat ParseVideoFormat(const std::string& what, const std::string& text) {
+std::optional<VideoFormat> ParseVideoFormat(const std::string& what, const std::string& text) {
   if (text == "mp4") return VideoFormat::kMp4;
   if (text == "gif") return VideoFormat::kGif;
-  throw InputError(what + " " + text + ": must be mp4 or gif");
+  if (text == "none") return std::nullopt;
+  throw InputError(what + ": expected mp4, gif or none, got '" + text + "'");
 }
 
 const char* Extension(VideoFormat format) { return format == VideoFormat::kMp4 ? "mp4" : "gif"; }

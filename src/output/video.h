@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,8 +12,9 @@ namespace unfurl {
 
 enum class VideoFormat { kMp4, kGif };
 
-// "mp4" or "gif"; throws InputError naming `what` (the option or key) otherwise.
-VideoFormat ParseVideoFormat(const std::string& what, const std::string& text);
+// "mp4" or "gif", or "none" (no video: nullopt); throws InputError naming `what` (the option) and
+// every accepted value otherwise: "--video: expected mp4, gif or none, got 'avi'".
+std::optional<VideoFormat> ParseVideoFormat(const std::string& what, const std::string& text);
 const char* Extension(VideoFormat format);
 
 struct VideoJob {

@@ -584,11 +584,12 @@ std::string SeriesCsv(const PlotSpec& spec) {
     return quoted + "\"";
   };
   auto label_of = [&](std::size_t k) {
+    if (!spec.series[k].column.empty()) return spec.series[k].column;
     if (!spec.series[k].label.empty()) return spec.series[k].label;
     if (spec.series.size() == 1 && !spec.y.label.empty()) return spec.y.label;
     return "series " + std::to_string(k);
   };
-  const std::string x_name = spec.x.label.empty() ? "x" : spec.x.label;
+  const std::string x_name = !spec.x.column.empty() ? spec.x.column : spec.x.label.empty() ? "x" : spec.x.label;
   const std::string y_name = spec.y.label.empty() ? "y" : spec.y.label;
 
   bool shared_x = true;
@@ -611,7 +612,9 @@ std::string SeriesCsv(const PlotSpec& spec) {
   // x and y columns for each series, rows as long as the longest
   std::size_t rows = 0;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
-    csv += (k ? "," : "") + field(label_of(k) + ": " + x_name) + "," + field(label_of(k) + ": " + y_name);
+    const bool named = !spec.x.column.empty() && !spec.series[k].column.empty();
+    csv += (k ? "," : "") + field(named ? x_name + "_" + label_of(k) : label_of(k) + ": " + x_name) + "," +
+           field(named ? label_of(k) : label_of(k) + ": " + y_name);
     rows = std::max(rows, spec.series[k].x.size());
   }
   csv += "\n";

@@ -22,7 +22,10 @@ Rgb PaletteColour(int index);
 
 // One line through the points (x[i], y[i]), drawn in order.
 struct Series {
-  std::string label;  // in the legend and the CSV header, UTF-8 ("x", "θ₀"); may be empty
+  std::string label;  // in the legend, UTF-8 ("x", "θ₀"); may be empty
+  // the CSV column's name, ASCII with its unit as `solve` names columns ("theta0_deg", "rope3_N");
+  // empty: the label
+  std::string column;
   std::vector<double> x, y;
   int colour_index = -1;      // palette entry; -1: the series' position in PlotSpec::series
   std::optional<Rgb> colour;  // overrides colour_index
@@ -37,6 +40,8 @@ struct Axis {
   // Sans with no shaping, so use precomposed characters (ẋ U+1E8B, ẍ U+1E8D, subscripts U+2080..):
   // a combining mark (θ̇, θ + U+0307) is not placed over its letter
   std::string label;
+  // the CSV column of an x axis, as Series::column ("t_s", "x_mm"); empty: the label
+  std::string column;
   // the range shown; an end left empty is the data's, widened to a whole tick step
   std::optional<double> min, max;
   int tick_count = 8;  // about how many ticks (>= 2); the steps are 1, 2 or 5 times 10^k
@@ -92,11 +97,12 @@ std::vector<std::uint8_t> RenderPlotPng(const PlotSpec& spec);
 std::string RenderPlotSvg(const PlotSpec& spec);
 
 // The data behind the plot as CSV, UTF-8, "\n" line ends, numbers as FormatShortest writes them.
-// When every series has the same x: the header is the x axis's label then each series' label (the y
-// axis's label for an unlabelled lone series, "series <k>" otherwise), one row a point. Otherwise two
-// columns a series, "<label>: <x axis label>" and "<label>: <y axis label>", shorter series leaving
-// empty cells. Fields with a comma, quote or line break are quoted. Throws InputError as
-// RenderPlotPng.
+// Each header names a column by its `column` where it has one (x: Axis::column), else by its label.
+// When every series has the same x: the header is the x axis's name then each series' (the y axis's
+// label for an unnamed lone series, "series <k>" otherwise), one row a point. Otherwise two columns a
+// series: with columns "<x column>_<series column>" and "<series column>", else "<label>: <x axis
+// label>" and "<label>: <y axis label>"; shorter series leave empty cells. Fields with a comma, quote
+// or line break are quoted. Throws InputError as RenderPlotPng.
 std::string SeriesCsv(const PlotSpec& spec);
 
 }  // namespace unfurl

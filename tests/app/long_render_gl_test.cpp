@@ -147,7 +147,7 @@ TEST_F(LongRenderTest, ShardsAssembledEqualTheWholeRender) {
   // a shard missing is named
   const RunResult half = RunUnfurl("assemble " + (dir / "0").string() + " --out " + (dir / "half").string());
   EXPECT_EQ(half.exit_code, 2);
-  EXPECT_EQ(half.err, "error: frames/iso_00001.png is in none of the 1 folders: a shard or range is missing (each view has 6 frames)\n");
+  EXPECT_EQ(half.err, "error: frames/iso_00001.png is in none of the 1 folder: a shard or range is missing (each view has 6 frames)\n");
 }
 
 TEST_F(LongRenderTest, ShardsRunByGnuParallelAssembleToTheWholeRender) {
@@ -194,7 +194,7 @@ TEST_F(LongRenderTest, InterruptedThenResumedEqualsTheWholeRender) {
 
 TEST(LongRenderSelectionTest, FramesRangeAndBadSelections) {
   const fs::path dir = ScratchDir("long_range");
-  RunResult r = RunUnfurl("render scenes/six_bar.toml --view iso --size 160x90 --msaa 1 --frames 2:4 --quiet --out " +
+  RunResult r = RunUnfurl("render scenes/six_bar.toml --view iso --size 160x90 --msaa 1 --frames 2:4 --out " +
                           dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, dir.string() + ": 2 of 24 frames per view (--frames 2:4; 1 view, 160x90) and manifest.json\n");
@@ -208,7 +208,7 @@ TEST(LongRenderSelectionTest, FramesRangeAndBadSelections) {
       {"--shard 0/0", "error: --shard 0/0: N must be at least 1\n"},
       {"--shard two", "error: --shard two: must be K/N, two whole numbers (shard K of N, K from 0)\n"},
       {"--frames 4:2", "error: --frames 4:2: the range A:B holds frames A to B - 1, so B must be greater than A\n"},
-      {"--video avi", "error: --video avi: must be mp4 or gif\n"},
+      {"--video avi", "error: --video: expected mp4, gif or none, got 'avi'\n"},
   };
   for (const auto& [args, message] : bad) {
     r = RunUnfurl("render scenes/six_bar.toml " + std::string(args) + " --out " + (dir / "bad").string());

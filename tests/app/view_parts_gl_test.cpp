@@ -133,7 +133,7 @@ TEST(ViewPartsRenderTest, FrameOnAndFiguresOnly) {
                               "[[view]]\nname = \"close\"\nfigures_only = true\nshow = [\"slider\", \"base plate\"]\n"
                               "ribs = [0]\nframe_on = [\"slider\"]\nframe_at = [1.0]\n"
                               "[[figure]]\nname = \"slider_close\"\nview = \"close\"\nat = 1.0\n");
-  const RunResult r = RunUnfurl("render " + scene + " --size 160x90 --msaa 1 --frames 2 --video none --quiet --out " +
+  const RunResult r = RunUnfurl("render " + scene + " --size 160x90 --msaa 1 --frames 2 --video none --out " +
                                 (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (dir / "out").string() + ": 2 frames and 3 figures per view (1 view, 160x90), 1 named figure and "

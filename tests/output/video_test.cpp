@@ -88,11 +88,12 @@ TEST(VideoTest, ArgumentsAskForH264Yuv420pAtEvenSizes) {
 
 TEST(VideoTest, BadFormatAndJobAreInputErrors) {
   EXPECT_EQ(ParseVideoFormat("--video", "gif"), VideoFormat::kGif);
+  EXPECT_EQ(ParseVideoFormat("--video", "none"), std::nullopt);
   try {
     ParseVideoFormat("--video", "avi");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "error: --video avi: must be mp4 or gif");
+    EXPECT_STREQ(e.what(), "error: --video: expected mp4, gif or none, got 'avi'");
   }
   VideoJob job;
   job.frame_pattern = "x_%05d.png";
