@@ -55,3 +55,10 @@ unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
 target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
+# papercuts (issue 14, items 16-18): bare unfurl, --video values, singular counts, folder diff's
+# report and unreadable pairs, plot CSV column names, the docs' example scene with an STL
+unfurl_test(papercuts_cli_test papercuts_cli_test.cpp unfurl_image)
+add_dependencies(papercuts_cli_test unfurl)
+# papercuts of render: --quiet says nothing on success; "1 frame"
+unfurl_test(papercuts_gl_test papercuts_gl_test.cpp)
+add_dependencies(papercuts_gl_test unfurl)
