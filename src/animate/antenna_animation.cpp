@@ -11,6 +11,7 @@
 #include "animate/spring_twist.h"
 #include "assets/mass_properties.h"
 #include "assets/mesh_io.h"
+#include "core/count_text.h"
 #include "core/warning.h"
 #include "assets/mesh_cache.h"
 
@@ -247,7 +248,7 @@ void AntennaAnimation::SimulateReleaseScene() {
   }
   if (d.rope_offsets_mm.value.size() > f.ribs.size()) {
     throw InputError(d.rope_offsets_mm.loc, "'rope_offsets_mm' has " + std::to_string(d.rope_offsets_mm.value.size()) +
-                                                " values for " + std::to_string(f.ribs.size()) + " ribs");
+                                                " values for " + CountText(static_cast<long long>(f.ribs.size()), "rib"));
   }
   f.rope.attach_mm = d.rope_attach_mm.value;
   f.rope.hinge_radius_mm = d.hinge_radius_mm.value;

@@ -68,6 +68,12 @@ TEST(PapercutsCliTest, OneIsSingular) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": ok: 1 rib, 1 part ("), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("drawn), 1 view\n"), std::string::npos) << r.out;
+  // a torsion-spring scene of one rib given two rope offsets
+  const std::string release = WriteText(dir / "release.toml", "[mechanism]\ntype = \"torsion_spring\"\n[layout]\n"
+                                                              "ribs = 1\n[release]\nrope_offsets_mm = [0.0, 1.0]\n");
+  r = RunUnfurl("check " + release);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, release + ":6:19: error: 'rope_offsets_mm' has 2 values for 1 rib\n");
   // one image in each folder
   fs::create_directories(dir / "a");
   fs::create_directories(dir / "b");
@@ -220,6 +226,20 @@ TEST(PapercutsCliTest, ExampleSceneWithAnStlChecks) {
   EXPECT_NE(r.out.find("rocker (rib) 103.32 -> 179.43 deg"), std::string::npos) << r.out;
   // the STL is a closed 12-triangle paddle: 8 ribs of it drawn
   EXPECT_NE(ReadText(fs::path(UNFURL_SOURCE_DIR) / "docs/examples/paddle_rib.stl").find("solid paddle"), std::string::npos);
+}
+
+// The README's `check` example is what `check` prints today, line for line.
+TEST(PapercutsCliTest, ReadmeCheckExampleIsCurrent) {
+  const std::string readme = ReadText(fs::path(UNFURL_SOURCE_DIR) / "README.md");
+  const std::string command = "build/unfurl check scenes/six_bar.toml\n";
+  const std::size_t at = readme.find(command);
+  ASSERT_NE(at, std::string::npos);
+  std::istringstream lines(readme.substr(at + command.size()));
+  std::string example;
+  for (std::string line; std::getline(lines, line) && line.rfind("#   ", 0) == 0;) example += line.substr(4) + "\n";
+  const RunResult r = RunUnfurl("check scenes/six_bar.toml");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(example, r.out);
 }
 
 }  // namespace

@@ -146,7 +146,7 @@ TEST(ViewPartsRenderTest, FrameOnAndFiguresOnly) {
   const Image close = ReadPng((dir / "out/figures/slider_close.png").string());
   EXPECT_GT(CoveredFraction(close), 0.5);
   // --view of a figures_only view: its figure alone, no frames and no video folder
-  const RunResult one = RunUnfurl("render " + scene + " --view close --size 160x90 --msaa 1 --frames 2 --quiet --out " +
+  const RunResult one = RunUnfurl("render " + scene + " --view close --size 160x90 --msaa 1 --frames 2 --out " +
                                   (dir / "one").string());
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.out, (dir / "one").string() + ": 1 named figure (1 figures_only view, 160x90) and manifest.json\n");

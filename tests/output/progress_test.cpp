@@ -106,7 +106,7 @@ TEST(ProgressTest, AutoOnAFileIsPlainLines) {
     p.FrameDone();
   }
   EXPECT_EQ(c.text().find('\r'), std::string::npos);
-  EXPECT_NE(c.text().find("a: 1/1 frames in 0:00"), std::string::npos) << c.text();
+  EXPECT_NE(c.text().find("a: 1/1 frame in 0:00"), std::string::npos) << c.text();
 }
 
 TEST(ProgressTest, Durations) {
