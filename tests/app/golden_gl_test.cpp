@@ -58,13 +58,13 @@ TEST(GoldenTest, ChangedLinkLengthFailsNamingItsFiguresAndTheOriginalPasses) {
   r = RunUnfurl("render " + original + " --out " + (dir / "out_original").string() + kSuiteRender + "--compare " +
                 golden + kSuiteTolerance);
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
-  EXPECT_NE(r.out.find(": 0 failing; report"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out, "");  // --quiet, as the suite runs it: nothing said when every figure passes
 }
 
 TEST(GoldenTest, UpdateGoldenAlternatesOrphansAndTheRecord) {
   const fs::path dir = ScratchDir("golden_update");
   const fs::path golden = dir / "golden", out = dir / "out";
-  const std::string render = "render scenes/six_bar_linkage.toml --size 64x48 --frames 0:1 --video none --quiet --out " +
+  const std::string render = "render scenes/six_bar_linkage.toml --size 64x48 --frames 0:1 --video none --out " +
                              out.string() + " --compare " + golden.string();
   RunResult r = RunUnfurl(render);
   EXPECT_EQ(r.exit_code, 2);
