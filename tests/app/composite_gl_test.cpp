@@ -28,7 +28,7 @@ using testing::WriteText;
 TEST(CompositeRenderTest, TheViewIsTheStillsAndThePlotsMove) {
   const fs::path dir = ScratchDir("composite_render_" + std::to_string(::getpid()));
   const RunResult r = RunUnfurl("render scenes/six_bar_linkage.toml --view matlab_animation --size 640x360 --frames 3 "
-                                "--msaa 1 --quiet --out " + dir.string());
+                                "--msaa 1 --out " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.rfind(dir.string() + ": 3 frames (1 composite, 640x360) and manifest.json\n", 0), 0u) << r.out;
   // the layout the program used, from the scene's own [[composite]]
