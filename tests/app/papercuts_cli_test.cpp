@@ -4,6 +4,8 @@
 // None of these needs a GL context.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <algorithm>
 #include <filesystem>
 #include <regex>
@@ -22,6 +24,29 @@ using testing::RunResult;
 using testing::RunUnfurl;
 using testing::ScratchDir;
 using testing::WriteText;
+
+// `unfurl ARGS` run in the folder `cwd` (RunUnfurl runs in the source folder): its exit code and
+// stdout, stderr kept in cwd/err.txt
+RunResult RunIn(const fs::path& cwd, const std::string& args) {
+  const std::string command = "cd '" + cwd.string() + "' && '" UNFURL_BINARY_DIR "/unfurl' " + args +
+                              " >out.txt 2>err.txt";
+  const int status = std::system(command.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = ReadText(cwd / "out.txt");
+  r.err = ReadText(cwd / "err.txt");
+  fs::remove(cwd / "out.txt");
+  fs::remove(cwd / "err.txt");
+  return r;
+}
+
+// the names in a folder, sorted
+std::vector<std::string> Names(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
 
 TEST(PapercutsCliTest, BareUnfurlIsUsageOnStderrAndExit2) {
   RunResult r = RunUnfurl("");
@@ -80,7 +105,7 @@ TEST(PapercutsCliTest, OneIsSingular) {
   const std::vector<std::uint8_t> png = EncodePng(Image(2, 2));
   WriteText(dir / "a" / "x.png", std::string(png.begin(), png.end()));
   WriteText(dir / "b" / "x.png", std::string(png.begin(), png.end()));
-  r = RunUnfurl("diff " + (dir / "a").string() + " " + (dir / "b").string());
+  r = RunIn(dir, "diff a b");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, "PASS: 1 image compared, 0 failing\n");
 }
@@ -104,15 +129,12 @@ TEST(PapercutsCliTest, FolderDiffWritesNoReportUnasked) {
   changed.Pixel(3, 3)[0] = 200;
   Save(Flat(8, 8, 50), dir / "a" / "x.png");
   Save(changed, dir / "b" / "x.png");
-  // RunUnfurl runs in the source folder: the old default report would land there
-  const fs::path stray = fs::path(UNFURL_SOURCE_DIR) / "diff_report";
-  ASSERT_FALSE(fs::exists(stray)) << "remove " << stray << " first";
-  const RunResult r = RunUnfurl("diff " + (dir / "a").string() + " " + (dir / "b").string());
-  const bool made = fs::exists(stray);
-  fs::remove_all(stray);
-  EXPECT_FALSE(made) << "diff wrote " << stray << " without --report";
+  const RunResult r = RunIn(dir, "diff a b");
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  EXPECT_EQ(r.out.substr(r.out.find("FAIL: ")), "FAIL: 1 image compared, 1 failing\n") << r.out;
+  EXPECT_EQ(r.out, "FAIL x.png: 1 of 64 pixels (1.5625%) differ by more than 0.0039; max 0.5882 at (3, 3), mean 0.009191\n"
+                   "FAIL: 1 image compared, 1 failing\n");
+  // the working folder holds what it held: no diff_report/ written unasked
+  EXPECT_EQ(Names(dir), (std::vector<std::string>{"a", "b"}));
 }
 
 // One corrupt PNG among several: that pair's error on stderr, in the summary, the JSON and the
