@@ -63,7 +63,7 @@ TEST(ImportCliTest, AGoodFileWithANodeAndUnitsChecksOut) {
   const Checked c = CheckPart("bracket.glb", CubeGlb(), "node = \"bracket\"\nunits = \"cm\"\ncrease_deg = 20\n");
   EXPECT_EQ(c.result.exit_code, 0) << c.result.err;
   EXPECT_EQ(c.result.err, "");
-  EXPECT_NE(c.result.out.find("1 parts (12 triangles drawn)"), std::string::npos) << c.result.out;
+  EXPECT_NE(c.result.out.find("1 part (12 triangles drawn)"), std::string::npos) << c.result.out;
 }
 
 TEST(ImportCliTest, MissingFile) {
