@@ -77,3 +77,10 @@ unfurl_test(special_files_cli_test special_files_cli_test.cpp unfurl_core)
 add_dependencies(special_files_cli_test unfurl)
 unfurl_test(special_files_gl_test special_files_gl_test.cpp unfurl_core)
 add_dependencies(special_files_gl_test unfurl)
+# papercuts (issue 14, items 16-18): bare unfurl, --video values, singular counts, folder diff's
+# report and unreadable pairs, plot CSV column names, the docs' example scene with an STL
+unfurl_test(papercuts_cli_test papercuts_cli_test.cpp unfurl_image)
+add_dependencies(papercuts_cli_test unfurl)
+# papercuts of render: --quiet says nothing on success; "1 frame"
+unfurl_test(papercuts_gl_test papercuts_gl_test.cpp)
+add_dependencies(papercuts_gl_test unfurl)

@@ -133,7 +133,7 @@ TEST(ViewPartsRenderTest, FrameOnAndFiguresOnly) {
                               "[[view]]\nname = \"close\"\nfigures_only = true\nshow = [\"slider\", \"base plate\"]\n"
                               "ribs = [0]\nframe_on = [\"slider\"]\nframe_at = [1.0]\n"
                               "[[figure]]\nname = \"slider_close\"\nview = \"close\"\nat = 1.0\n");
-  const RunResult r = RunUnfurl("render " + scene + " --size 160x90 --msaa 1 --frames 2 --video none --quiet --out " +
+  const RunResult r = RunUnfurl("render " + scene + " --size 160x90 --msaa 1 --frames 2 --video none --out " +
                                 (dir / "out").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, (dir / "out").string() + ": 2 frames and 3 figures per view (1 view, 160x90), 1 named figure and "
@@ -146,7 +146,7 @@ TEST(ViewPartsRenderTest, FrameOnAndFiguresOnly) {
   const Image close = ReadPng((dir / "out/figures/slider_close.png").string());
   EXPECT_GT(CoveredFraction(close), 0.5);
   // --view of a figures_only view: its figure alone, no frames and no video folder
-  const RunResult one = RunUnfurl("render " + scene + " --view close --size 160x90 --msaa 1 --frames 2 --quiet --out " +
+  const RunResult one = RunUnfurl("render " + scene + " --view close --size 160x90 --msaa 1 --frames 2 --out " +
                                   (dir / "one").string());
   ASSERT_EQ(one.exit_code, 0) << one.err;
   EXPECT_EQ(one.out, (dir / "one").string() + ": 1 named figure (1 figures_only view, 160x90) and manifest.json\n");
