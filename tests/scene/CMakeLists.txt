@@ -5,3 +5,4 @@ unfurl_test(scene_parser_view_path_test scene_parser_view_path_test.cpp unfurl_s
 unfurl_test(scene_parser_composite_test scene_parser_composite_test.cpp unfurl_scene)
 unfurl_test(scene_parser_view_parts_test scene_parser_view_parts_test.cpp unfurl_scene)
 unfurl_test(scene_bounds_test scene_bounds_test.cpp unfurl_scene)
+unfurl_test(toml_boundary_test toml_boundary_test.cpp unfurl_scene)
