@@ -2,6 +2,7 @@
 add_library(unfurl_assets STATIC
   mesh_builder.cpp
   mesh_cache.cpp
+  mesh_import_boundary.cpp
   mesh_io.cpp
   mesh_normals.cpp
   mesh_precheck.cpp

@@ -2,6 +2,8 @@
 // mesh) and binary glTF export. The only file of unfurl that includes assimp.
 #include "assets/mesh_io.h"
 
+#include <assimp/DefaultIOStream.h>
+#include <assimp/DefaultIOSystem.h>
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <assimp/commonMetaData.h>
@@ -11,18 +13,25 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <new>
 #include <string_view>
 #include <system_error>
+#include <tuple>
 #include <utility>
 
+#include "assets/mesh_import_boundary.h"
 #include "assets/mesh_normals.h"
 #include "assets/mesh_precheck.h"
 #include "core/suggest.h"
@@ -58,37 +67,22 @@ std::string LowerExtension(const std::string& path) {
   return ext;
 }
 
-// the nodes of the tree under `node`, depth first in the file's order
-void CollectNodes(const aiNode& node, std::vector<const aiNode*>* out) {
-  std::vector<const aiNode*> stack = {&node};
-  while (!stack.empty()) {
-    const aiNode* n = stack.back();
-    stack.pop_back();
-    out->push_back(n);
-    for (unsigned c = n->mNumChildren; c-- > 0;) {
-      if (n->mChildren[c] != nullptr) stack.push_back(n->mChildren[c]);
-    }
-  }
-}
-
-std::string FormatPoint(const aiVector3D& p) {
+std::string FormatPoint(const Eigen::Vector3f& p) {
   char text[128];
-  std::snprintf(text, sizeof text, "(%g, %g, %g)", static_cast<double>(p.x), static_cast<double>(p.y),
-                static_cast<double>(p.z));
+  std::snprintf(text, sizeof text, "(%g, %g, %g)", static_cast<double>(p.x()), static_cast<double>(p.y()),
+                static_cast<double>(p.z()));
   return text;
 }
 
-std::string MeshLabel(const aiMesh& mesh, unsigned index) {
-  return mesh.mName.length > 0 ? "'" + std::string(mesh.mName.C_Str()) + "'" : std::to_string(index);
+std::string MeshLabel(const ImportedMesh& mesh, std::size_t index) {
+  return !mesh.name.empty() ? "'" + mesh.name + "'" : std::to_string(index);
 }
 
 // whether a mesh's own normals can be drawn: present, finite and not zero
-bool UsableNormals(const aiMesh& mesh) {
-  if (mesh.mNormals == nullptr) return false;
-  for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-    const aiVector3D& n = mesh.mNormals[v];
-    if (!std::isfinite(n.x) || !std::isfinite(n.y) || !std::isfinite(n.z)) return false;
-    if (n.x == 0 && n.y == 0 && n.z == 0) return false;
+bool UsableNormals(const ImportedMesh& mesh) {
+  if (mesh.normals.empty()) return false;
+  for (const Eigen::Vector3f& n : mesh.normals) {
+    if (!n.allFinite() || n.isZero(0.0f)) return false;
   }
   return true;
 }
@@ -101,14 +95,155 @@ bool HasFaces(const aiScene& scene) {
   return false;
 }
 
+// assimp's file access inside the child: only regular files, none larger than the cap, never
+// written; what it refuses is listed for the message. assimp's own would open a FIFO and wait
+// for a writer forever (a glTF buffer's uri, an OBJ's mtllib).
+class RegularFilesOnly : public Assimp::DefaultIOSystem {
+ public:
+  RegularFilesOnly(std::uint64_t file_cap_bytes, std::vector<std::string>* refused)
+      : file_cap_bytes_(file_cap_bytes), refused_(refused) {}
+
+  bool Exists(const char* file) const override {
+    struct stat st {};
+    return file != nullptr && ::stat(file, &st) == 0 && S_ISREG(st.st_mode);
+  }
+
+  Assimp::IOStream* Open(const char* file, const char* mode) override {
+    if (file == nullptr || mode == nullptr) return nullptr;
+    if (std::strpbrk(mode, "wa+") != nullptr) return Refuse(file, "opened for writing");
+    // looked at before it is opened (opening some devices acts on them), then the same file again
+    // through its descriptor; O_NONBLOCK: a FIFO that a rename slipped in between does not wait
+    struct stat before {};
+    if (::stat(file, &before) != 0) return nullptr;  // missing: assimp says so in its words
+    if (!S_ISREG(before.st_mode)) return Refuse(file, KindOf(before.st_mode));
+    const int fd = ::open(file, O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+    if (fd < 0) return nullptr;
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode) || st.st_ino != before.st_ino || st.st_dev != before.st_dev) {
+      ::close(fd);
+      return Refuse(file, "not a regular file");
+    }
+    if (static_cast<std::uint64_t>(st.st_size) > file_cap_bytes_) {
+      ::close(fd);
+      return Refuse(file, "larger than " + std::to_string(file_cap_bytes_ >> 20) + " MiB");
+    }
+    ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+    std::FILE* stream = ::fdopen(fd, "rb");
+    if (stream == nullptr) {
+      ::close(fd);
+      return nullptr;
+    }
+    return new Stream(stream, file);
+  }
+
+ private:
+  // DefaultIOStream's constructor from a FILE* is for its friends and heirs
+  struct Stream : Assimp::DefaultIOStream {
+    Stream(std::FILE* file, const std::string& name) : Assimp::DefaultIOStream(file, name) {}
+  };
+
+  static std::string KindOf(mode_t mode) {
+    if (S_ISFIFO(mode)) return "a FIFO";
+    if (S_ISCHR(mode)) return "a character device";
+    if (S_ISBLK(mode)) return "a block device";
+    if (S_ISDIR(mode)) return "a folder";
+    if (S_ISSOCK(mode)) return "a socket";
+    return "not a regular file";
+  }
+
+  Assimp::IOStream* Refuse(const std::string& file, const std::string& why) {
+    const std::string refusal = std::filesystem::path(file).filename().string() + " is " + why;
+    if (std::find(refused_->begin(), refused_->end(), refusal) == refused_->end()) refused_->push_back(refusal);
+    return nullptr;
+  }
+
+  std::uint64_t file_cap_bytes_;
+  std::vector<std::string>* refused_;
+};
+
+// the import itself, run in the child: the file parsed by assimp and turned into plain data, or
+// the text of its failure. The importer and its scene are never freed: the child ends with _exit,
+// and assimp frees a node tree by recursion, which a deep tree would overflow.
+std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes) {
+  ImportedScene out;
+  auto* importer = new Assimp::Importer();
+  importer->SetIOHandler(new RegularFilesOnly(file_cap_bytes, &out.refused));
+  // read as the file is, then validated (indices in range, counts consistent) before any step
+  // uses it; no smoothing, joining or clean-up here: normals depend on the part's crease, so they
+  // are made per extraction; points and lines are skipped at extraction rather than removed by
+  // assimp, which would fail a file that has only those with its own message instead of ours
+  const unsigned steps = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType;
+  // coordinates as the file writes them, in the part's `units`: COLLADA's up axis would otherwise
+  // turn them y up (and its unit, below, into metres)
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene = importer->ReadFile(path, 0);
+  // a file of vertices and no faces fails assimp's validation with a message about its internals
+  if (scene != nullptr && !HasFaces(*scene)) {
+    return EncodeImportFailure(scene->mNumMeshes == 0 ? "file holds no mesh" : "file holds no triangles");
+  }
+  if (scene != nullptr) scene = importer->ApplyPostProcessing(steps);
+  if (scene == nullptr) {
+    std::string refused;
+    for (const std::string& r : out.refused) refused += (refused.empty() ? " (" : ", ") + r;
+    return EncodeImportFailure("mesh import failed: " + OneLine(importer->GetErrorString()) +
+                               (refused.empty() ? "" : refused + "; only regular files are read)"));
+  }
+  // assimp puts a COLLADA file's <unit> on the root node, which has no transform of its own
+  aiString format;
+  out.root_is_unit = scene->mMetaData != nullptr && scene->mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
+                     std::string(format.C_Str()).find("Collada") != std::string::npos;
+
+  // the nodes depth first in the file's order, each after its parent, as deep as kMaxNodeDepth
+  if (scene->mRootNode != nullptr) {
+    std::vector<std::tuple<const aiNode*, std::int32_t, std::size_t>> stack = {{scene->mRootNode, -1, 1}};
+    while (!stack.empty()) {
+      const auto [node, parent, depth] = stack.back();
+      stack.pop_back();
+      if (depth > kMaxNodeDepth) {
+        return EncodeImportFailure("mesh import failed: node tree deeper than " + std::to_string(kMaxNodeDepth));
+      }
+      const std::int32_t index = static_cast<std::int32_t>(out.nodes.size());
+      ImportedNode& n = out.nodes.emplace_back();
+      n.name = node->mName.C_Str();
+      n.T_PN = ToEigen(node->mTransformation);
+      n.parent = parent;
+      n.meshes.assign(node->mMeshes, node->mMeshes + node->mNumMeshes);
+      for (unsigned c = node->mNumChildren; c-- > 0;) {
+        if (node->mChildren[c] != nullptr) stack.emplace_back(node->mChildren[c], index, depth + 1);
+      }
+    }
+  }
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* mesh = scene->mMeshes[m];
+    ImportedMesh& o = out.meshes.emplace_back();
+    if (mesh == nullptr) continue;
+    o.name = mesh->mName.C_Str();
+    o.triangles = (mesh->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) != 0;
+    o.positions.reserve(mesh->mNumVertices);
+    for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+      o.positions.emplace_back(mesh->mVertices[v].x, mesh->mVertices[v].y, mesh->mVertices[v].z);
+    }
+    if (mesh->mNormals != nullptr) {
+      o.normals.reserve(mesh->mNumVertices);
+      for (unsigned v = 0; v < mesh->mNumVertices; ++v) {
+        o.normals.emplace_back(mesh->mNormals[v].x, mesh->mNormals[v].y, mesh->mNormals[v].z);
+      }
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      o.indices.insert(o.indices.end(), face.mIndices, face.mIndices + 3);
+    }
+  }
+  return EncodeImportedScene(out);
+}
+
 }  // namespace
 
 struct MeshFile::Impl {
   std::string path;
-  Assimp::Importer importer;
-  const aiScene* scene = nullptr;  // owned by the importer
-  bool facet_normals = false;      // STL: normals one per facet, so they are generated instead
-  bool root_is_unit = false;       // COLLADA: the root's transform converts to metres: left out
+  ImportedScene scene;         // as the importer's child process returned it, unchecked
+  bool facet_normals = false;  // STL: normals one per facet, so they are generated instead
 };
 
 MeshFile::MeshFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -128,66 +263,53 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   if (ec) throw InputError(blame, path + ": cannot open mesh file");
   if (bytes == 0) throw InputError(blame, path + ": mesh file is empty");
   // refuse what assimp would allocate beyond the file or the machine before it does
-  PrecheckMeshFile(path, bytes, memory_bytes != 0 ? memory_bytes : AvailableMemoryBytes(), blame);
+  const std::uint64_t memory =
+      memory_bytes != 0 ? memory_bytes : std::min(AvailableMemoryBytes(), kImportMemoryCapBytes);
+  PrecheckMeshFile(path, bytes, memory, blame);
+
+  // assimp parses in a child process: whatever it does there ends as an InputError here
+  ImportLimits limits;
+  limits.memory_bytes = std::max(memory, kImportMemoryFloorBytes);
+  const std::uint64_t file_cap = std::min(kImportFileCapBytes, limits.memory_bytes);
+  const std::string answer = RunIsolated([&] { return ImportInChild(path, file_cap); }, limits, path, blame);
 
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->facet_normals = LowerExtension(path) == ".stl";
-  // read as the file is, then validated (indices in range, counts consistent) before any step
-  // uses it; no smoothing, joining or clean-up here: normals depend on the part's crease, so they
-  // are made per extraction; points and lines are skipped at extraction rather than removed by
-  // assimp, which would fail a file that has only those with its own message instead of ours
-  const unsigned steps = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType;
-  // coordinates as the file writes them, in the part's `units`: COLLADA's up axis would otherwise
-  // turn them y up (and its unit, below, into metres)
-  impl->importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   try {
-    impl->scene = impl->importer.ReadFile(path, 0);
-    // a file of vertices and no faces fails assimp's validation with a message about its internals
-    if (impl->scene != nullptr && !HasFaces(*impl->scene)) {
-      throw InputError(blame, path + (impl->scene->mNumMeshes == 0 ? ": file holds no mesh" : ": file holds no triangles"));
-    }
-    if (impl->scene != nullptr) impl->scene = impl->importer.ApplyPostProcessing(steps);
+    impl->scene = DecodeImportAnswer(answer, path, blame);
   } catch (const std::bad_alloc&) {
     throw SystemError(path, "out of memory reading the mesh");
   }
-  if (impl->scene == nullptr) {
-    throw InputError(blame, path + ": mesh import failed: " + OneLine(impl->importer.GetErrorString()));
+  // a file the importer could do without (an OBJ's material library) and was refused
+  for (const std::string& refused : impl->scene.refused) {
+    Warn(blame, path + ": skipped a file it names: " + refused + " (only regular files are read)");
   }
-  // assimp puts a COLLADA file's <unit> on the root node, which has no transform of its own
-  aiString format;
-  impl->root_is_unit = impl->scene->mMetaData != nullptr &&
-                       impl->scene->mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
-                       std::string(format.C_Str()).find("Collada") != std::string::npos;
   return std::unique_ptr<MeshFile>(new MeshFile(std::move(impl)));
 }
 
 std::vector<std::string> MeshFile::NodeNames() const {
+  // the nodes are depth first in the file's order already
   std::vector<std::string> names;
-  if (impl_->scene->mRootNode == nullptr) return names;
-  std::vector<const aiNode*> nodes;
-  CollectNodes(*impl_->scene->mRootNode, &nodes);
-  for (const aiNode* node : nodes) {
-    if (node->mName.length > 0) names.emplace_back(node->mName.C_Str());
+  for (const ImportedNode& node : impl_->scene.nodes) {
+    if (!node.name.empty()) names.push_back(node.name);
   }
   return names;
 }
 
 TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& blame) const {
-  const aiScene& scene = *impl_->scene;
+  const ImportedScene& scene = impl_->scene;
   const std::string& path = impl_->path;
   const std::string subject = selection.node.empty() ? path : path + ": node '" + selection.node + "'";
-  if (scene.mRootNode == nullptr) throw InputError(blame, path + ": file holds no mesh");
+  if (scene.nodes.empty()) throw InputError(blame, path + ": file holds no mesh");
 
   // the subtree taken: the whole file in its root's frame, or one node in its own
-  const aiNode* top = scene.mRootNode;
-  Eigen::Matrix4d T_MT = impl_->root_is_unit ? Eigen::Matrix4d::Identity() : ToEigen(top->mTransformation);
+  std::size_t top = 0;
+  Eigen::Matrix4d T_MT = scene.root_is_unit ? Eigen::Matrix4d::Identity() : scene.nodes[0].T_PN;
   if (!selection.node.empty()) {
-    std::vector<const aiNode*> nodes;
-    CollectNodes(*scene.mRootNode, &nodes);
-    std::vector<const aiNode*> named;
-    for (const aiNode* node : nodes) {
-      if (selection.node == node->mName.C_Str()) named.push_back(node);
+    std::vector<std::size_t> named;
+    for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+      if (selection.node == scene.nodes[i].name) named.push_back(i);
     }
     if (named.empty()) {
       std::vector<std::string> names;
@@ -218,15 +340,13 @@ TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& 
   std::size_t triangles = 0;
   std::size_t dropped = 0;
   // depth first, each node's pose in M carried down with it
-  std::vector<std::pair<const aiNode*, Eigen::Matrix4d>> stack = {{top, T_MT}};
+  std::vector<std::pair<std::size_t, Eigen::Matrix4d>> stack = {{top, T_MT}};
   while (!stack.empty()) {
-    const aiNode& node = *stack.back().first;
+    const ImportedNode& node = scene.nodes[stack.back().first];
     const Eigen::Matrix4d T_MN = stack.back().second;
     stack.pop_back();
-    for (unsigned c = node.mNumChildren; c-- > 0;) {
-      if (node.mChildren[c] != nullptr) {
-        stack.emplace_back(node.mChildren[c], T_MN * ToEigen(node.mChildren[c]->mTransformation));
-      }
+    for (std::size_t c = node.children.size(); c-- > 0;) {
+      stack.emplace_back(node.children[c], T_MN * scene.nodes[node.children[c]].T_PN);
     }
     const Eigen::Matrix3d A = T_MN.topLeftCorner<3, 3>();
     const Eigen::Vector3d t = T_MN.topRightCorner<3, 1>();
@@ -234,52 +354,49 @@ TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& 
     const Eigen::Matrix3d N = A.inverse().transpose();
     const bool flip = A.determinant() < 0;
 
-    for (unsigned m = 0; m < node.mNumMeshes; ++m) {
-      const unsigned index = node.mMeshes[m];
-      if (index >= scene.mNumMeshes || scene.mMeshes[index] == nullptr) {
-        throw InputError(blame, path + ": node '" + node.mName.C_Str() + "' uses mesh " + std::to_string(index) +
-                                    ", but the file has " + std::to_string(scene.mNumMeshes) + " meshes");
+    for (const std::uint32_t index : node.meshes) {
+      if (index >= scene.meshes.size()) {
+        throw InputError(blame, path + ": node '" + node.name + "' uses mesh " + std::to_string(index) +
+                                    ", but the file has " + std::to_string(scene.meshes.size()) + " meshes");
       }
-      const aiMesh& mesh = *scene.mMeshes[index];
+      const ImportedMesh& mesh = scene.meshes[index];
       ++meshes;
-      if (!(mesh.mPrimitiveTypes & aiPrimitiveType_TRIANGLE) || mesh.mNumVertices == 0) continue;
+      if (!mesh.triangles || mesh.positions.empty()) continue;
 
       // the mesh in M, millimetres, as this node places it
       TriangleMesh piece;
-      piece.positions_mm.reserve(mesh.mNumVertices);
-      for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-        const aiVector3D& p = mesh.mVertices[v];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      piece.positions_mm.reserve(mesh.positions.size());
+      for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+        const Eigen::Vector3f& p = mesh.positions[v];
+        if (!p.allFinite()) {
           throw InputError(blame, path + ": mesh " + MeshLabel(mesh, index) + " vertex " + std::to_string(v) +
                                       " is not finite " + FormatPoint(p));
         }
-        const Eigen::Vector3d p_M = selection.mm_per_unit * (A * Eigen::Vector3d(p.x, p.y, p.z) + t);
+        const Eigen::Vector3d p_M = selection.mm_per_unit * (A * p.cast<double>() + t);
         piece.positions_mm.push_back(p_M.cast<float>());
       }
       const bool own_normals = !impl_->facet_normals && UsableNormals(mesh);
       if (own_normals) {
-        piece.normals.reserve(mesh.mNumVertices);
-        for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-          const aiVector3D& n = mesh.mNormals[v];
-          const Eigen::Vector3d n_M = N * Eigen::Vector3d(n.x, n.y, n.z);
+        piece.normals.reserve(mesh.normals.size());
+        for (const Eigen::Vector3f& n : mesh.normals) {
+          const Eigen::Vector3d n_M = N * n.cast<double>();
           const double length = n_M.norm();
           piece.normals.push_back(length > 0 && std::isfinite(length) ? Eigen::Vector3f((n_M / length).cast<float>())
                                                                      : Eigen::Vector3f::UnitZ());
         }
       }
-      for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
-        const aiFace& face = mesh.mFaces[f];
-        if (face.mNumIndices != 3) continue;
+      for (std::size_t f = 0; f < mesh.indices.size() / 3; ++f) {
+        const std::uint32_t* face = &mesh.indices[3 * f];
         for (unsigned k = 0; k < 3; ++k) {
-          if (face.mIndices[k] >= mesh.mNumVertices) {
+          if (face[k] >= mesh.positions.size()) {
             throw InputError(blame, path + ": mesh " + MeshLabel(mesh, index) + " face " + std::to_string(f) +
-                                        " uses vertex " + std::to_string(face.mIndices[k]) + ", but the mesh has " +
-                                        std::to_string(mesh.mNumVertices) + " vertices");
+                                        " uses vertex " + std::to_string(face[k]) + ", but the mesh has " +
+                                        std::to_string(mesh.positions.size()) + " vertices");
           }
         }
-        piece.indices.push_back(face.mIndices[0]);
-        piece.indices.push_back(face.mIndices[flip ? 2 : 1]);
-        piece.indices.push_back(face.mIndices[flip ? 1 : 2]);
+        piece.indices.push_back(face[0]);
+        piece.indices.push_back(face[flip ? 2 : 1]);
+        piece.indices.push_back(face[flip ? 1 : 2]);
       }
       triangles += piece.triangle_count();
       dropped += DropDegenerateTriangles(&piece);
@@ -312,9 +429,7 @@ TriangleMesh MeshFile::Extract(const MeshSelection& selection, const SourceLoc& 
 
   // named after the node taken, else the file's first named mesh, else the file
   out.name = selection.node;
-  for (unsigned m = 0; m < scene.mNumMeshes && out.name.empty(); ++m) {
-    out.name = scene.mMeshes[m]->mName.C_Str();
-  }
+  for (std::size_t m = 0; m < scene.meshes.size() && out.name.empty(); ++m) out.name = scene.meshes[m].name;
   if (out.name.empty()) out.name = std::filesystem::path(path).stem().string();
   return out;
 }

@@ -204,6 +204,73 @@ std::uint64_t GlbNeeds(const std::string& path, const std::string& head, std::ui
   return SaturatingMul(file_bytes, kFileExpansion);
 }
 
+std::uint64_t LittleEndian(const std::string& bytes, std::size_t at, std::size_t n) {
+  std::uint64_t value = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    value |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at + i])) << (8 * i);
+  }
+  return value;
+}
+
+// `n` bytes of the file from `at`, or fewer where it ends
+std::string ReadAt(const std::string& path, std::uint64_t at, std::size_t n) {
+  std::string bytes(n, '\0');
+  std::ifstream in(path, std::ios::binary);
+  in.seekg(static_cast<std::streamoff>(at));
+  in.read(bytes.data(), static_cast<std::streamsize>(n));
+  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return bytes;
+}
+
+// the bytes a zip's entries inflate to, as its central directory declares them (a 3MF is a zip
+// whose model entry assimp inflates whole into memory: a zip bomb would take it all), or
+// `fallback` where the directory cannot be followed (assimp then says what is wrong)
+std::uint64_t ZipNeeds(const std::string& path, std::uint64_t file_bytes, std::uint64_t fallback) {
+  // the end record: in the last 64 KiB and 22 bytes, found from the end
+  constexpr std::size_t kEndRecord = 22;
+  constexpr std::uint64_t kMaxDirectory = std::uint64_t{64} << 20;
+  const std::uint64_t tail_at = file_bytes - std::min<std::uint64_t>(file_bytes, 65535 + kEndRecord);
+  const std::string tail = ReadAt(path, tail_at, static_cast<std::size_t>(file_bytes - tail_at));
+  if (tail.size() < kEndRecord) return fallback;
+  std::size_t end = tail.size() - kEndRecord + 1;
+  do {
+    --end;
+  } while (end > 0 && LittleEndian(tail, end, 4) != 0x06054B50);
+  if (LittleEndian(tail, end, 4) != 0x06054B50) return fallback;
+  std::uint64_t entries = LittleEndian(tail, end + 10, 2);
+  std::uint64_t dir_bytes = LittleEndian(tail, end + 12, 4);
+  std::uint64_t dir_at = LittleEndian(tail, end + 16, 4);
+  // zip64: the locator just before the end record names the zip64 end record
+  if ((entries == 0xFFFF || dir_bytes == 0xFFFFFFFF || dir_at == 0xFFFFFFFF) && end >= 20 &&
+      LittleEndian(tail, end - 20, 4) == 0x07064B50) {
+    const std::string end64 = ReadAt(path, LittleEndian(tail, end - 20 + 8, 8), 56);
+    if (end64.size() < 56 || LittleEndian(end64, 0, 4) != 0x06064B50) return fallback;
+    entries = LittleEndian(end64, 32, 8);
+    dir_bytes = LittleEndian(end64, 40, 8);
+    dir_at = LittleEndian(end64, 48, 8);
+  }
+  if (dir_bytes > kMaxDirectory || dir_at > file_bytes || dir_bytes > file_bytes - dir_at) return fallback;
+  const std::string dir = ReadAt(path, dir_at, static_cast<std::size_t>(dir_bytes));
+  std::uint64_t inflated = 0;
+  std::size_t at = 0;
+  for (std::uint64_t e = 0; e < entries; ++e) {
+    if (at + 46 > dir.size() || LittleEndian(dir, at, 4) != 0x02014B50) return fallback;
+    std::uint64_t size = LittleEndian(dir, at + 24, 4);
+    const std::size_t name = LittleEndian(dir, at + 28, 2), extra = LittleEndian(dir, at + 30, 2),
+                      comment = LittleEndian(dir, at + 32, 2);
+    if (at + 46 + name + extra + comment > dir.size()) return fallback;
+    // zip64's extra field holds the real size when the 32-bit one is 0xFFFFFFFF
+    for (std::size_t x = at + 46 + name; size == 0xFFFFFFFF && x + 4 <= at + 46 + name + extra;) {
+      const std::size_t id = LittleEndian(dir, x, 2), length = LittleEndian(dir, x + 2, 2);
+      if (id == 1 && length >= 8 && x + 12 <= dir.size()) size = LittleEndian(dir, x + 4, 8);
+      x += 4 + length;
+    }
+    inflated = SaturatingAdd(inflated, size);
+    at += 46 + name + extra + comment;
+  }
+  return SaturatingAdd(file_bytes, SaturatingMul(inflated, kFileExpansion));
+}
+
 // the number after `key` in a /proc or /sys file, in bytes (`kilobytes`: the file says kB)
 std::uint64_t ReadNumber(const char* file, const std::string& key, bool kilobytes) {
   std::ifstream in(file);
@@ -242,6 +309,8 @@ void PrecheckMeshFile(const std::string& path, std::uint64_t file_bytes, std::ui
     needs = PlyNeeds(path, head, file_bytes, blame);
   } else if (head.size() >= 12 && head.compare(0, 4, "glTF") == 0) {
     needs = GlbNeeds(path, head, file_bytes, blame);
+  } else if (head.size() >= 4 && head.compare(0, 4, "PK\x03\x04") == 0) {
+    needs = std::max(needs, ZipNeeds(path, file_bytes, needs));
   } else if (LowerExtension(path) == ".stl") {
     needs = StlNeeds(path, head, file_bytes, blame);
   }

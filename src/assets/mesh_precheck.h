@@ -14,7 +14,8 @@ namespace unfurl {
 // (/proc/meminfo MemAvailable) and what the cgroup's memory.max leaves; UINT64_MAX if unknown.
 std::uint64_t AvailableMemoryBytes();
 
-// Checks the file at `path` (a regular file of `file_bytes` bytes, > 0) before it is imported.
+// Checks the file at `path` (a regular file of `file_bytes` bytes, > 0) before it is imported; a zip
+// (3MF) counts what its central directory says its entries inflate to.
 // Throws InputError at `blame`, naming `path`:
 //   "<path>: binary STL header declares N triangles (B bytes) but the file has F bytes: truncated or corrupt"
 //   "<path>: PLY header declares N 'vertex', M 'face' elements (at least B bytes) but the file has F bytes after the header: truncated or corrupt"

@@ -1,0 +1,435 @@
+// A mesh import in a child process: fork, limits, a deadline kept by the parent with poll and
+// kill, and the answer's binary form, decoded as untrusted input.
+#include "assets/mesh_import_boundary.h"
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <new>
+#include <thread>
+
+namespace unfurl {
+namespace {
+
+constexpr char kMagic[4] = {'U', 'M', 'S', '1'};
+constexpr std::uint8_t kSceneAnswer = 1;
+constexpr std::uint8_t kFailureAnswer = 2;
+// the child's exit codes: memory refused (operator new failed), an exception escaped the body,
+// the answer could not be written
+constexpr int kExitNoMemory = 86;
+constexpr int kExitThrew = 87;
+constexpr int kExitWrite = 88;
+// descriptors the child's answer and stderr take in it
+constexpr int kAnswerFd = 3;
+// stderr kept for the message, at most
+constexpr std::size_t kStderrKept = 4096;
+
+// --- the answer's binary form: little-endian as the machine is, lengths before their bytes ---
+
+class Writer {
+ public:
+  void Bytes(const void* data, std::size_t n) { out_.append(static_cast<const char*>(data), n); }
+  void U8(std::uint8_t v) { Bytes(&v, 1); }
+  void U32(std::uint32_t v) { Bytes(&v, 4); }
+  void I32(std::int32_t v) { Bytes(&v, 4); }
+  void U64(std::uint64_t v) { Bytes(&v, 8); }
+  void Text(const std::string& s) {
+    U64(s.size());
+    Bytes(s.data(), s.size());
+  }
+  void Floats(const std::vector<Eigen::Vector3f>& v) {
+    U64(v.size());
+    for (const Eigen::Vector3f& p : v) Bytes(p.data(), 3 * sizeof(float));
+  }
+  void Indices(const std::vector<std::uint32_t>& v) {
+    U64(v.size());
+    Bytes(v.data(), v.size() * sizeof(std::uint32_t));
+  }
+  std::string Take() { return std::move(out_); }
+
+ private:
+  std::string out_;
+};
+
+struct Malformed {
+  std::string what;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::string& in) : in_(in) {}
+  void Bytes(void* data, std::size_t n, const char* what) {
+    if (n > in_.size() - at_) throw Malformed{std::string("ends inside ") + what};
+    std::memcpy(data, in_.data() + at_, n);
+    at_ += n;
+  }
+  std::uint8_t U8(const char* what) {
+    std::uint8_t v;
+    Bytes(&v, 1, what);
+    return v;
+  }
+  std::uint32_t U32(const char* what) {
+    std::uint32_t v;
+    Bytes(&v, 4, what);
+    return v;
+  }
+  std::int32_t I32(const char* what) {
+    std::int32_t v;
+    Bytes(&v, 4, what);
+    return v;
+  }
+  // a count of elements of `size` bytes each, which the bytes left must hold
+  std::size_t Count(std::size_t size, const char* what) {
+    std::uint64_t n;
+    Bytes(&n, 8, what);
+    if (n > (in_.size() - at_) / size) throw Malformed{std::string(what) + " count " + std::to_string(n) + " exceeds the answer"};
+    return static_cast<std::size_t>(n);
+  }
+  std::string Text(const char* what) {
+    std::string s(Count(1, what), '\0');
+    Bytes(s.data(), s.size(), what);
+    return s;
+  }
+  std::vector<Eigen::Vector3f> Floats(const char* what) {
+    std::vector<Eigen::Vector3f> v(Count(3 * sizeof(float), what));
+    for (Eigen::Vector3f& p : v) Bytes(p.data(), 3 * sizeof(float), what);
+    return v;
+  }
+  std::vector<std::uint32_t> Indices(const char* what) {
+    std::vector<std::uint32_t> v(Count(sizeof(std::uint32_t), what));
+    Bytes(v.data(), v.size() * sizeof(std::uint32_t), what);
+    return v;
+  }
+  bool AtEnd() const { return at_ == in_.size(); }
+
+ private:
+  const std::string& in_;
+  std::size_t at_ = 0;
+};
+
+ImportedScene DecodeScene(Reader& in) {
+  ImportedScene scene;
+  scene.root_is_unit = in.U8("the header") != 0;
+  const std::size_t refused = in.Count(8, "the refused files");
+  for (std::size_t i = 0; i < refused; ++i) scene.refused.push_back(in.Text("a refused file"));
+  // a node takes at least its name's length, transform, parent and mesh count
+  scene.nodes.resize(in.Count(8 + 16 * sizeof(float) + 4 + 8, "the nodes"));
+  for (std::size_t i = 0; i < scene.nodes.size(); ++i) {
+    ImportedNode& node = scene.nodes[i];
+    node.name = in.Text("a node name");
+    float m[16];
+    in.Bytes(m, sizeof m, "a node transform");
+    for (int k = 0; k < 16; ++k) node.T_PN(k / 4, k % 4) = static_cast<double>(m[k]);
+    node.parent = in.I32("a node parent");
+    // depth first: the root first, every other node after its parent, so the nodes form a tree
+    if (i == 0 ? node.parent != -1 : (node.parent < 0 || static_cast<std::size_t>(node.parent) >= i)) {
+      throw Malformed{"node " + std::to_string(i) + " has parent " + std::to_string(node.parent)};
+    }
+    if (i > 0) scene.nodes[static_cast<std::size_t>(node.parent)].children.push_back(static_cast<std::uint32_t>(i));
+    node.meshes = in.Indices("a node's meshes");
+  }
+  // a mesh takes at least its name's length, a flag and three counts
+  scene.meshes.resize(in.Count(8 + 1 + 3 * 8, "the meshes"));
+  for (ImportedMesh& mesh : scene.meshes) {
+    mesh.name = in.Text("a mesh name");
+    mesh.triangles = in.U8("a mesh") != 0;
+    mesh.positions = in.Floats("a mesh's positions");
+    mesh.normals = in.Floats("a mesh's normals");
+    if (!mesh.normals.empty() && mesh.normals.size() != mesh.positions.size()) {
+      throw Malformed{"a mesh has " + std::to_string(mesh.normals.size()) + " normals for " +
+                      std::to_string(mesh.positions.size()) + " positions"};
+    }
+    mesh.indices = in.Indices("a mesh's triangles");
+    if (mesh.indices.size() % 3 != 0) throw Malformed{"a mesh's triangle indices are not a multiple of 3"};
+  }
+  return scene;
+}
+
+// --- the child ---
+
+// what the child does when operator new cannot have more memory: say so by its exit code
+void OutOfMemory() { ::_exit(kExitNoMemory); }
+
+// the process's mapped address space now, bytes
+std::uint64_t MappedBytes() {
+  std::FILE* f = std::fopen("/proc/self/statm", "r");
+  unsigned long long pages = 0;
+  if (f != nullptr) {
+    if (std::fscanf(f, "%llu", &pages) != 1) pages = 0;
+    std::fclose(f);
+  }
+  return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
+}
+
+bool WriteAll(int fd, const std::string& bytes) {
+  std::size_t at = 0;
+  while (at < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    at += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+void SetLimit(int resource, rlim_t value) {
+  rlimit limit{};
+  if (::getrlimit(resource, &limit) != 0) return;
+  limit.rlim_cur = limit.rlim_max == RLIM_INFINITY ? value : std::min(value, limit.rlim_max);
+  ::setrlimit(resource, &limit);
+}
+
+[[noreturn]] void RunChild(const std::function<std::string()>& body, const ImportLimits& limits,
+                           std::uint64_t address_space, int answer_fd, int stderr_fd) {
+  // the answer on a descriptor of its own, stderr to the parent, nothing else open
+  ::dup2(answer_fd, kAnswerFd);
+  ::dup2(stderr_fd, STDERR_FILENO);
+  const int null_fd = ::open("/dev/null", O_RDWR);
+  if (null_fd >= 0) {
+    ::dup2(null_fd, STDIN_FILENO);
+    ::dup2(null_fd, STDOUT_FILENO);
+  }
+  ::syscall(SYS_close_range, kAnswerFd + 1, ~0U, 0);
+  // a user's Ctrl-C ends the child as it would have ended the import; a closed pipe ends it too
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
+  ::signal(SIGPIPE, SIG_DFL);
+  SetLimit(RLIMIT_AS, static_cast<rlim_t>(address_space));
+  SetLimit(RLIMIT_NOFILE, static_cast<rlim_t>(std::max(limits.open_files, kAnswerFd + 1)));
+  SetLimit(RLIMIT_CORE, 0);
+  SetLimit(RLIMIT_FSIZE, 0);  // an importer writes no files
+  SetLimit(RLIMIT_CPU, static_cast<rlim_t>(std::ceil(limits.time_s)) + 1);
+  std::set_new_handler(OutOfMemory);
+  std::string answer;
+  try {
+    answer = body();
+  } catch (const std::bad_alloc&) {
+    ::_exit(kExitNoMemory);
+  } catch (...) {
+    ::_exit(kExitThrew);
+  }
+  ::_exit(WriteAll(kAnswerFd, answer) ? 0 : kExitWrite);
+}
+
+// --- the parent ---
+
+std::string SignalName(int sig) {
+  switch (sig) {
+    case SIGSEGV: return "SIGSEGV";
+    case SIGABRT: return "SIGABRT";
+    case SIGBUS: return "SIGBUS";
+    case SIGFPE: return "SIGFPE";
+    case SIGILL: return "SIGILL";
+    case SIGKILL: return "SIGKILL";
+    case SIGTERM: return "SIGTERM";
+    case SIGINT: return "SIGINT";
+    case SIGPIPE: return "SIGPIPE";
+    case SIGXFSZ: return "SIGXFSZ";
+    case SIGTRAP: return "SIGTRAP";
+    default: return "signal " + std::to_string(sig);
+  }
+}
+
+// the last non-empty line of what the child wrote to stderr, on one line
+std::string LastLine(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) text.pop_back();
+  const std::size_t start = text.find_last_of('\n');
+  if (start != std::string::npos) text = text.substr(start + 1);
+  for (char& c : text) {
+    if (static_cast<unsigned char>(c) < 32) c = ' ';
+  }
+  if (text.size() > 200) text = text.substr(0, 200) + "...";
+  return text;
+}
+
+std::string Seconds(double s) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g s", s);
+  return text;
+}
+
+}  // namespace
+
+std::string EncodeImportedScene(const ImportedScene& scene) {
+  Writer out;
+  out.Bytes(kMagic, sizeof kMagic);
+  out.U8(kSceneAnswer);
+  out.U8(scene.root_is_unit ? 1 : 0);
+  out.U64(scene.refused.size());
+  for (const std::string& r : scene.refused) out.Text(r);
+  out.U64(scene.nodes.size());
+  for (const ImportedNode& node : scene.nodes) {
+    out.Text(node.name);
+    float m[16];
+    for (int k = 0; k < 16; ++k) m[k] = static_cast<float>(node.T_PN(k / 4, k % 4));
+    out.Bytes(m, sizeof m);
+    out.I32(node.parent);
+    out.Indices(node.meshes);
+  }
+  out.U64(scene.meshes.size());
+  for (const ImportedMesh& mesh : scene.meshes) {
+    out.Text(mesh.name);
+    out.U8(mesh.triangles ? 1 : 0);
+    out.Floats(mesh.positions);
+    out.Floats(mesh.normals);
+    out.Indices(mesh.indices);
+  }
+  return out.Take();
+}
+
+std::string EncodeImportFailure(const std::string& text) {
+  Writer out;
+  out.Bytes(kMagic, sizeof kMagic);
+  out.U8(kFailureAnswer);
+  out.Text(text);
+  return out.Take();
+}
+
+ImportedScene DecodeImportAnswer(const std::string& answer, const std::string& path, const SourceLoc& blame) {
+  std::string failure;
+  try {
+    Reader in(answer);
+    char magic[sizeof kMagic];
+    in.Bytes(magic, sizeof magic, "the header");
+    if (std::memcmp(magic, kMagic, sizeof magic) != 0) throw Malformed{"no header"};
+    const std::uint8_t kind = in.U8("the header");
+    if (kind == kFailureAnswer) {
+      failure = in.Text("the failure");
+      if (failure.empty()) throw Malformed{"an empty failure"};
+    } else if (kind == kSceneAnswer) {
+      ImportedScene scene = DecodeScene(in);
+      if (!in.AtEnd()) throw Malformed{"bytes after the end"};
+      return scene;
+    } else {
+      throw Malformed{"answer kind " + std::to_string(kind)};
+    }
+    if (!in.AtEnd()) throw Malformed{"bytes after the end"};
+  } catch (const Malformed& m) {
+    throw InputError(blame, path + ": mesh import failed: the importer's answer is malformed (" + m.what + ")");
+  } catch (const std::bad_alloc&) {
+    throw SystemError(path, "out of memory reading the mesh");
+  }
+  throw InputError(blame, path + ": " + failure);
+}
+
+std::string RunIsolated(const std::function<std::string()>& body, const ImportLimits& limits,
+                        const std::string& path, const SourceLoc& blame) {
+  const std::string failed = path + ": mesh import failed: ";
+  // the child may map what the process maps now and `memory_bytes` more, within its own limit
+  const std::uint64_t mapped = MappedBytes();
+  std::uint64_t budget = limits.memory_bytes;
+  rlimit as{};
+  if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
+    budget = std::min<std::uint64_t>(budget, as.rlim_cur > mapped ? as.rlim_cur - mapped : 0);
+  }
+  const std::uint64_t address_space = mapped + budget;
+
+  int answer_pipe[2];
+  int stderr_pipe[2];
+  if (::pipe2(answer_pipe, O_CLOEXEC) != 0) throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(errno));
+  if (::pipe2(stderr_pipe, O_CLOEXEC) != 0) {
+    const int e = errno;
+    ::close(answer_pipe[0]);
+    ::close(answer_pipe[1]);
+    throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(e));
+  }
+  std::fflush(nullptr);  // nothing buffered is written twice
+  const pid_t pid = ::fork();
+  if (pid == 0) RunChild(body, limits, address_space, answer_pipe[1], stderr_pipe[1]);
+  const int fork_errno = errno;
+  ::close(answer_pipe[1]);
+  ::close(stderr_pipe[1]);
+  if (pid < 0) {
+    ::close(answer_pipe[0]);
+    ::close(stderr_pipe[0]);
+    throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(fork_errno));
+  }
+
+  // read both pipes until the child closes them or the deadline passes
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point deadline =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.time_s));
+  std::string answer;
+  std::string err;
+  bool too_long = false;
+  pollfd fds[2] = {{answer_pipe[0], POLLIN, 0}, {stderr_pipe[0], POLLIN, 0}};
+  int open_fds = 2;
+  bool timed_out = false;
+  char buffer[1 << 16];
+  while (open_fds > 0) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
+    if (left <= 0) {
+      timed_out = true;
+      break;
+    }
+    const int ready = ::poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000)));
+    if (ready < 0 && errno != EINTR) break;
+    for (pollfd& p : fds) {
+      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+      const ssize_t n = ::read(p.fd, buffer, sizeof buffer);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        ::close(p.fd);
+        p.fd = -1;
+        --open_fds;
+        continue;
+      }
+      if (p.fd == answer_pipe[0]) {
+        // an answer larger than the child could have held is not one
+        if (answer.size() + static_cast<std::size_t>(n) > budget + (std::uint64_t{1} << 20)) {
+          too_long = true;
+          open_fds = 0;
+          break;
+        }
+        answer.append(buffer, static_cast<std::size_t>(n));
+      } else {
+        err.append(buffer, static_cast<std::size_t>(n));
+        if (err.size() > 2 * kStderrKept) err.erase(0, err.size() - kStderrKept);
+      }
+    }
+  }
+  for (pollfd& p : fds) {
+    if (p.fd >= 0) ::close(p.fd);
+  }
+
+  // the child's end: it exits as soon as its answer is written, else it is killed at the deadline
+  int status = 0;
+  if (timed_out || too_long) ::kill(pid, SIGKILL);
+  while (true) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) break;
+    if (done < 0 && errno != EINTR) throw SystemError(path, std::string("mesh importer lost: ") + std::strerror(errno));
+    if (!timed_out && !too_long && Clock::now() >= deadline) {
+      timed_out = true;
+      ::kill(pid, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  if (timed_out) throw InputError(blame, failed + "timed out after " + Seconds(limits.time_s));
+  if (too_long) throw InputError(blame, failed + "the importer's answer is malformed (longer than it could hold)");
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGXCPU) throw InputError(blame, failed + "timed out after " + Seconds(limits.time_s));
+    const std::string said = LastLine(err);
+    throw InputError(blame, failed + "the importer crashed (" + SignalName(sig) + (said.empty() ? "" : ": " + said) + ")");
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  if (code == kExitNoMemory) {
+    throw InputError(blame, failed + "needs more than " + std::to_string(budget >> 20) + " MiB");
+  }
+  if (code != 0) throw InputError(blame, failed + "the importer failed (exit " + std::to_string(code) + ")");
+  return answer;
+}
+
+}  // namespace unfurl
