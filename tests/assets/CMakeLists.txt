@@ -5,3 +5,6 @@ unfurl_test(mass_properties_test mass_properties_test.cpp unfurl_assets)
 unfurl_test(mesh_io_bad_files_test mesh_io_bad_files_test.cpp unfurl_assets)
 unfurl_test(mesh_normals_test mesh_normals_test.cpp unfurl_assets)
 unfurl_test(mesh_cache_test mesh_cache_test.cpp unfurl_assets)
+# the importer's boundary: a child that crashes, hangs or blows up, its limits, its answer's checks
+find_package(ZLIB REQUIRED)
+unfurl_test(mesh_import_boundary_test mesh_import_boundary_test.cpp unfurl_assets ZLIB::ZLIB)
