@@ -5,7 +5,9 @@
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
+#include <sys/socket.h>
 #include <sys/syscall.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -172,15 +174,34 @@ std::uint64_t MappedBytes() {
   return static_cast<std::uint64_t>(pages) * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE));
 }
 
-bool WriteAll(int fd, const std::string& bytes) {
+bool WriteAll(int fd, const void* data, std::size_t size) {
+  const char* bytes = static_cast<const char*>(data);
   std::size_t at = 0;
-  while (at < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + at, bytes.size() - at);
+  while (at < size) {
+    const ssize_t n = ::send(fd, bytes + at, size - at, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
     at += static_cast<std::size_t>(n);
   }
   return true;
+}
+
+bool ReadAll(int fd, void* data, std::size_t size) {
+  char* bytes = static_cast<char*>(data);
+  std::size_t at = 0;
+  while (at < size) {
+    const ssize_t n = ::read(fd, bytes + at, size - at);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    at += static_cast<std::size_t>(n);
+  }
+  return true;
+}
+
+// a request or an answer: its length, then its bytes
+bool SendMessage(int fd, const std::string& bytes) {
+  const std::uint64_t size = bytes.size();
+  return WriteAll(fd, &size, sizeof size) && WriteAll(fd, bytes.data(), bytes.size());
 }
 
 void SetLimit(int resource, rlim_t value) {
@@ -190,18 +211,21 @@ void SetLimit(int resource, rlim_t value) {
   ::setrlimit(resource, &limit);
 }
 
-[[noreturn]] void RunChild(const std::function<std::string()>& body, const ImportLimits& limits,
-                           std::uint64_t address_space, int answer_fd, int stderr_fd) {
-  // the answer on a descriptor of its own, stderr to the parent, nothing else open
-  ::dup2(answer_fd, kAnswerFd);
-  ::dup2(stderr_fd, STDERR_FILENO);
+[[noreturn]] void RunChild(const IsolatedWorker::Body& body, const ImportLimits& limits,
+                           std::uint64_t address_space, int socket_fd, int stderr_fd) {
+  // the parent's socket on a descriptor of its own, stderr to the parent, nothing else open
+  const int socket_high = ::fcntl(socket_fd, F_DUPFD, 10);
+  const int stderr_high = ::fcntl(stderr_fd, F_DUPFD, 10);
+  ::dup2(stderr_high, STDERR_FILENO);
+  ::dup2(socket_high, kAnswerFd);
   const int null_fd = ::open("/dev/null", O_RDWR);
   if (null_fd >= 0) {
     ::dup2(null_fd, STDIN_FILENO);
     ::dup2(null_fd, STDOUT_FILENO);
   }
   ::syscall(SYS_close_range, kAnswerFd + 1, ~0U, 0);
-  // a user's Ctrl-C ends the child as it would have ended the import; a closed pipe ends it too
+  // gone with the parent; a user's Ctrl-C ends it as it would have ended the import
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   ::signal(SIGINT, SIG_DFL);
   ::signal(SIGTERM, SIG_DFL);
   ::signal(SIGPIPE, SIG_DFL);
@@ -209,17 +233,24 @@ void SetLimit(int resource, rlim_t value) {
   SetLimit(RLIMIT_NOFILE, static_cast<rlim_t>(std::max(limits.open_files, kAnswerFd + 1)));
   SetLimit(RLIMIT_CORE, 0);
   SetLimit(RLIMIT_FSIZE, 0);  // an importer writes no files
-  SetLimit(RLIMIT_CPU, static_cast<rlim_t>(std::ceil(limits.time_s)) + 1);
   std::set_new_handler(OutOfMemory);
-  std::string answer;
-  try {
-    answer = body();
-  } catch (const std::bad_alloc&) {
-    ::_exit(kExitNoMemory);
-  } catch (...) {
-    ::_exit(kExitThrew);
+  // one request after another until the parent closes its end
+  while (true) {
+    std::uint64_t size = 0;
+    if (!ReadAll(kAnswerFd, &size, sizeof size)) ::_exit(0);
+    std::string request;
+    std::string answer;
+    try {
+      request.resize(static_cast<std::size_t>(size));
+      if (!ReadAll(kAnswerFd, request.data(), request.size())) ::_exit(0);
+      answer = body(request);
+    } catch (const std::bad_alloc&) {
+      ::_exit(kExitNoMemory);
+    } catch (...) {
+      ::_exit(kExitThrew);
+    }
+    if (!SendMessage(kAnswerFd, answer)) ::_exit(kExitWrite);
   }
-  ::_exit(WriteAll(kAnswerFd, answer) ? 0 : kExitWrite);
 }
 
 // --- the parent ---
@@ -323,113 +354,160 @@ ImportedScene DecodeImportAnswer(const std::string& answer, const std::string& p
   throw InputError(blame, path + ": " + failure);
 }
 
-std::string RunIsolated(const std::function<std::string()>& body, const ImportLimits& limits,
-                        const std::string& path, const SourceLoc& blame) {
-  const std::string failed = path + ": mesh import failed: ";
+IsolatedWorker::IsolatedWorker(Body body, const ImportLimits& limits) : body_(std::move(body)), limits_(limits) {}
+
+IsolatedWorker::~IsolatedWorker() { Stop(); }
+
+void IsolatedWorker::Stop() {
+  if (socket_ >= 0) ::close(socket_);
+  if (stderr_ >= 0) ::close(stderr_);
+  socket_ = stderr_ = -1;
+  if (pid_ > 0) {
+    // an idle child exits when its socket closes; one that does not is killed
+    ::kill(pid_, SIGKILL);
+    while (::waitpid(pid_, nullptr, 0) < 0 && errno == EINTR) {
+    }
+  }
+  pid_ = 0;
+}
+
+void IsolatedWorker::Start(const std::string& path) {
   // the child may map what the process maps now and `memory_bytes` more, within its own limit
   const std::uint64_t mapped = MappedBytes();
-  std::uint64_t budget = limits.memory_bytes;
+  budget_ = limits_.memory_bytes;
   rlimit as{};
   if (::getrlimit(RLIMIT_AS, &as) == 0 && as.rlim_cur != RLIM_INFINITY) {
-    budget = std::min<std::uint64_t>(budget, as.rlim_cur > mapped ? as.rlim_cur - mapped : 0);
+    budget_ = std::min<std::uint64_t>(budget_, as.rlim_cur > mapped ? as.rlim_cur - mapped : 0);
   }
-  const std::uint64_t address_space = mapped + budget;
-
-  int answer_pipe[2];
-  int stderr_pipe[2];
-  if (::pipe2(answer_pipe, O_CLOEXEC) != 0) throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(errno));
-  if (::pipe2(stderr_pipe, O_CLOEXEC) != 0) {
+  int sockets[2];
+  int err_pipe[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, sockets) != 0) {
+    throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(errno));
+  }
+  if (::pipe2(err_pipe, O_CLOEXEC) != 0) {
     const int e = errno;
-    ::close(answer_pipe[0]);
-    ::close(answer_pipe[1]);
+    ::close(sockets[0]);
+    ::close(sockets[1]);
     throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(e));
   }
   std::fflush(nullptr);  // nothing buffered is written twice
   const pid_t pid = ::fork();
-  if (pid == 0) RunChild(body, limits, address_space, answer_pipe[1], stderr_pipe[1]);
+  if (pid == 0) RunChild(body_, limits_, mapped + budget_, sockets[1], err_pipe[1]);
   const int fork_errno = errno;
-  ::close(answer_pipe[1]);
-  ::close(stderr_pipe[1]);
+  ::close(sockets[1]);
+  ::close(err_pipe[1]);
   if (pid < 0) {
-    ::close(answer_pipe[0]);
-    ::close(stderr_pipe[0]);
+    ::close(sockets[0]);
+    ::close(err_pipe[0]);
     throw SystemError(path, std::string("cannot start the mesh importer: ") + std::strerror(fork_errno));
   }
+  pid_ = pid;
+  socket_ = sockets[0];
+  stderr_ = err_pipe[0];
+}
 
-  // read both pipes until the child closes them or the deadline passes
+std::string IsolatedWorker::Call(const std::string& request, const std::string& path, const SourceLoc& blame) {
+  const std::string failed = path + ": mesh import failed: ";
+  // a child that died while idle (a Ctrl-C that the parent survived) is started again
+  if (pid_ > 0 && ::waitpid(pid_, nullptr, WNOHANG) == pid_) {
+    pid_ = 0;
+    Stop();
+  }
+  if (pid_ == 0) Start(path);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.time_s));
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.time_s));
+
+  // the request (a child that cannot take it shows as its end, below), then its answer: its
+  // length and bytes, read with stderr until complete, the child's end or the deadline
+  const bool sent = SendMessage(socket_, request);
   std::string answer;
   std::string err;
-  bool too_long = false;
-  pollfd fds[2] = {{answer_pipe[0], POLLIN, 0}, {stderr_pipe[0], POLLIN, 0}};
-  int open_fds = 2;
+  std::uint64_t size = 0;
+  bool have_size = false;
+  bool ended = !sent;
   bool timed_out = false;
+  bool too_long = false;
   char buffer[1 << 16];
-  while (open_fds > 0) {
+  while (!ended) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now()).count();
     if (left <= 0) {
       timed_out = true;
       break;
     }
-    const int ready = ::poll(fds, 2, static_cast<int>(std::min<long long>(left, 1000)));
+    pollfd fds[2] = {{socket_, POLLIN, 0}, {stderr_, POLLIN, 0}};
+    const int ready = ::poll(fds, stderr_ >= 0 ? 2 : 1, static_cast<int>(std::min<long long>(left, 1000)));
     if (ready < 0 && errno != EINTR) break;
-    for (pollfd& p : fds) {
-      if (p.fd < 0 || (p.revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
-      const ssize_t n = ::read(p.fd, buffer, sizeof buffer);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) {
-        ::close(p.fd);
-        p.fd = -1;
-        --open_fds;
-        continue;
-      }
-      if (p.fd == answer_pipe[0]) {
-        // an answer larger than the child could have held is not one
-        if (answer.size() + static_cast<std::size_t>(n) > budget + (std::uint64_t{1} << 20)) {
-          too_long = true;
-          open_fds = 0;
-          break;
-        }
-        answer.append(buffer, static_cast<std::size_t>(n));
-      } else {
+    if (stderr_ >= 0 && (fds[1].revents & (POLLIN | POLLHUP | POLLERR)) != 0) {
+      const ssize_t n = ::read(stderr_, buffer, sizeof buffer);
+      if (n > 0) {
         err.append(buffer, static_cast<std::size_t>(n));
         if (err.size() > 2 * kStderrKept) err.erase(0, err.size() - kStderrKept);
+      } else if (n == 0) {
+        ::close(stderr_);
+        stderr_ = -1;
       }
     }
-  }
-  for (pollfd& p : fds) {
-    if (p.fd >= 0) ::close(p.fd);
+    if ((fds[0].revents & (POLLIN | POLLHUP | POLLERR)) == 0) continue;
+    // no more than the answer: the next request's bytes are not read here
+    const std::size_t want = have_size ? static_cast<std::size_t>(std::min<std::uint64_t>(size - answer.size(), sizeof buffer))
+                                       : sizeof size - answer.size();
+    const ssize_t n = ::read(socket_, buffer, want);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ended = true;
+      break;
+    }
+    answer.append(buffer, static_cast<std::size_t>(n));
+    if (!have_size && answer.size() == sizeof size) {
+      std::memcpy(&size, answer.data(), sizeof size);
+      answer.clear();
+      have_size = true;
+      // an answer larger than the child could have held is not one
+      if (size > budget_ + (std::uint64_t{1} << 20)) {
+        too_long = true;
+        break;
+      }
+      answer.reserve(static_cast<std::size_t>(size));
+    }
+    if (have_size && answer.size() == size) return answer;
   }
 
-  // the child's end: it exits as soon as its answer is written, else it is killed at the deadline
-  int status = 0;
+  // no answer: the child is ended (killed at the deadline) and reaped, and says why
+  const pid_t pid = pid_;
   if (timed_out || too_long) ::kill(pid, SIGKILL);
+  int status = 0;
   while (true) {
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) break;
-    if (done < 0 && errno != EINTR) throw SystemError(path, std::string("mesh importer lost: ") + std::strerror(errno));
+    if (done < 0 && errno != EINTR) break;
     if (!timed_out && !too_long && Clock::now() >= deadline) {
       timed_out = true;
       ::kill(pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::microseconds(200));
   }
-  if (timed_out) throw InputError(blame, failed + "timed out after " + Seconds(limits.time_s));
+  pid_ = 0;
+  Stop();
+  if (timed_out) throw InputError(blame, failed + "timed out after " + Seconds(limits_.time_s));
   if (too_long) throw InputError(blame, failed + "the importer's answer is malformed (longer than it could hold)");
   if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
-    if (sig == SIGXCPU) throw InputError(blame, failed + "timed out after " + Seconds(limits.time_s));
     const std::string said = LastLine(err);
-    throw InputError(blame, failed + "the importer crashed (" + SignalName(sig) + (said.empty() ? "" : ": " + said) + ")");
+    throw InputError(blame, failed + "the importer crashed (" + SignalName(WTERMSIG(status)) +
+                                (said.empty() ? "" : ": " + said) + ")");
   }
   const int code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (code == kExitNoMemory) {
-    throw InputError(blame, failed + "needs more than " + std::to_string(budget >> 20) + " MiB");
+    throw InputError(blame, failed + "needs more than " + std::to_string(budget_ >> 20) + " MiB");
   }
   if (code != 0) throw InputError(blame, failed + "the importer failed (exit " + std::to_string(code) + ")");
-  return answer;
+  throw InputError(blame, failed + "the importer's answer is malformed (it ended before its answer did)");
+}
+
+std::string RunIsolated(const std::function<std::string()>& body, const ImportLimits& limits,
+                        const std::string& path, const SourceLoc& blame) {
+  IsolatedWorker worker([&body](const std::string&) { return body(); }, limits);
+  return worker.Call("", path, blame);
 }
 
 }  // namespace unfurl

@@ -64,16 +64,44 @@ std::string EncodeImportFailure(const std::string& text);
 // "<path>: mesh import failed: the importer's answer is malformed (<what>)" for one that does not parse.
 ImportedScene DecodeImportAnswer(const std::string& answer, const std::string& path, const SourceLoc& blame);
 
-// Runs `body` in a forked child under `limits` and returns the bytes it returned. Stdout and stdin
-// of the child are /dev/null; its stderr is kept for the message. Throws InputError at `blame`,
-// "<path>: mesh import failed: " and
-//   "the importer crashed (SIGSEGV)" (or its last stderr line: "(SIGABRT: ai_assert failure ...)"),
-//   "timed out after 30 s", "needs more than N MiB", "the importer failed (exit N)";
-// SystemError if no child can be started.
-// The child is a fork without exec, so call this while the process has one thread (unfurl loads
-// its parts before any thread starts: the GL context and the frame writer come after); in a
-// process with more, glibc keeps malloc and stdio usable in the child, and a lock held by
-// another thread would end as the time limit, never a hang.
+// A child process that runs `body` on each request, under `limits`: forked at the first Call and
+// kept for the next ones (one fork a run, not one a file: on this project's machines each fork
+// costs the parent a page fault for every page it writes after), started again after a failure.
+// The child's stdin and stdout are /dev/null; its stderr is kept for the message. The child is a
+// fork without exec, so start it while the process has one thread (unfurl loads its parts before
+// any thread starts: the GL context and the frame writer come after); in a process with more,
+// glibc keeps malloc and stdio usable in the child, and a lock held by another thread would end
+// as the time limit, never a hang. Not thread-safe: one Call at a time.
+class IsolatedWorker {
+ public:
+  using Body = std::function<std::string(const std::string& request)>;
+  IsolatedWorker(Body body, const ImportLimits& limits);
+  ~IsolatedWorker();  // ends the child
+  IsolatedWorker(const IsolatedWorker&) = delete;
+  IsolatedWorker& operator=(const IsolatedWorker&) = delete;
+
+  // The child's answer to `request`, within limits.time_s of wall clock. Throws InputError at
+  // `blame`, "<path>: mesh import failed: " and
+  //   "the importer crashed (SIGSEGV)" (or with its last stderr line: "(SIGABRT: ai_assert failure ...)"),
+  //   "timed out after 30 s", "needs more than N MiB", "the importer failed (exit N)";
+  // the child is gone after any of these. SystemError if no child can be started.
+  std::string Call(const std::string& request, const std::string& path, const SourceLoc& blame);
+
+  const ImportLimits& limits() const { return limits_; }
+  int pid() const { return pid_; }  // 0 while no child runs
+
+ private:
+  void Start(const std::string& path);
+  void Stop();
+  Body body_;
+  ImportLimits limits_;
+  std::uint64_t budget_ = 0;  // what memory_bytes came to under the process's own limit
+  int pid_ = 0;
+  int socket_ = -1;  // requests out, answers in
+  int stderr_ = -1;
+};
+
+// Runs `body` once in a child of its own under `limits` (an IsolatedWorker for one Call).
 std::string RunIsolated(const std::function<std::string()>& body, const ImportLimits& limits,
                         const std::string& path, const SourceLoc& blame);
 

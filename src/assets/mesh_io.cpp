@@ -25,10 +25,10 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <mutex>
 #include <new>
 #include <string_view>
 #include <system_error>
-#include <tuple>
 #include <utility>
 
 #include "assets/mesh_import_boundary.h"
@@ -161,12 +161,26 @@ class RegularFilesOnly : public Assimp::DefaultIOSystem {
   std::vector<std::string>* refused_;
 };
 
-// the import itself, run in the child: the file parsed by assimp and turned into plain data, or
-// the text of its failure. The importer and its scene are never freed: the child ends with _exit,
-// and assimp frees a node tree by recursion, which a deep tree would overflow.
+// the depth of the tree under `root` (1: the root alone), counted without recursion
+std::size_t TreeDepth(const aiNode* root) {
+  std::size_t deepest = 0;
+  std::vector<std::pair<const aiNode*, std::size_t>> stack = {{root, 1}};
+  while (!stack.empty()) {
+    const auto [node, depth] = stack.back();
+    stack.pop_back();
+    deepest = std::max(deepest, depth);
+    for (unsigned c = 0; c < node->mNumChildren; ++c) {
+      if (node->mChildren[c] != nullptr) stack.emplace_back(node->mChildren[c], depth + 1);
+    }
+  }
+  return deepest;
+}
+
+// the import itself, run in the importer's child process: the file parsed by assimp and turned
+// into plain data, or the text of its failure
 std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes) {
   ImportedScene out;
-  auto* importer = new Assimp::Importer();
+  auto importer = std::make_unique<Assimp::Importer>();
   importer->SetIOHandler(new RegularFilesOnly(file_cap_bytes, &out.refused));
   // read as the file is, then validated (indices in range, counts consistent) before any step
   // uses it; no smoothing, joining or clean-up here: normals depend on the part's crease, so they
@@ -177,6 +191,12 @@ std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes)
   // turn them y up (and its unit, below, into metres)
   importer->SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   const aiScene* scene = importer->ReadFile(path, 0);
+  // assimp validates and frees a node tree by recursion, which a deep one would overflow: such a
+  // scene is refused before either, and never freed (the child's memory, not the parent's)
+  if (scene != nullptr && scene->mRootNode != nullptr && TreeDepth(scene->mRootNode) > kMaxNodeDepth) {
+    importer.release();
+    return EncodeImportFailure("mesh import failed: node tree deeper than " + std::to_string(kMaxNodeDepth));
+  }
   // a file of vertices and no faces fails assimp's validation with a message about its internals
   if (scene != nullptr && !HasFaces(*scene)) {
     return EncodeImportFailure(scene->mNumMeshes == 0 ? "file holds no mesh" : "file holds no triangles");
@@ -193,15 +213,12 @@ std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes)
   out.root_is_unit = scene->mMetaData != nullptr && scene->mMetaData->Get(AI_METADATA_SOURCE_FORMAT, format) &&
                      std::string(format.C_Str()).find("Collada") != std::string::npos;
 
-  // the nodes depth first in the file's order, each after its parent, as deep as kMaxNodeDepth
+  // the nodes depth first in the file's order, each after its parent
   if (scene->mRootNode != nullptr) {
-    std::vector<std::tuple<const aiNode*, std::int32_t, std::size_t>> stack = {{scene->mRootNode, -1, 1}};
+    std::vector<std::pair<const aiNode*, std::int32_t>> stack = {{scene->mRootNode, -1}};
     while (!stack.empty()) {
-      const auto [node, parent, depth] = stack.back();
+      const auto [node, parent] = stack.back();
       stack.pop_back();
-      if (depth > kMaxNodeDepth) {
-        return EncodeImportFailure("mesh import failed: node tree deeper than " + std::to_string(kMaxNodeDepth));
-      }
       const std::int32_t index = static_cast<std::int32_t>(out.nodes.size());
       ImportedNode& n = out.nodes.emplace_back();
       n.name = node->mName.C_Str();
@@ -209,7 +226,7 @@ std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes)
       n.parent = parent;
       n.meshes.assign(node->mMeshes, node->mMeshes + node->mNumMeshes);
       for (unsigned c = node->mNumChildren; c-- > 0;) {
-        if (node->mChildren[c] != nullptr) stack.emplace_back(node->mChildren[c], index, depth + 1);
+        if (node->mChildren[c] != nullptr) stack.emplace_back(node->mChildren[c], index);
       }
     }
   }
@@ -271,7 +288,15 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   ImportLimits limits;
   limits.memory_bytes = std::max(memory, kImportMemoryFloorBytes);
   const std::uint64_t file_cap = std::min(kImportFileCapBytes, limits.memory_bytes);
-  const std::string answer = RunIsolated([&] { return ImportInChild(path, file_cap); }, limits, path, blame);
+  // one child for the run's files, started again when the limits change or after a failure
+  static std::mutex worker_mutex;
+  static std::unique_ptr<IsolatedWorker> worker;
+  const std::lock_guard<std::mutex> lock(worker_mutex);
+  if (!worker || worker->limits().memory_bytes != limits.memory_bytes) {
+    worker = std::make_unique<IsolatedWorker>(
+        [file_cap](const std::string& request) { return ImportInChild(request, file_cap); }, limits);
+  }
+  const std::string answer = worker->Call(path, path, blame);
 
   auto impl = std::make_unique<Impl>();
   impl->path = path;

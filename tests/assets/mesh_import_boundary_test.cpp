@@ -98,7 +98,7 @@ TEST(RunIsolated, TheChildHoldsFewDescriptorsAndWritesNoFile) {
         return std::to_string(n);
       },
       limits, "part.x", kAt);
-  EXPECT_LE(std::stoi(opened), 16 - 4);  // stdin, stdout, stderr and the answer are open
+  EXPECT_LE(std::stoi(opened), 16 - 4);  // stdin, stdout, stderr and the parent's socket are open
   const std::filesystem::path file = Scratch() / "written";
   EXPECT_EQ(FailureOf([&]() -> std::string {
               std::FILE* f = std::fopen(file.c_str(), "wb");
@@ -112,6 +112,29 @@ TEST(RunIsolated, TheChildHoldsFewDescriptorsAndWritesNoFile) {
 
 TEST(RunIsolated, AnExitWithoutAnswerIsAFailure) {
   EXPECT_EQ(FailureOf([]() -> std::string { ::_exit(5); }), kPrefix + "the importer failed (exit 5)");
+}
+
+TEST(IsolatedWorker, OneChildAnswersRequestAfterRequestAndAFailureStartsAnother) {
+  IsolatedWorker worker(
+      [](const std::string& request) {
+        if (request == "crash") std::raise(SIGSEGV);
+        return request + " from " + std::to_string(::getpid());
+      },
+      ImportLimits{});
+  const std::string first = worker.Call("a", "part.x", kAt);
+  const int pid = worker.pid();
+  EXPECT_EQ(first, "a from " + std::to_string(pid));
+  EXPECT_EQ(worker.Call("b", "part.x", kAt), "b from " + std::to_string(pid));
+  try {
+    worker.Call("crash", "part.x", kAt);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), kPrefix + "the importer crashed (SIGSEGV)");
+  }
+  EXPECT_EQ(worker.pid(), 0);
+  const std::string again = worker.Call("c", "part.x", kAt);
+  EXPECT_NE(worker.pid(), pid);
+  EXPECT_EQ(again, "c from " + std::to_string(worker.pid()));
 }
 
 ImportedScene TwoNodeScene() {
