@@ -288,11 +288,14 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   ImportLimits limits;
   limits.memory_bytes = std::max(memory, kImportMemoryFloorBytes);
   const std::uint64_t file_cap = std::min(kImportFileCapBytes, limits.memory_bytes);
-  // one child for the run's files, started again when the limits change or after a failure
+  // one child for the run's files, started again after a failure or for another `memory_bytes`
+  // (not for the machine's available memory moving a little from one file to the next)
   static std::mutex worker_mutex;
   static std::unique_ptr<IsolatedWorker> worker;
+  static std::uint64_t worker_asked = 0;  // the memory_bytes it was started for
   const std::lock_guard<std::mutex> lock(worker_mutex);
-  if (!worker || worker->limits().memory_bytes != limits.memory_bytes) {
+  if (!worker || worker_asked != memory_bytes) {
+    worker_asked = memory_bytes;
     worker = std::make_unique<IsolatedWorker>(
         [file_cap](const std::string& request) { return ImportInChild(request, file_cap); }, limits);
   }
