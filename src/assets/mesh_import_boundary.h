@@ -26,7 +26,7 @@ constexpr std::size_t kMaxNodeDepth = 1000;
 
 struct ImportLimits {
   std::uint64_t memory_bytes = kImportMemoryCapBytes;  // address space the child may add
-  double time_s = kImportTimeS;                        // wall clock, from the fork to the answer
+  double time_s = kImportTimeS;                        // wall clock, from a request to its answer
   int open_files = kImportOpenFiles;                   // descriptors the child may hold
 };
 

@@ -23,8 +23,8 @@ struct MeshSelection {
   double crease_deg = 30.0;
 };
 
-// One mesh file parsed by assimp, kept so that several parts can take nodes of it without
-// parsing it again.
+// One mesh file parsed by assimp (in a child process; what comes back is plain data), kept so that
+// several parts can take nodes of it without parsing it again.
 class MeshFile {
  public:
   // Reads the file at `path` (any format assimp reads). `memory_bytes` bounds the memory the import
@@ -32,8 +32,13 @@ class MeshFile {
   // that named the file), the message naming the path:
   //   "<path>: cannot open mesh file", "<path>: mesh file is empty",
   //   a header whose declared sizes the file cannot hold or the memory cannot (assets/mesh_precheck.h),
-  //   "<path>: mesh import failed: <assimp's text>" (corrupt, truncated, indices out of range).
-  // Throws SystemError if memory runs out all the same.
+  //   "<path>: mesh import failed: <assimp's text>" (corrupt, truncated, indices out of range),
+  //   and, as assimp runs in a child process (assets/mesh_import_boundary.h), "<path>: mesh import
+  //   failed: the importer crashed (SIGSEGV)", "...: timed out after 30 s", "...: needs more than
+  //   N MiB", "...: node tree deeper than 1000", "...(buffer.bin is a FIFO; only regular files are read)".
+  // A file the import names and can do without (an OBJ's mtllib) that is not a regular file is
+  // skipped with a warning at `blame`. Throws SystemError if memory runs out all the same, or no
+  // child process can be started.
   static std::unique_ptr<MeshFile> Read(const std::string& path, const SourceLoc& blame,
                                         std::uint64_t memory_bytes = 0);
   ~MeshFile();
