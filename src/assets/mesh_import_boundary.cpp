@@ -41,6 +41,7 @@ constexpr std::size_t kStderrKept = 4096;
 
 class Writer {
  public:
+  explicit Writer(std::size_t reserve = 0) { out_.reserve(reserve); }
   void Bytes(const void* data, std::size_t n) { out_.append(static_cast<const char*>(data), n); }
   void U8(std::uint8_t v) { Bytes(&v, 1); }
   void U32(std::uint32_t v) { Bytes(&v, 4); }
@@ -51,8 +52,9 @@ class Writer {
     Bytes(s.data(), s.size());
   }
   void Floats(const std::vector<Eigen::Vector3f>& v) {
+    static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "Vector3f is three packed floats");
     U64(v.size());
-    for (const Eigen::Vector3f& p : v) Bytes(p.data(), 3 * sizeof(float));
+    Bytes(v.data(), v.size() * sizeof(Eigen::Vector3f));
   }
   void Indices(const std::vector<std::uint32_t>& v) {
     U64(v.size());
@@ -104,8 +106,8 @@ class Reader {
     return s;
   }
   std::vector<Eigen::Vector3f> Floats(const char* what) {
-    std::vector<Eigen::Vector3f> v(Count(3 * sizeof(float), what));
-    for (Eigen::Vector3f& p : v) Bytes(p.data(), 3 * sizeof(float), what);
+    std::vector<Eigen::Vector3f> v(Count(sizeof(Eigen::Vector3f), what));
+    Bytes(v.data(), v.size() * sizeof(Eigen::Vector3f), what);
     return v;
   }
   std::vector<std::uint32_t> Indices(const char* what) {
@@ -293,7 +295,14 @@ std::string Seconds(double s) {
 }  // namespace
 
 std::string EncodeImportedScene(const ImportedScene& scene) {
-  Writer out;
+  // the bytes counted first and reserved: a large mesh's answer is not moved as it grows
+  std::size_t bytes = 64;
+  for (const std::string& r : scene.refused) bytes += 8 + r.size();
+  for (const ImportedNode& node : scene.nodes) bytes += 84 + node.name.size() + 4 * node.meshes.size();
+  for (const ImportedMesh& mesh : scene.meshes) {
+    bytes += 33 + mesh.name.size() + 12 * (mesh.positions.size() + mesh.normals.size()) + 4 * mesh.indices.size();
+  }
+  Writer out(bytes);
   out.Bytes(kMagic, sizeof kMagic);
   out.U8(kSceneAnswer);
   out.U8(scene.root_is_unit ? 1 : 0);
@@ -406,7 +415,9 @@ void IsolatedWorker::Start(const std::string& path) {
   stderr_ = err_pipe[0];
 }
 
-std::string IsolatedWorker::Call(const std::string& request, const std::string& path, const SourceLoc& blame) {
+std::string IsolatedWorker::Call(const std::string& request, const std::string& path, const SourceLoc& blame,
+                                 double time_s) {
+  if (!(time_s > 0)) time_s = limits_.time_s;
   const std::string failed = path + ": mesh import failed: ";
   // a child that died while idle (a Ctrl-C that the parent survived) is started again
   if (pid_ > 0 && ::waitpid(pid_, nullptr, WNOHANG) == pid_) {
@@ -416,7 +427,7 @@ std::string IsolatedWorker::Call(const std::string& request, const std::string& 
   if (pid_ == 0) Start(path);
   using Clock = std::chrono::steady_clock;
   const Clock::time_point deadline =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits_.time_s));
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(time_s));
 
   // the request (a child that cannot take it shows as its end, below), then its answer: its
   // length and bytes, read with stderr until complete, the child's end or the deadline
@@ -489,7 +500,7 @@ std::string IsolatedWorker::Call(const std::string& request, const std::string& 
   }
   pid_ = 0;
   Stop();
-  if (timed_out) throw InputError(blame, failed + "timed out after " + Seconds(limits_.time_s));
+  if (timed_out) throw InputError(blame, failed + "timed out after " + Seconds(time_s));
   if (too_long) throw InputError(blame, failed + "the importer's answer is malformed (longer than it could hold)");
   if (WIFSIGNALED(status)) {
     const std::string said = LastLine(err);

@@ -19,6 +19,7 @@ namespace unfurl {
 constexpr std::uint64_t kImportMemoryCapBytes = std::uint64_t{8} << 30;
 constexpr std::uint64_t kImportMemoryFloorBytes = std::uint64_t{64} << 20;
 constexpr double kImportTimeS = 30.0;
+constexpr double kImportSecondsPerMiB = 1.0;  // and this much more for each MiB of the file
 constexpr int kImportOpenFiles = 64;
 constexpr std::uint64_t kImportFileCapBytes = std::uint64_t{4} << 30;
 // the deepest node tree an import may return (each level is a frame the file composes)
@@ -85,7 +86,8 @@ class IsolatedWorker {
   //   "the importer crashed (SIGSEGV)" (or with its last stderr line: "(SIGABRT: ai_assert failure ...)"),
   //   "timed out after 30 s", "needs more than N MiB", "the importer failed (exit N)";
   // the child is gone after any of these. SystemError if no child can be started.
-  std::string Call(const std::string& request, const std::string& path, const SourceLoc& blame);
+  // `time_s` > 0 replaces limits.time_s for this call.
+  std::string Call(const std::string& request, const std::string& path, const SourceLoc& blame, double time_s = 0);
 
   const ImportLimits& limits() const { return limits_; }
   int pid() const { return pid_; }  // 0 while no child runs

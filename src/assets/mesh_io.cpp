@@ -299,7 +299,9 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
     worker = std::make_unique<IsolatedWorker>(
         [file_cap](const std::string& request) { return ImportInChild(request, file_cap); }, limits);
   }
-  const std::string answer = worker->Call(path, path, blame);
+  // a large file takes longer: 30 s, and a second more for each MiB
+  const double time_s = std::round(kImportTimeS + kImportSecondsPerMiB * static_cast<double>(bytes >> 20));
+  const std::string answer = worker->Call(path, path, blame, time_s);
 
   auto impl = std::make_unique<Impl>();
   impl->path = path;
