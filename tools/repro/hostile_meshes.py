@@ -74,7 +74,6 @@ def threemf_zip_bomb(dir_, gib=10):
     tail = c.flush(zlib.Z_FINISH)
     count = gib * 1024
     crc = 0
-    one = zlib.crc32(chunk)
     # crc of `count` MiB of zeros, one MiB at a time (a few seconds)
     for _ in range(count):
         crc = zlib.crc32(chunk, crc)
