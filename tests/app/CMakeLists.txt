@@ -84,3 +84,7 @@ add_dependencies(papercuts_cli_test unfurl)
 # papercuts of render: --quiet says nothing on success; "1 frame"
 unfurl_test(papercuts_gl_test papercuts_gl_test.cpp)
 add_dependencies(papercuts_gl_test unfurl)
+# mesh files that crashed or hung assimp, as a user's part in `unfurl check` (issue 14, item 11)
+find_package(ZLIB REQUIRED)
+unfurl_test(import_boundary_cli_test import_boundary_cli_test.cpp unfurl_core ZLIB::ZLIB)
+add_dependencies(import_boundary_cli_test unfurl)
