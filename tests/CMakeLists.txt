@@ -27,3 +27,8 @@ endforeach()
 add_subdirectory(golden)
 # the scene parser under libFuzzer, built with clang++ by the test itself (tests/fuzz/README.md)
 add_subdirectory(fuzz)
+# every crash and hang reproducer of issue 14 (tools/repro/*.sh) ends in exit 0, 2 or 3 within 60 s
+# under `ulimit -v 8000000`; they need the program and none of the test binaries
+add_test(NAME hostile_reproducers
+         COMMAND bash ${PROJECT_SOURCE_DIR}/tools/hostile-reproducers.sh $<TARGET_FILE:unfurl> ${PROJECT_BINARY_DIR}/test_scratch/hostile_reproducers)
+set_tests_properties(hostile_reproducers PROPERTIES TIMEOUT 900)

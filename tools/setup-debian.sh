@@ -12,6 +12,7 @@ packages=(
   libegl-mesa0               # libEGL_mesa.so.0: Mesa's EGL driver, surfaceless platform
   libgl1-mesa-dri            # swrast_dri.so: llvmpipe for EGL (only recommended by libegl-mesa0)
   libpng-dev                 # libpng: PNG frames and figures
+  zlib1g-dev                 # zlib: the tests write the hostile zip (3MF) files the importer must refuse
   libcairo2-dev              # Cairo: plots (PNG and SVG) and the overlays on rendered frames
   fonts-dejavu-core          # DejaVu Sans: the one font plots and overlays are drawn in
   libtomlplusplus-dev        # toml++: scene files
@@ -19,6 +20,7 @@ packages=(
   libbenchmark-dev           # Google Benchmark: build/mechanism_bench
   ffmpeg                     # ffmpeg: the MP4 and GIF videos (optional at run time: without it, frames only)
   parallel                   # GNU parallel: the test that renders shards side by side and assembles them
+  python3                    # the crash and hang reproducers of tools/repro/ make their hostile inputs with it
   openimageio-tools          # idiff: the test that unfurl diff and idiff agree (tests/app/diff_idiff_test.cpp)
   clang                      # clang++: the scene parser's libFuzzer target (ctest scene_parser_fuzz, tests/fuzz/)
   libclang-rt-14-dev         # libclang_rt.fuzzer and the ASan/UBSan runtimes that target links (clang's only recommend it)
