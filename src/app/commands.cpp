@@ -25,6 +25,7 @@
 #include "app/frame_pipeline.h"
 #include "app/golden.h"
 #include "app/plot_files.h"
+#include "app/render_resume.h"
 #include "app/scene_sampling.h"
 #include "assets/mesh_io.h"
 #include "assets/thesis_parts.h"
@@ -441,9 +442,8 @@ namespace {
 
 // The contact sheet, contact_sheet.png: a row per view or composite (in name order, so that render
 // and assemble agree), up to kContactColumns of its frames read back from disk, each captioned
-// from its manifest entry; then the manifest again with it.
-void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int frames,
-                       const std::vector<std::pair<std::string, std::string>>& fields) {
+// from its manifest entry (the caller writes the manifest after it).
+void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int frames) {
   std::sort(names.begin(), names.end());
   auto number = [](const std::string& meta, const std::string& key) {
     const std::size_t at = meta.find("\"" + key + "\": ");
@@ -473,14 +473,13 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
   out->Write("contact_sheet.png", EncodePng(sheet, PngOptions{}),
              JsonFields({{"kind", JsonString("contact_sheet")}, {"rows", std::to_string(rows.size())},
                          {"frames", std::to_string(ContactFrames(frames).size())}}));
-  out->WriteManifest(fields);
 }
 
-// One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg, then the
-// manifest again with them. No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
-// message, exit 3, the frames and their manifest kept.
+// One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg (the caller
+// writes the manifest after them). No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
+// message, exit 3, the frames kept (and listed by ManifestOnFailure's manifest).
 void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, int frames, double fps,
-                VideoFormat format, const std::vector<std::pair<std::string, std::string>>& fields) {
+                VideoFormat format) {
   const std::string ffmpeg = FindFfmpeg();
   if (ffmpeg.empty()) {
     Warn(SourceLoc{}, "ffmpeg is not installed (Debian: ffmpeg): no video made; the frames are in " + out->root() +
@@ -502,7 +501,6 @@ void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, i
                            {"frames", std::to_string(frames)}, {"fps", JsonNumber(fps)}}));
     std::printf("%s/%s: %d frames at %s frames/s\n", out->root().c_str(), path.c_str(), frames, JsonNumber(fps).c_str());
   }
-  out->WriteManifest(fields);
 }
 
 }  // namespace
@@ -586,21 +584,6 @@ class StopOnSignal {
  private:
   struct sigaction old_int_ {}, old_term_ {};
 };
-
-// the files an earlier run's manifest lists that are still on disk as it says (size and hash)
-std::vector<OutputFolder::Entry> VerifiedEarlierFiles(const Manifest& manifest, const std::string& root) {
-  std::vector<OutputFolder::Entry> good;
-  for (const OutputFolder::Entry& e : manifest.files) {
-    const fs::path full = fs::path(root) / e.path;
-    std::error_code ec;
-    if (e.path.find("..") != std::string::npos || !fs::is_regular_file(full, ec) ||
-        fs::file_size(full, ec) != e.bytes) {
-      continue;
-    }
-    if (Sha256Hex(ReadFileBytes(full.string())) == e.sha256) good.push_back(e);
-  }
-  return good;
-}
 
 }  // namespace
 
@@ -687,27 +670,74 @@ int RunRender(const std::vector<std::string>& args) {
   const std::string scene_sha256 = Sha256Hex(ReadFileBytes(scene.path));
   const std::string size_text = std::to_string(options.width) + "x" + std::to_string(options.height);
 
+  // the folder, locked for this run: a second unfurl writing it is refused here (exit 2)
+  OutputFolder out(out_dir);
+  Renderer renderer(options);
+  // the views that animate: a figures_only view (a close-up) gives its [[figure]]s alone
+  std::vector<ViewDesc> animated;
+  std::copy_if(views.begin(), views.end(), std::back_inserter(animated),
+               [](const ViewDesc& v) { return !v.figures_only.value; });
+  // the manifest's fields: every input that changes a file's bytes, for --resume to check
+  std::string selected_names;
+  for (const ViewDesc& view : views) selected_names += (selected_names.empty() ? "" : ", ") + JsonString(view.name.value);
+  for (const auto& c : composites) selected_names += (selected_names.empty() ? "" : ", ") + JsonString(c.first->name.value);
+  std::vector<std::pair<std::string, std::string>> fields = {{"unfurl", JsonString(UNFURL_VERSION)},
+                                                             {"scene", JsonString(scene.path)},
+                                                             {"scene_sha256", JsonString(scene_sha256)},
+                                                             {"mesh_sha256", MeshFilesField(scene)},
+                                                             {"renderer", JsonString(renderer.Description())},
+                                                             {"size", JsonString(size_text)},
+                                                             {"msaa", std::to_string(options.msaa)},
+                                                             {"png_level", std::to_string(png.compression_level)},
+                                                             {"deviation", animation.color_by_deviation() ? "true" : "false"},
+                                                             {"frames", std::to_string(frames)},
+                                                             {"fps", JsonNumber(video_fps)},
+                                                             {"video", JsonString(video_name)},
+                                                             {"views", "[" + selected_names + "]"}};
+  if (!sel.whole()) fields.emplace_back("selection", JsonString(sel.spec));
+
   // --resume: what an earlier run of the same render left, checked file by file
   std::vector<OutputFolder::Entry> done_files;
-  if (parsed.Has("--resume")) {
-    const std::string earlier = (fs::path(out_dir) / "manifest.json").string();
-    std::error_code ec;
-    if (fs::exists(earlier, ec)) {
-      const Manifest m = ReadManifest(earlier);
-      const std::pair<const char*, std::string> same[] = {
-          {"scene_sha256", JsonString(scene_sha256)}, {"size", JsonString(size_text)},
-          {"msaa", std::to_string(options.msaa)}, {"frames", std::to_string(frames)}};
-      for (const auto& [key, value] : same) {
-        if (m.Field(key) != value) {
-          throw InputError(SourceLoc{earlier, 0, 0}, std::string("--resume: made with ") + key + " " + m.Field(key) +
-                                                         ", this render has " + value +
-                                                         "; render without --resume to start again");
-        }
-      }
-      done_files = VerifiedEarlierFiles(m, out_dir);
-    }
+  const std::string earlier_manifest = (fs::path(out_dir) / "manifest.json").string();
+  std::error_code exists_ec;
+  if (parsed.Has("--resume") && fs::exists(earlier_manifest, exists_ec)) {
+    if (out.earlier() == nullptr) ReadManifest(earlier_manifest);  // throws what is wrong with it
+    CheckResumeMatches(*out.earlier(), fields, out_dir);
+    done_files = VerifiedEarlierFiles(*out.earlier(), out_dir);
   }
-  OutputFolder out(out_dir);
+  auto is_done = [&](const std::string& path) {
+    return std::any_of(done_files.begin(), done_files.end(), [&](const OutputFolder::Entry& e) { return e.path == path; });
+  };
+  // the files this run may write over leave the manifest before the first is touched
+  std::vector<std::string> names;
+  for (const ViewDesc& view : animated) names.push_back(view.name.value);
+  for (const auto& c : composites) names.push_back(c.first->name.value);
+  out.Begin(fields, [&](const std::string& path) {
+    if (is_done(path)) return false;
+    const std::size_t slash = path.find('/');
+    const std::string folder = path.substr(0, slash == std::string::npos ? 0 : slash);
+    const std::string file = slash == std::string::npos ? path : path.substr(slash + 1);
+    for (const std::string& name : names) {
+      // a whole render's frames of a view, stale ones included; a part's, its own
+      if (folder == "frames" && IsFrameOf(file, name)) return sel.whole() || sel.Has(std::atoi(file.c_str() + name.size() + 1));
+      if (folder == "video" && sel.whole() && (file == name + ".mp4" || file == name + ".gif")) return true;
+    }
+    if (path == "contact_sheet.png") return sel.whole() && !names.empty();
+    if (!sel.owns_figures()) return false;
+    if (folder == "plots" || folder == "data") return true;
+    for (const ViewDesc& view : animated) {
+      for (const char* state : {"stowed", "half", "deployed"}) {
+        if (path == std::string("figures/") + state + "_" + view.name.value + ".png") return true;
+      }
+    }
+    for (const FigureDesc& figure : scene.figures) {
+      const bool drawn = std::any_of(views.begin(), views.end(), [&](const ViewDesc& v) { return v.name.value == figure.view.value; });
+      if (drawn && path == "figures/" + figure.name.value + ".png") return true;
+    }
+    return false;
+  });
+  // from here on a run that fails leaves the manifest of what it completed
+  ManifestOnFailure on_failure(&out, &fields);
   // a file --resume found whole is kept as it is, and listed again
   auto already_done = [&](const std::string& path) {
     for (const OutputFolder::Entry& e : done_files) {
@@ -717,17 +747,12 @@ int RunRender(const std::vector<std::string>& args) {
     }
     return false;
   };
-  Renderer renderer(options);
   const double aspect = static_cast<double>(options.width) / options.height;
   StageTimes times;
   StopOnSignal stop;
   // a test's stand-in for Ctrl-C: the run stops itself after this many frames
   const char* stop_after_env = std::getenv("UNFURL_TEST_STOP_AFTER_FRAMES");
   const int stop_after = stop_after_env != nullptr ? std::atoi(stop_after_env) : -1;
-  // the views that animate: a figures_only view (a close-up) gives its [[figure]]s alone
-  std::vector<ViewDesc> animated;
-  std::copy_if(views.begin(), views.end(), std::back_inserter(animated),
-               [](const ViewDesc& v) { return !v.figures_only.value; });
   const int selected = sel.selected() * static_cast<int>(animated.size() + composites.size());
   Progress progress(out.root(), selected, parsed.Has("--quiet") ? ProgressMode::kQuiet : ProgressMode::kAuto);
   int submitted = 0, written_new = 0;
@@ -739,12 +764,12 @@ int RunRender(const std::vector<std::string>& args) {
     const ViewCamera cameras = animation.CameraFor(view, aspect, ColorBarReserve(animation, options));
     const std::string& name = view.name.value;
     auto meta = [&](const char* kind, double t, int frame, const char* state) {
-      std::vector<std::pair<std::string, std::string>> fields = {{"kind", JsonString(kind)}, {"view", JsonString(name)}};
-      if (frame >= 0) fields.emplace_back("frame", std::to_string(frame));
-      if (state != nullptr) fields.emplace_back("state", JsonString(state));
-      fields.emplace_back("t_s", JsonNumber(t));
-      fields.emplace_back("deployed", JsonNumber(animation.DeployedFraction(t)));
-      return JsonFields(fields);
+      std::vector<std::pair<std::string, std::string>> entry = {{"kind", JsonString(kind)}, {"view", JsonString(name)}};
+      if (frame >= 0) entry.emplace_back("frame", std::to_string(frame));
+      if (state != nullptr) entry.emplace_back("state", JsonString(state));
+      entry.emplace_back("t_s", JsonNumber(t));
+      entry.emplace_back("deployed", JsonNumber(animation.DeployedFraction(t)));
+      return JsonFields(entry);
     };
     // a figure whose instant is also a frame's (stowed is frame 0, deployed the last, half the
     // middle one of an odd count) reuses that frame's bytes instead of drawing it again
@@ -784,7 +809,7 @@ int RunRender(const std::vector<std::string>& args) {
       pipeline.Submit(std::move(image), "", {&figure_png[f]});
     }
     pipeline.Finish();
-    if (sel.whole()) out.RemoveStale("frames", name + "_");
+    if (sel.whole()) out.RemoveStale("frames", name);
     for (std::size_t f = 0; f < std::size(figures); ++f) {
       const std::string path = std::string("figures/") + figures[f].first + "_" + name + ".png";
       if (figure_png[f].empty()) continue;  // already done, as --resume found it
@@ -847,7 +872,7 @@ int RunRender(const std::vector<std::string>& args) {
       if (++submitted == stop_after) std::raise(SIGINT);
     }
     pipeline.Finish();
-    if (sel.whole() && !stop.requested()) out.RemoveStale("frames", name + "_");
+    if (sel.whole() && !stop.requested()) out.RemoveStale("frames", name);
   }
   const double loop_s = SecondsSince(loop_start);
   progress.Finish();
@@ -856,24 +881,19 @@ int RunRender(const std::vector<std::string>& args) {
     std::size_t count = 0;
     for (const PlotFile& f : PlotFiles(scene, animation, &count)) out.Write(f.path, f.bytes, f.meta);
   }
-  std::vector<std::pair<std::string, std::string>> fields = {{"unfurl", JsonString(UNFURL_VERSION)},
-                                                             {"scene", JsonString(scene.path)},
-                                                             {"scene_sha256", JsonString(scene_sha256)},
-                                                             {"renderer", JsonString(renderer.Description())},
-                                                             {"size", JsonString(size_text)},
-                                                             {"msaa", std::to_string(options.msaa)},
-                                                             {"frames", std::to_string(frames)},
-                                                             {"fps", JsonNumber(video_fps)},
-                                                             {"video", JsonString(video_name)}};
-  if (!sel.whole()) fields.emplace_back("selection", JsonString(sel.spec));
-  out.WriteManifest(fields);
   if (stop.requested()) {
+    out.WriteManifest(fields, "stopped");
     std::fprintf(stderr,
                  "%s: stopped: %d frames written this run, each complete and in manifest.json; add --resume to the "
                  "same command to finish\n",
                  out.root().c_str(), written_new);
     return 130;  // 128 + SIGINT, as shells report an interrupted command
   }
+  // the contact sheet and the videos, from the frames on disk, once the whole animation is there;
+  // then the manifest, and only once it is written the summary
+  if (sel.whole() && !names.empty()) WriteContactSheet(&out, names, frames);
+  if (sel.whole() && want_video && frames > 1 && !names.empty()) MakeVideos(&out, names, frames, video_fps, video_format);
+  out.WriteManifest(fields);
   const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
                                                          (named_figures == 1 ? "" : "s");
   const std::string composites_text =
@@ -901,14 +921,6 @@ int RunRender(const std::vector<std::string>& args) {
   if (parsed.Has("--stats")) {
     PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(animated.size() + composites.size()),
                SecondsSince(started), loop_s, depth > 0);
-  }
-  // the contact sheet and the videos, from the frames on disk, once the whole animation is there
-  std::vector<std::string> names;
-  for (const ViewDesc& view : animated) names.push_back(view.name.value);
-  for (const auto& c : composites) names.push_back(c.first->name.value);
-  if (sel.whole() && !names.empty()) WriteContactSheet(&out, names, frames, fields);
-  if (sel.whole() && want_video && frames > 1 && !names.empty()) {
-    MakeVideos(&out, names, frames, video_fps, video_format, fields);
   }
   if (golden.requested()) {
     std::vector<std::string> figure_paths;
@@ -1180,8 +1192,23 @@ int RunPlot(const std::vector<std::string>& args) {
   std::size_t count = 0;
   const std::vector<PlotFile> files = PlotFiles(scene, animation, &count);
   OutputFolder out(parsed.Has("--out") ? parsed.Get("--out") : (fs::path("out") / scene.name.value).string());
-  for (const PlotFile& f : files) out.Write(f.path, f.bytes, f.meta);
-  out.WriteManifest({{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}});
+  // into a render's folder: its manifest's fields and status stay (so --resume still works), and
+  // only the plots' entries are new; the render's files keep their recorded size and hash
+  OutputFolder::Fields fields = {{"unfurl", JsonString(UNFURL_VERSION)}, {"scene", JsonString(scene.path)}};
+  std::string status = "complete";
+  if (out.earlier() != nullptr && !out.earlier()->fields.empty()) {
+    fields = out.earlier()->fields;
+    const std::vector<std::string> earlier_status = JsonStrings(out.earlier()->Field("status"));
+    if (!earlier_status.empty()) status = earlier_status.front();
+  }
+  out.Begin(fields, [&](const std::string& path) {
+    return std::any_of(files.begin(), files.end(), [&](const PlotFile& f) { return f.path == path; });
+  });
+  {
+    ManifestOnFailure on_failure(&out, &fields, status == "complete" ? "failed" : status);
+    for (const PlotFile& f : files) out.Write(f.path, f.bytes, f.meta);
+  }
+  out.WriteManifest(fields, status);
   std::printf("%s: %zu plots (PNG and SVG) with their data (CSV) and manifest.json\n", out.root().c_str(), count);
   return 0;
 }
@@ -1238,6 +1265,11 @@ int RunAssemble(const std::vector<std::string>& args) {
       throw InputError(SourceLoc{dir, 0, 0}, "no manifest.json: not the output folder of an unfurl render");
     }
     parts.push_back({dir, ReadManifest(manifest.string())});
+    const std::string status = parts.back().manifest.Field("status");
+    if (!status.empty() && status != "\"complete\"") {
+      throw InputError(SourceLoc{manifest.string(), 0, 0}, "the render there did not finish (status " + status +
+                                                               "): finish it with --resume first");
+    }
   }
   // one render: the same scene, settings and renderer in every part
   const Manifest& first = parts.front().manifest;
@@ -1299,7 +1331,13 @@ int RunAssemble(const std::vector<std::string>& args) {
     }
   }
 
+  std::vector<std::pair<std::string, std::string>> fields;
+  for (const auto& field : first.fields) {
+    if (field.first != "selection") fields.push_back(field);
+  }
   OutputFolder out(out_dir);
+  out.Begin(fields, [](const std::string&) { return true; });  // the merged render replaces what was there
+  ManifestOnFailure on_failure(&out, &fields);
   for (const Source& s : sources) {
     const fs::path from = fs::path(s.dir) / s.entry.path;
     const std::vector<std::uint8_t> bytes = ReadFileBytes(from.string());
@@ -1308,20 +1346,16 @@ int RunAssemble(const std::vector<std::string>& args) {
     }
     out.Write(s.entry.path, bytes, s.entry.meta);
   }
-  std::vector<std::pair<std::string, std::string>> fields;
-  for (const auto& field : first.fields) {
-    if (field.first != "selection") fields.push_back(field);
-  }
-  out.WriteManifest(fields);
-  std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
-              sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
-  WriteContactSheet(&out, views, frames, fields);
+  WriteContactSheet(&out, views, frames);
   const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);
   if (video_name != "none" && frames > 1) {
     const VideoFormat format = ParseVideoFormat("--video", video_name);
-    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format, fields);
+    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format);
   }
+  out.WriteManifest(fields);
+  std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
+              sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "output/folder_lock.h"
 #include "output/sha256.h"
 
 namespace unfurl {
@@ -80,85 +81,200 @@ std::vector<std::uint8_t> ReadFileBytes(const std::string& path) {
   return bytes;
 }
 
-OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) { CreateDirectories(root_); }
-
-void OutputFolder::Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes,
-                         const std::string& meta) {
-  const fs::path full = fs::path(root_) / relative_path;
-  if (full.has_parent_path()) CreateDirectories(full.parent_path().string());
-  WriteFileAtomically(full.string(), bytes);
-  entries_.erase(std::remove_if(entries_.begin(), entries_.end(),
-                                [&](const Entry& e) { return e.path == relative_path; }),
-                 entries_.end());
-  entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta});
-}
-
-void OutputFolder::Record(const Entry& entry) {
-  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.path == entry.path; }),
-                 entries_.end());
-  entries_.push_back(entry);
-}
-
-void OutputFolder::RemoveStale(const std::string& folder, const std::string& prefix) {
-  const fs::path dir = fs::path(root_) / folder;
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return;
-  std::vector<fs::path> stale;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.rfind(prefix, 0) != 0) continue;
-    const std::string relative = (fs::path(folder) / name).string();
-    const bool recorded = std::any_of(entries_.begin(), entries_.end(),
-                                      [&](const Entry& e) { return e.path == relative; });
-    if (!recorded) stale.push_back(entry.path());
-  }
-  for (const fs::path& path : stale) fs::remove(path, ec);
-}
-
 namespace {
 
-std::vector<std::uint8_t> ReadAll(const fs::path& path) {
-  std::vector<std::uint8_t> bytes;
-  std::FILE* file = std::fopen(path.string().c_str(), "rb");
-  if (file == nullptr) return bytes;
-  std::uint8_t buffer[65536];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), file)) > 0;) {
-    bytes.insert(bytes.end(), buffer, buffer + n);
-  }
-  std::fclose(file);
-  return bytes;
+bool EndsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// a regular file, not followed through a symlink
+bool IsRegularFile(const fs::path& path) {
+  std::error_code ec;
+  return fs::symlink_status(path, ec).type() == fs::file_type::regular;
+}
+
+// the folders of an output folder that unfurl writes files into ("" is the folder itself)
+const char* const kOutputFolders[] = {"", "frames", "figures", "plots", "data", "video"};
+
+// `<base>.tmp-<digits>` (WriteFileAtomically's temporary name): base, or "" when not
+std::string TemporaryBase(const std::string& name) {
+  const std::size_t at = name.rfind(".tmp-");
+  if (at == std::string::npos || at == 0 || at + 5 == name.size()) return "";
+  if (name.find_first_not_of("0123456789", at + 5) != std::string::npos) return "";
+  return name.substr(0, at);
 }
 
 }  // namespace
 
-void OutputFolder::WriteManifest(const std::vector<std::pair<std::string, std::string>>& fields) {
-  // files an earlier command wrote here and this one did not stay listed, hashed afresh from what
-  // is on disk now (so `plot` after `render` keeps the frames in the manifest, truthfully)
-  std::vector<Entry> sorted = entries_;
-  std::vector<Entry> earlier;
-  const fs::path earlier_path = fs::path(root_) / "manifest.json";
-  std::error_code exists_ec;
-  if (fs::exists(earlier_path, exists_ec)) {
+bool IsFrameOf(const std::string& name, const std::string& view) {
+  // <view>_NNNNN.png: FrameName's %05d, and frame indices stay below 100000
+  const std::size_t n = view.size();
+  if (view.empty() || name.size() != n + 10 || name.compare(0, n, view) != 0 || name[n] != '_') return false;
+  if (name.compare(n + 6, 4, ".png") != 0) return false;
+  for (std::size_t i = n + 1; i < n + 6; ++i) {
+    if (name[i] < '0' || name[i] > '9') return false;
+  }
+  return true;
+}
+
+bool IsUnfurlOutputName(const std::string& relative_path) {
+  if (relative_path == "manifest.json" || relative_path == "contact_sheet.png") return true;
+  const std::size_t slash = relative_path.find('/');
+  if (slash == std::string::npos || relative_path.find('/', slash + 1) != std::string::npos) return false;
+  const std::string folder = relative_path.substr(0, slash), name = relative_path.substr(slash + 1);
+  auto stem_and = [&](std::initializer_list<const char*> extensions) {
+    for (const char* extension : extensions) {
+      if (EndsWith(name, extension) && name.size() > std::strlen(extension)) return true;
+    }
+    return false;
+  };
+  if (folder == "frames") {
+    const std::size_t underscore = name.rfind('_');
+    return underscore != std::string::npos && underscore > 0 && IsFrameOf(name, name.substr(0, underscore));
+  }
+  if (folder == "figures") return stem_and({".png"});
+  if (folder == "plots") return stem_and({".png", ".svg"});
+  if (folder == "data") return stem_and({".csv"});
+  if (folder == "video") return stem_and({".mp4", ".gif"});
+  return false;
+}
+
+OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) {
+  CreateDirectories(root_);
+  lock_fd_ = LockFolder(root_);
+  // the earlier manifest, read under the lock; one we cannot read is replaced, not trusted
+  const fs::path manifest = fs::path(root_) / "manifest.json";
+  if (IsRegularFile(manifest)) {
     try {
-      earlier = ReadManifest(earlier_path.string()).files;
+      earlier_ = ReadManifest(manifest.string());
+      earlier_ok_ = true;
     } catch (const InputError&) {
-      // an earlier manifest we cannot read is replaced, not trusted
+      earlier_ = Manifest{};
     }
   }
-  for (const Entry& old : earlier) {
-    const std::string& path = old.path;
-    const bool rewritten = std::any_of(entries_.begin(), entries_.end(),
-                                       [&](const Entry& e) { return e.path == path; });
-    const fs::path full = fs::path(root_) / path;
-    std::error_code ec;
-    if (rewritten || path.find("..") != std::string::npos || !fs::is_regular_file(full, ec)) continue;
-    const std::vector<std::uint8_t> bytes = ReadAll(full);
-    sorted.push_back(Entry{path, bytes.size(), Sha256Hex(bytes), old.meta});
+  for (const Entry& e : earlier_.files) {
+    if (e.path.find("..") != std::string::npos) continue;  // never outside the folder
+    earlier_paths_.insert(e.path);
+    carried_.push_back(e);
+    on_disk_.insert(e.path);
   }
-  std::sort(sorted.begin(), sorted.end(),
-            [](const Entry& a, const Entry& b) { return a.path < b.path; });
+  for (const std::string& path : JsonStrings(earlier_.Field("superseded"))) {
+    if (path.find("..") != std::string::npos) continue;
+    earlier_paths_.insert(path);
+    superseded_.insert(path);
+  }
+  fields_ = earlier_.fields;
+  // the temporaries of a run killed before its rename: only names unfurl writes
+  for (const char* folder : kOutputFolders) {
+    const fs::path dir = fs::path(root_) / folder;
+    std::error_code ec;
+    if (fs::symlink_status(dir, ec).type() != fs::file_type::directory) continue;
+    std::vector<fs::path> temporaries;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+      const std::string base = TemporaryBase(entry.path().filename().string());
+      if (base.empty() || !IsRegularFile(entry.path())) continue;
+      const std::string relative = *folder == '\0' ? base : std::string(folder) + "/" + base;
+      if (IsUnfurlOutputName(relative) || earlier_paths_.count(relative) > 0) temporaries.push_back(entry.path());
+    }
+    for (const fs::path& path : temporaries) fs::remove(path, ec);
+  }
+}
+
+OutputFolder::~OutputFolder() { UnlockFolder(lock_fd_); }
+
+void OutputFolder::Begin(const Fields& fields, const std::function<bool(const std::string&)>& may_write) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  fields_ = fields;
+  std::vector<Entry> kept;
+  for (Entry& e : carried_) {
+    if (may_write(e.path)) {
+      superseded_.insert(e.path);
+    } else {
+      kept.push_back(std::move(e));
+    }
+  }
+  carried_ = std::move(kept);
+  WriteManifestLocked("writing");
+}
+
+// takes `path` out of the manifest on disk (rewriting it) before its file is replaced or removed
+void OutputFolder::Unlist(const std::string& path) {
+  const bool listed = on_disk_.count(path) > 0;
+  auto same = [&](const Entry& e) { return e.path == path; };
+  const bool unfurls = std::any_of(entries_.begin(), entries_.end(), same) ||
+                       std::any_of(carried_.begin(), carried_.end(), same) || earlier_paths_.count(path) > 0;
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), same), entries_.end());
+  carried_.erase(std::remove_if(carried_.begin(), carried_.end(), same), carried_.end());
+  if (unfurls) superseded_.insert(path);
+  if (listed) WriteManifestLocked("writing");
+}
+
+void OutputFolder::Write(const std::string& relative_path, const std::vector<std::uint8_t>& bytes,
+                         const std::string& meta) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Unlist(relative_path);
+  const fs::path full = fs::path(root_) / relative_path;
+  if (full.has_parent_path()) CreateDirectories(full.parent_path().string());
+  WriteFileAtomically(full.string(), bytes);
+  superseded_.erase(relative_path);
+  entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta});
+}
+
+void OutputFolder::Record(const Entry& entry) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  auto same = [&](const Entry& e) { return e.path == entry.path; };
+  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), same), entries_.end());
+  carried_.erase(std::remove_if(carried_.begin(), carried_.end(), same), carried_.end());
+  superseded_.erase(entry.path);
+  entries_.push_back(entry);
+}
+
+void OutputFolder::RemoveStale(const std::string& folder, const std::string& view) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const fs::path dir = fs::path(root_) / folder;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return;
+  std::vector<std::string> stale;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const std::string relative = (fs::path(folder) / name).string();
+    // unfurl's name for a frame of this view, and a manifest here said unfurl wrote it
+    if (!IsFrameOf(name, view) || earlier_paths_.count(relative) == 0 || !IsRegularFile(entry.path())) continue;
+    const bool this_run = std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.path == relative; });
+    if (!this_run) stale.push_back(relative);
+  }
+  for (const std::string& relative : stale) {
+    Unlist(relative);
+    fs::remove(fs::path(root_) / relative, ec);
+    superseded_.erase(relative);
+  }
+}
+
+void OutputFolder::WriteManifest(const Fields& fields, const std::string& status) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  fields_ = fields;
+  WriteManifestLocked(status);
+}
+
+void OutputFolder::WriteManifestLocked(const std::string& status) {
+  // this command's files, and the earlier ones it left alone as they were recorded (a file
+  // deleted since is dropped: a manifest lists what is on disk)
+  std::vector<Entry> sorted = entries_;
+  for (const Entry& e : carried_) {
+    if (IsRegularFile(fs::path(root_) / e.path)) sorted.push_back(e);
+  }
+  std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) { return a.path < b.path; });
+  std::string superseded;
+  for (const std::string& path : superseded_) {
+    if (!IsRegularFile(fs::path(root_) / path)) continue;
+    superseded += (superseded.empty() ? "" : ", ") + JsonString(path);
+  }
   std::string json = "{\n";
-  for (const auto& [key, value] : fields) json += "  " + JsonString(key) + ": " + value + ",\n";
+  for (const auto& [key, value] : fields_) {
+    if (key != "status" && key != "superseded") json += "  " + JsonString(key) + ": " + value + ",\n";
+  }
+  json += "  \"status\": " + JsonString(status) + ",\n";
+  if (!superseded.empty()) json += "  \"superseded\": [" + superseded + "],\n";
   json += "  \"files\": [\n";
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     json += "    {\"path\": " + JsonString(sorted[i].path) +
@@ -167,8 +283,11 @@ void OutputFolder::WriteManifest(const std::vector<std::pair<std::string, std::s
             (i + 1 < sorted.size() ? ",\n" : "\n");
   }
   json += "  ]\n}\n";
+  // what the old manifest listed is true until the rename; after it, what this one lists
   WriteFileAtomically((fs::path(root_) / "manifest.json").string(),
                       std::vector<std::uint8_t>(json.begin(), json.end()));
+  on_disk_.clear();
+  for (const Entry& e : sorted) on_disk_.insert(e.path);
 }
 
 std::string JsonString(const std::string& text) {
@@ -235,6 +354,17 @@ std::string JsonStringField(const std::string& json, const std::string& key) {
   const std::size_t open = at + needle.size() - 1;
   const std::size_t end = StringEnd(json, open);
   return end == std::string::npos ? "" : Unescape(json.substr(open, end - open + 1));
+}
+
+std::vector<std::string> JsonStrings(const std::string& raw) {
+  std::vector<std::string> strings;
+  for (std::size_t at = raw.find('"'); at != std::string::npos; ) {
+    const std::size_t end = StringEnd(raw, at);
+    if (end == std::string::npos) break;
+    strings.push_back(Unescape(raw.substr(at, end - at + 1)));
+    at = raw.find('"', end + 1);
+  }
+  return strings;
 }
 
 std::string Manifest::Field(const std::string& key) const {

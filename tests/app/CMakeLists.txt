@@ -55,3 +55,6 @@ unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
 target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
+# the output folder as the user's disk: stale sweep, lock, manifest after a failure, --resume, plot
+unfurl_test(output_folder_gl_test output_folder_gl_test.cpp unfurl_output)
+add_dependencies(output_folder_gl_test unfurl)

@@ -187,9 +187,7 @@ TEST_F(LongRenderTest, InterruptedThenResumedEqualsTheWholeRender) {
   // a resume of another render is refused
   r = RunUnfurl(std::string(kRender) + " --frames 7 --resume --out " + dir.string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, (dir / "manifest.json").string() +
-                       ": error: --resume: made with frames 6, this render has 7; render without --resume to start "
-                       "again\n");
+  EXPECT_EQ(r.err, "error: --resume: " + dir.string() + ": frames was 6, now 7; start without --resume to redraw\n");
 }
 
 TEST(LongRenderSelectionTest, FramesRangeAndBadSelections) {

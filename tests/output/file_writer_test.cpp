@@ -95,12 +95,16 @@ TEST(FileWriterTest, ManifestListsSortedFilesWithHashes) {
 
 TEST(FileWriterTest, RemoveStaleKeepsOnlyThisRunsFrames) {
   const fs::path dir = Scratch("stale");
-  fs::create_directories(dir / "frames");
-  std::ofstream(dir / "frames" / "iso_00009.png") << "old";
-  std::ofstream(dir / "frames" / "top_00009.png") << "other view";
+  {
+    // an earlier render wrote them
+    OutputFolder earlier(dir.string());
+    earlier.Write("frames/iso_00009.png", {'o', 'l', 'd'});
+    earlier.Write("frames/top_00009.png", {'t'});
+    earlier.WriteManifest({});
+  }
   OutputFolder out(dir.string());
   out.Write("frames/iso_00000.png", {1});
-  out.RemoveStale("frames", "iso_");
+  out.RemoveStale("frames", "iso");
   EXPECT_TRUE(fs::exists(dir / "frames" / "iso_00000.png"));
   EXPECT_FALSE(fs::exists(dir / "frames" / "iso_00009.png"));
   EXPECT_TRUE(fs::exists(dir / "frames" / "top_00009.png"));
