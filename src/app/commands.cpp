@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <iterator>
 #include <chrono>
+#include <map>
 #include <csignal>
 #include <cstdlib>
 #include <cmath>
@@ -449,6 +450,7 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     const std::size_t at = meta.find("\"" + key + "\": ");
     return at == std::string::npos ? std::nan("") : std::strtod(meta.c_str() + at + key.size() + 4, nullptr);
   };
+  const std::vector<OutputFolder::Entry> entries = out->entries();
   std::vector<ContactRow> rows;
   for (const std::string& name : names) {
     ContactRow row;
@@ -458,7 +460,7 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
       ContactCell cell;
       cell.frame = ReadPng((fs::path(out->root()) / path).string());
       cell.caption = "frame " + std::to_string(i);
-      for (const OutputFolder::Entry& e : out->entries()) {
+      for (const OutputFolder::Entry& e : entries) {
         if (e.path != path) continue;
         const double t = number(e.meta, "t_s"), deployed = number(e.meta, "deployed");
         char text[64];
@@ -705,9 +707,9 @@ int RunRender(const std::vector<std::string>& args) {
     CheckResumeMatches(*out.earlier(), fields, out_dir);
     done_files = VerifiedEarlierFiles(*out.earlier(), out_dir);
   }
-  auto is_done = [&](const std::string& path) {
-    return std::any_of(done_files.begin(), done_files.end(), [&](const OutputFolder::Entry& e) { return e.path == path; });
-  };
+  std::map<std::string, OutputFolder::Entry> done;  // by path
+  for (const OutputFolder::Entry& e : done_files) done.emplace(e.path, e);
+  auto is_done = [&](const std::string& path) { return done.count(path) > 0; };
   // the files this run may write over leave the manifest before the first is touched
   std::vector<std::string> names;
   for (const ViewDesc& view : animated) names.push_back(view.name.value);
@@ -740,12 +742,10 @@ int RunRender(const std::vector<std::string>& args) {
   ManifestOnFailure on_failure(&out, &fields);
   // a file --resume found whole is kept as it is, and listed again
   auto already_done = [&](const std::string& path) {
-    for (const OutputFolder::Entry& e : done_files) {
-      if (e.path != path) continue;
-      out.Record(e);
-      return true;
-    }
-    return false;
+    const auto found = done.find(path);
+    if (found == done.end()) return false;
+    out.Record(found->second);
+    return true;
   };
   const double aspect = static_cast<double>(options.width) / options.height;
   StageTimes times;

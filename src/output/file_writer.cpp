@@ -155,7 +155,7 @@ OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) {
   for (const Entry& e : earlier_.files) {
     if (e.path.find("..") != std::string::npos) continue;  // never outside the folder
     earlier_paths_.insert(e.path);
-    carried_.push_back(e);
+    carried_[e.path] = e;
     on_disk_.insert(e.path);
   }
   for (const std::string& path : JsonStrings(earlier_.Field("superseded"))) {
@@ -185,26 +185,21 @@ OutputFolder::~OutputFolder() { UnlockFolder(lock_fd_); }
 void OutputFolder::Begin(const Fields& fields, const std::function<bool(const std::string&)>& may_write) {
   std::lock_guard<std::mutex> lock(mutex_);
   fields_ = fields;
-  std::vector<Entry> kept;
-  for (Entry& e : carried_) {
-    if (may_write(e.path)) {
-      superseded_.insert(e.path);
+  for (auto it = carried_.begin(); it != carried_.end();) {
+    if (may_write(it->first)) {
+      superseded_.insert(it->first);
+      it = carried_.erase(it);
     } else {
-      kept.push_back(std::move(e));
+      ++it;
     }
   }
-  carried_ = std::move(kept);
   WriteManifestLocked("writing");
 }
 
 // takes `path` out of the manifest on disk (rewriting it) before its file is replaced or removed
 void OutputFolder::Unlist(const std::string& path) {
   const bool listed = on_disk_.count(path) > 0;
-  auto same = [&](const Entry& e) { return e.path == path; };
-  const bool unfurls = std::any_of(entries_.begin(), entries_.end(), same) ||
-                       std::any_of(carried_.begin(), carried_.end(), same) || earlier_paths_.count(path) > 0;
-  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), same), entries_.end());
-  carried_.erase(std::remove_if(carried_.begin(), carried_.end(), same), carried_.end());
+  const bool unfurls = entries_.erase(path) + carried_.erase(path) > 0 || earlier_paths_.count(path) > 0;
   if (unfurls) superseded_.insert(path);
   if (listed) WriteManifestLocked("writing");
 }
@@ -217,16 +212,21 @@ void OutputFolder::Write(const std::string& relative_path, const std::vector<std
   if (full.has_parent_path()) CreateDirectories(full.parent_path().string());
   WriteFileAtomically(full.string(), bytes);
   superseded_.erase(relative_path);
-  entries_.push_back(Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta});
+  entries_[relative_path] = Entry{relative_path, bytes.size(), Sha256Hex(bytes), meta};
 }
 
 void OutputFolder::Record(const Entry& entry) {
   std::lock_guard<std::mutex> lock(mutex_);
-  auto same = [&](const Entry& e) { return e.path == entry.path; };
-  entries_.erase(std::remove_if(entries_.begin(), entries_.end(), same), entries_.end());
-  carried_.erase(std::remove_if(carried_.begin(), carried_.end(), same), carried_.end());
+  carried_.erase(entry.path);
   superseded_.erase(entry.path);
-  entries_.push_back(entry);
+  entries_[entry.path] = entry;
+}
+
+std::vector<OutputFolder::Entry> OutputFolder::entries() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<Entry> list;
+  for (const auto& [path, e] : entries_) list.push_back(e);
+  return list;
 }
 
 void OutputFolder::RemoveStale(const std::string& folder, const std::string& view) {
@@ -240,8 +240,7 @@ void OutputFolder::RemoveStale(const std::string& folder, const std::string& vie
     const std::string relative = (fs::path(folder) / name).string();
     // unfurl's name for a frame of this view, and a manifest here said unfurl wrote it
     if (!IsFrameOf(name, view) || earlier_paths_.count(relative) == 0 || !IsRegularFile(entry.path())) continue;
-    const bool this_run = std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) { return e.path == relative; });
-    if (!this_run) stale.push_back(relative);
+    if (entries_.count(relative) == 0) stale.push_back(relative);
   }
   for (const std::string& relative : stale) {
     Unlist(relative);
@@ -259,9 +258,10 @@ void OutputFolder::WriteManifest(const Fields& fields, const std::string& status
 void OutputFolder::WriteManifestLocked(const std::string& status) {
   // this command's files, and the earlier ones it left alone as they were recorded (a file
   // deleted since is dropped: a manifest lists what is on disk)
-  std::vector<Entry> sorted = entries_;
-  for (const Entry& e : carried_) {
-    if (IsRegularFile(fs::path(root_) / e.path)) sorted.push_back(e);
+  std::vector<Entry> sorted;
+  for (const auto& [path, e] : entries_) sorted.push_back(e);
+  for (const auto& [path, e] : carried_) {
+    if (IsRegularFile(fs::path(root_) / path)) sorted.push_back(e);
   }
   std::sort(sorted.begin(), sorted.end(), [](const Entry& a, const Entry& b) { return a.path < b.path; });
   std::string superseded;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <set>
 #include <string>
@@ -93,8 +94,8 @@ class OutputFolder {
   // keeps a file an earlier run wrote and its manifest listed (the caller has checked its size and
   // hash): this run's manifest lists it and RemoveStale spares it
   void Record(const Entry& entry);
-  // this command's files, written or Recorded; read it only while no other thread writes
-  const std::vector<Entry>& entries() const { return entries_; }
+  // this command's files, written or Recorded, sorted by path
+  std::vector<Entry> entries() const;
 
  private:
   void WriteManifestLocked(const std::string& status);
@@ -105,12 +106,12 @@ class OutputFolder {
   Manifest earlier_;
   bool earlier_ok_ = false;
   std::set<std::string> earlier_paths_;  // the earlier manifest's files and superseded names
-  std::vector<Entry> entries_;           // written or Recorded by this command
-  std::vector<Entry> carried_;           // earlier entries still vouched for, not rewritten
+  std::map<std::string, Entry> entries_;  // written or Recorded by this command, by path
+  std::map<std::string, Entry> carried_;  // earlier entries still vouched for, not rewritten
   std::set<std::string> superseded_;
   std::set<std::string> on_disk_;  // the paths manifest.json lists now
   Fields fields_;
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
 };
 
 // Whether `relative_path` (under an output folder) is a name unfurl writes: manifest.json,

@@ -183,6 +183,18 @@ TEST(OutputFolderCliTest, PlotIntoARenderFolderKeepsItsManifestAndRehashesNothin
   ExpectManifestMatchesDisk(dir);
 }
 
+// a part that stopped or failed is not assembled as if it were whole
+TEST(OutputFolderCliTest, AssembleRefusesAPartThatDidNotFinish) {
+  const fs::path dir = ScratchDir("of_assemble_unfinished");
+  RunResult r = RunUnfurl(std::string(kRender) + " --out " + (dir / "part").string(), "UNFURL_TEST_STOP_AFTER_FRAMES=2");
+  ASSERT_EQ(r.exit_code, 130) << r.err;
+  r = RunUnfurl("assemble " + (dir / "part").string() + " --out " + (dir / "merged").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "part" / "manifest.json").string() +
+                       ": error: the render there did not finish (status \"stopped\"): finish it with --resume first\n");
+  EXPECT_FALSE(fs::exists(dir / "merged"));
+}
+
 // item 7: temporaries a kill left just before their rename are swept at the start of the next run
 TEST(OutputFolderCliTest, KilledRunsTemporariesAreSweptAndNoUsersFile) {
   const fs::path dir = ScratchDir("of_temporaries");
