@@ -477,17 +477,19 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
                          {"frames", std::to_string(ContactFrames(frames).size())}}));
 }
 
-// One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg (the caller
-// writes the manifest after them). No ffmpeg: a warning, and the frames stand. ffmpeg failing: its
-// message, exit 3, the frames kept (and listed by ManifestOnFailure's manifest).
-void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, int frames, double fps,
-                VideoFormat format) {
+// One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg; returns the
+// lines that announce them, for the caller to print once the manifest is written. No ffmpeg: a
+// warning, and the frames stand. ffmpeg failing: its message, exit 3, the frames kept (and listed
+// by ManifestOnFailure's manifest).
+std::string MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, int frames, double fps,
+                       VideoFormat format) {
   const std::string ffmpeg = FindFfmpeg();
   if (ffmpeg.empty()) {
     Warn(SourceLoc{}, "ffmpeg is not installed (Debian: ffmpeg): no video made; the frames are in " + out->root() +
                           "/frames");
-    return;
+    return "";
   }
+  std::string announced;
   const std::string dir = (fs::path(out->root()) / "video").string();
   CreateDirectories(dir);
   for (const std::string& name : view_names) {
@@ -501,8 +503,9 @@ void MakeVideos(OutputFolder* out, const std::vector<std::string>& view_names, i
     out->Write(path, bytes,
                JsonFields({{"kind", JsonString("video")}, {"view", JsonString(name)},
                            {"frames", std::to_string(frames)}, {"fps", JsonNumber(fps)}}));
-    std::printf("%s/%s: %d frames at %s frames/s\n", out->root().c_str(), path.c_str(), frames, JsonNumber(fps).c_str());
+    announced += out->root() + "/" + path + ": " + std::to_string(frames) + " frames at " + JsonNumber(fps) + " frames/s\n";
   }
+  return announced;
 }
 
 }  // namespace
@@ -892,7 +895,9 @@ int RunRender(const std::vector<std::string>& args) {
   // the contact sheet and the videos, from the frames on disk, once the whole animation is there;
   // then the manifest, and only once it is written the summary
   if (sel.whole() && !names.empty()) WriteContactSheet(&out, names, frames);
-  if (sel.whole() && want_video && frames > 1 && !names.empty()) MakeVideos(&out, names, frames, video_fps, video_format);
+  const std::string videos = sel.whole() && want_video && frames > 1 && !names.empty()
+                                 ? MakeVideos(&out, names, frames, video_fps, video_format)
+                                 : "";
   out.WriteManifest(fields);
   const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
                                                          (named_figures == 1 ? "" : "s");
@@ -918,6 +923,7 @@ int RunRender(const std::vector<std::string>& args) {
                 composites_text.c_str(), size_text.c_str(), sel.owns_figures() ? ", 3 figures per view" : "",
                 named.c_str());
   }
+  std::fputs(videos.c_str(), stdout);
   if (parsed.Has("--stats")) {
     PrintStats(times, pipeline.times(), sel.selected() * static_cast<int>(animated.size() + composites.size()),
                SecondsSince(started), loop_s, depth > 0);
@@ -1349,13 +1355,15 @@ int RunAssemble(const std::vector<std::string>& args) {
   WriteContactSheet(&out, views, frames);
   const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);
+  std::string videos;
   if (video_name != "none" && frames > 1) {
     const VideoFormat format = ParseVideoFormat("--video", video_name);
-    MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format);
+    videos = MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format);
   }
   out.WriteManifest(fields);
   std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
               sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
+  std::fputs(videos.c_str(), stdout);
   return 0;
 }
 

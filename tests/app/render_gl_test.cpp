@@ -275,7 +275,14 @@ TEST(PipelineErrorTest, DiskFullInTheWriterThreadExitsThreeAsSerial) {
     for (int i = 3; i < 6; ++i) {
       EXPECT_FALSE(fs::exists(dir / ("frames/iso_0000" + std::to_string(i) + ".png"))) << depth << " " << i;
     }
-    EXPECT_FALSE(fs::exists(dir / "manifest.json")) << depth;
+    // the manifest of what was complete (issue 14 item 3): frames 0 and 1, as on disk
+    const std::string manifest = ReadText(dir / "manifest.json");
+    EXPECT_NE(manifest.find("\"status\": \"failed\""), std::string::npos) << depth << manifest;
+    EXPECT_NE(manifest.find("\"path\": \"frames/iso_00001.png\", \"bytes\": " +
+                            std::to_string(fs::file_size(dir / "frames/iso_00001.png"))),
+              std::string::npos)
+        << depth << manifest;
+    EXPECT_EQ(manifest.find("frames/iso_00002.png"), std::string::npos) << depth;
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(dir)) {
       EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
     }
@@ -293,7 +300,8 @@ TEST(PipelineErrorTest, FramesFolderBlockedExitsTwoAsSerial) {
                                   std::string(depth) + " --out " + dir.string());
     EXPECT_EQ(r.exit_code, 2) << depth << ": " << r.err;
     EXPECT_EQ(r.err.rfind((dir / "frames").string() + ": error: cannot create output folder: ", 0), 0u) << r.err;
-    EXPECT_FALSE(fs::exists(dir / "manifest.json"));
+    // the manifest of what was complete: nothing (issue 14 item 3)
+    EXPECT_NE(ReadText(dir / "manifest.json").find("\"status\": \"failed\",\n  \"files\": [\n  ]"), std::string::npos);
     if (serial_err.empty()) {
       serial_err = r.err.substr(r.err.find(": error: "));
     } else {
