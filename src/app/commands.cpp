@@ -899,6 +899,7 @@ int RunRender(const std::vector<std::string>& args) {
                                  ? MakeVideos(&out, names, frames, video_fps, video_format)
                                  : "";
   out.WriteManifest(fields);
+  on_failure.Disarm();
   const std::string named = named_figures == 0 ? "" : ", " + std::to_string(named_figures) + " named figure" +
                                                          (named_figures == 1 ? "" : "s");
   const std::string composites_text =
@@ -1361,6 +1362,7 @@ int RunAssemble(const std::vector<std::string>& args) {
     videos = MakeVideos(&out, views, frames, std::atof(first.Field("fps").c_str()), format);
   }
   out.WriteManifest(fields);
+  on_failure.Disarm();
   std::printf("%s: %zu files from %zu folders (%zu view%s, %d frames each) and manifest.json\n", out.root().c_str(),
               sources.size(), parts.size(), views.size(), views.size() == 1 ? "" : "s", frames);
   std::fputs(videos.c_str(), stdout);

@@ -95,7 +95,7 @@ std::vector<OutputFolder::Entry> VerifiedEarlierFiles(const Manifest& manifest, 
 }
 
 ManifestOnFailure::~ManifestOnFailure() {
-  if (std::uncaught_exceptions() <= exceptions_) return;
+  if (out_ == nullptr || std::uncaught_exceptions() <= exceptions_) return;
   // the error that is unwinding is the one to report: a manifest that cannot be written now (the
   // disk that filled) leaves the one on disk, which Begin made true
   try {

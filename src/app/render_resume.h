@@ -36,6 +36,8 @@ class ManifestOnFailure {
   ManifestOnFailure(OutputFolder* out, const OutputFolder::Fields* fields, std::string status_on_failure = "failed")
       : out_(out), fields_(fields), status_(std::move(status_on_failure)), exceptions_(std::uncaught_exceptions()) {}
   ~ManifestOnFailure();
+  // the command wrote its final manifest: an error after it (a --compare that fails) leaves it
+  void Disarm() { out_ = nullptr; }
   ManifestOnFailure(const ManifestOnFailure&) = delete;
   ManifestOnFailure& operator=(const ManifestOnFailure&) = delete;
 
