@@ -104,6 +104,15 @@ std::string TemporaryBase(const std::string& name) {
   return name.substr(0, at);
 }
 
+// ffmpeg's output and log while render makes a video: video/.video-<pid>.mp4|.gif|.log (video.cpp)
+bool IsVideoTemporary(const std::string& folder, const std::string& name) {
+  if (folder != "video" || name.rfind(".video-", 0) != 0) return false;
+  const std::size_t dot = name.find('.', 7);
+  if (dot == std::string::npos || dot == 7 || name.find_first_not_of("0123456789", 7) != dot) return false;
+  const std::string extension = name.substr(dot);
+  return extension == ".mp4" || extension == ".gif" || extension == ".log";
+}
+
 }  // namespace
 
 bool IsFrameOf(const std::string& name, const std::string& view) {
@@ -171,8 +180,14 @@ OutputFolder::OutputFolder(std::string root) : root_(std::move(root)) {
     if (fs::symlink_status(dir, ec).type() != fs::file_type::directory) continue;
     std::vector<fs::path> temporaries;
     for (const fs::directory_entry& entry : fs::directory_iterator(dir, ec)) {
-      const std::string base = TemporaryBase(entry.path().filename().string());
-      if (base.empty() || !IsRegularFile(entry.path())) continue;
+      const std::string name = entry.path().filename().string();
+      if (!IsRegularFile(entry.path())) continue;
+      if (IsVideoTemporary(folder, name)) {
+        temporaries.push_back(entry.path());
+        continue;
+      }
+      const std::string base = TemporaryBase(name);
+      if (base.empty()) continue;
       const std::string relative = *folder == '\0' ? base : std::string(folder) + "/" + base;
       if (IsUnfurlOutputName(relative) || earlier_paths_.count(relative) > 0) temporaries.push_back(entry.path());
     }

@@ -60,7 +60,7 @@ class OutputFolder {
   // Creates root, takes its lock (FolderLock: held until destruction), reads the manifest an
   // earlier command left there, and removes the temporary files (`<name>.tmp-<digits>`) that a run
   // killed before its rename left, for the names unfurl writes (IsUnfurlOutputName) or that manifest
-  // lists. Throws InputError when the folder cannot be created or locked, naming the process
+  // lists, and ffmpeg's (video/.video-<digits>.mp4|.gif|.log). Throws InputError when the folder cannot be created or locked, naming the process
   // that holds the lock.
   explicit OutputFolder(std::string root);
   ~OutputFolder();

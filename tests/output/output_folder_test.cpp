@@ -169,10 +169,12 @@ TEST(OutputFolderTest, TemporariesOfUnfurlsNamesAreSweptAndNothingElse) {
   }
   const char* swept[] = {"manifest.json.tmp-123", "contact_sheet.png.tmp-123", "plots/x.svg.tmp-123",
                          "plots/x.png.tmp-9",     "data/x.csv.tmp-1",           "frames/iso_00002.png.tmp-77",
-                         "figures/stowed_iso.png.tmp-4", "video/iso.mp4.tmp-5"};
+                         "figures/stowed_iso.png.tmp-4", "video/iso.mp4.tmp-5",      "video/.video-123.mp4",
+                         "video/.video-123.log"};
   const char* kept[] = {"notes.txt.tmp-123",     "manifest.json.tmp-abc", "manifest.json.tmp-",
                         "frames/holiday.jpg.tmp-1", "frames/iso_2.png.tmp-3", "plots/x.pdf.tmp-1",
-                        "mine/x.svg.tmp-123",    "data/x.csv.tmp-1.bak"};
+                        "mine/x.svg.tmp-123",    "data/x.csv.tmp-1.bak", "video/.video-.mp4",
+                        "video/.video-12.mov",   ".video-12.mp4"};
   for (const char* path : swept) Put(dir / path, "partial");
   for (const char* path : kept) Put(dir / path, "user's");
   // a symlink named like a temporary is never followed or removed
