@@ -1280,8 +1280,12 @@ int RunAssemble(const std::vector<std::string>& args) {
   }
   // one render: the same scene, settings and renderer in every part
   const Manifest& first = parts.front().manifest;
-  for (const char* key : {"unfurl", "scene_sha256", "renderer", "size", "msaa", "frames", "fps"}) {
-    if (first.Field(key).empty()) {
+  // (the inputs a manifest of an older unfurl did not record are compared where recorded)
+  const std::vector<std::string> optional_keys = {"mesh_sha256", "png_level", "deviation", "video", "views"};
+  for (const std::string key : {"unfurl", "scene_sha256", "renderer", "size", "msaa", "frames", "fps", "mesh_sha256",
+                                "png_level", "deviation", "video", "views"}) {
+    const bool optional = std::find(optional_keys.begin(), optional_keys.end(), key) != optional_keys.end();
+    if (first.Field(key).empty() && !optional) {
       throw InputError(SourceLoc{(fs::path(parts.front().dir) / "manifest.json").string(), 0, 0},
                        std::string("no \"") + key + "\": not the manifest of an unfurl render");
     }

@@ -193,6 +193,16 @@ TEST(OutputFolderCliTest, AssembleRefusesAPartThatDidNotFinish) {
   EXPECT_EQ(r.err, (dir / "part" / "manifest.json").string() +
                        ": error: the render there did not finish (status \"stopped\"): finish it with --resume first\n");
   EXPECT_FALSE(fs::exists(dir / "merged"));
+  // nor two parts whose PNGs were made at different levels
+  for (const char* k : {"0", "1"}) {
+    r = RunUnfurl(std::string(kRender) + " --shard " + k + "/2 --png-level " + (k[0] == '0' ? "1" : "6") + " --out " +
+                  (dir / k).string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+  }
+  r = RunUnfurl("assemble " + (dir / "0").string() + " " + (dir / "1").string() + " --out " + (dir / "merged").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, (dir / "1" / "manifest.json").string() + ": error: \"png_level\" is 6, " + (dir / "0").string() +
+                       " has 1: not parts of one render\n");
 }
 
 // item 7: temporaries a kill left just before their rename are swept at the start of the next run
