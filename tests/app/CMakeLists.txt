@@ -88,3 +88,6 @@ add_dependencies(papercuts_gl_test unfurl)
 find_package(ZLIB REQUIRED)
 unfurl_test(import_boundary_cli_test import_boundary_cli_test.cpp unfurl_core ZLIB::ZLIB)
 add_dependencies(import_boundary_cli_test unfurl)
+# the output folder as the user's disk: stale sweep, lock, manifest after a failure, --resume, plot
+unfurl_test(output_folder_gl_test output_folder_gl_test.cpp unfurl_output)
+add_dependencies(output_folder_gl_test unfurl)

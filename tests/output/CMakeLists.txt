@@ -5,3 +5,4 @@ unfurl_test(progress_test progress_test.cpp unfurl_output)
 # EncodeVideo refusals of a malformed job
 unfurl_test(video_messages_test video_messages_test.cpp unfurl_output)
 unfurl_test(special_files_test special_files_test.cpp unfurl_output)
+unfurl_test(output_folder_test output_folder_test.cpp unfurl_output)
