@@ -1,12 +1,13 @@
 // unfurl's entry point: dispatches the subcommand and maps errors to exit codes
-// (0 success, 1 images differ, 2 bad input, 3 failure of the machine). The only catch in unfurl.
+// (0 success, 1 images differ, 2 bad input, 3 failure of the machine, 4 a bug: exit_code.h).
+// The only catch in unfurl.
 #include <cstdio>
 #include <exception>
-#include <new>
 #include <string>
 #include <vector>
 
 #include "app/commands.h"
+#include "app/exit_code.h"
 #include "core/error.h"
 #include "core/suggest.h"
 
@@ -29,6 +30,7 @@ const char kUsage[] =
     "\n"
     "Each command takes --help. Exit codes: 0 success, 1 diff found differences,\n"
     "2 bad input (arguments, scene, mesh, a linkage that cannot close), 3 failure of the machine,\n"
+    "4 a bug in unfurl (internal error: FILE:LINE: CONDITION),\n"
     "130 a render stopped by Ctrl-C (every written frame whole; --resume finishes it).\n";
 
 int Dispatch(const std::vector<std::string>& words) {
@@ -68,17 +70,9 @@ int Dispatch(const std::vector<std::string>& words) {
 int main(int argc, char** argv) {
   try {
     return Dispatch(std::vector<std::string>(argv + 1, argv + argc));
-  } catch (const unfurl::InputError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 2;
-  } catch (const unfurl::SystemError& e) {
-    std::fprintf(stderr, "%s\n", e.what());
-    return 3;
-  } catch (const std::bad_alloc&) {
-    std::fprintf(stderr, "error: out of memory\n");
-    return 3;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: internal error: %s\n", e.what());
-    return 3;
+  } catch (...) {
+    const unfurl::ExitReport report = unfurl::ReportFor(std::current_exception());
+    std::fprintf(stderr, "%s\n", report.message.c_str());
+    return report.code;
   }
 }

@@ -29,4 +29,16 @@ SystemError::SystemError(const std::string& subject, const std::string& message)
     : std::runtime_error(subject.empty() ? "error: " + message
                                          : subject + ": error: " + message) {}
 
+namespace {
+// the path from src/ on ("render/renderer.cpp"), so the message does not depend on the build folder
+std::string SourcePath(const char* file) {
+  const std::string path = file;
+  const std::size_t at = path.rfind("/src/");
+  return at == std::string::npos ? path : path.substr(at + 5);
+}
+}  // namespace
+
+InternalError::InternalError(const char* file, int line, const std::string& condition)
+    : std::logic_error("internal error: " + SourcePath(file) + ":" + std::to_string(line) + ": " + condition) {}
+
 }  // namespace unfurl

@@ -1,5 +1,6 @@
-// The two kinds of failure unfurl reports, and where in an input file a value came from.
-// Only main() catches them: InputError exits 2, SystemError exits 3 (docs/architecture.md).
+// The kinds of failure unfurl reports, and where in an input file a value came from.
+// Only main() catches them: InputError exits 2, SystemError exits 3, InternalError (a failed
+// UNFURL_CHECK, a bug in unfurl) exits 4 (DESIGN.md's exit codes).
 #pragma once
 
 #include <stdexcept>
@@ -40,4 +41,18 @@ class SystemError : public std::runtime_error {
   SystemError(const std::string& subject, const std::string& message);
 };
 
+// A bug in unfurl: a condition no input can break did not hold. what() is
+// "internal error: FILE:LINE: CONDITION" (DESIGN.md); thrown by UNFURL_CHECK, never for input.
+class InternalError : public std::logic_error {
+ public:
+  InternalError(const char* file, int line, const std::string& condition);
+};
+
 }  // namespace unfurl
+
+// Throws unfurl::InternalError naming this file, line and `condition` unless it holds. For bugs
+// only (STYLE.md's CHECK): a value a user can give is an InputError with its scene line.
+#define UNFURL_CHECK(condition) \
+  do {                          \
+    if (!(condition)) throw ::unfurl::InternalError(__FILE__, __LINE__, #condition); \
+  } while (false)

@@ -55,3 +55,7 @@ unfurl_test(contact_sheet_test contact_sheet_test.cpp unfurl_plot)
 target_sources(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_test PRIVATE PkgConfig::CAIRO)
+# main()'s exit codes: 2 input, 3 machine and memory, 4 a failed internal check or a stray exception
+unfurl_test(exit_code_test exit_code_test.cpp unfurl_core)
+target_sources(exit_code_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/exit_code.cpp)
+target_include_directories(exit_code_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
