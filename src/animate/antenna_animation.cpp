@@ -527,7 +527,12 @@ std::vector<Eigen::Vector3d> RopeLoopPath(const RopeState& state, double height_
 
 std::vector<DirectionalLight> StudioLights(const Camera& camera) {
   const Eigen::Vector3d back = (camera.p_WEye - camera.p_WTarget).normalized();
-  const Eigen::Vector3d right = camera.up_W.cross(back).normalized();
+  // an up along the line of sight borrows another axis, as the renderer's camera does
+  Eigen::Vector3d up = camera.up_W;
+  if (up.cross(back).norm() < 1e-9 * std::max(up.norm(), 1.0)) {
+    up = std::abs(back.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitY();
+  }
+  const Eigen::Vector3d right = up.cross(back).normalized();
   const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
   auto light = [](const Eigen::Vector3d& toward, float intensity) {
     DirectionalLight l;
@@ -825,7 +830,9 @@ ViewCamera AntennaAnimation::CameraFor(const ViewDesc& view, double aspect, doub
         }
       }
     }
-    return ViewCamera(FrameView(view, aspect, reserve_right));
+    const Camera fixed = FrameView(view, aspect, reserve_right);
+    CheckViewCamera(view, TimeAt(0.0), fixed);
+    return ViewCamera(fixed);
   }
   return ViewCamera(view, TimeAt(0.0), TimeAt(1.0), FramingPoints(view), aspect, reserve_right);
 }

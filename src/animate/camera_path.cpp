@@ -57,6 +57,13 @@ Axes AxesOf(const CameraPose& pose) {
   return a;
 }
 
+// a length for a message whatever its size: "1200", "1e+300"
+std::string Length(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
 std::string Mm(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.0f", v);
@@ -218,8 +225,37 @@ ViewCamera::ViewCamera(const ViewDesc& view, double t0_s, double t1_s, const std
   }
 }
 
+void CheckViewCamera(const ViewDesc& view, double t_s, const Camera& camera) {
+  const Eigen::Vector3d back = camera.p_WEye - camera.p_WTarget;
+  std::string fault;
+  if (!camera.p_WEye.allFinite() || !camera.p_WTarget.allFinite()) {
+    fault = "its eye or target is not a finite point (eye at [" + Length(camera.p_WEye.x()) + ", " + Length(camera.p_WEye.y()) +
+            ", " + Length(camera.p_WEye.z()) + "] mm)";
+  } else if (!(back.norm() >= 1e-9 * std::max(1.0, camera.p_WTarget.norm()))) {
+    fault = "its eye reaches its target, so it looks nowhere";
+  } else if (!camera.up_W.allFinite() || !(camera.up_W.norm() > 1e-12)) {
+    fault = "its 'up' is zero (keyframes whose up directions turn through zero between them)";
+  } else if (camera.orthographic ? !(camera.ortho_half_height_mm > 0 && std::isfinite(camera.ortho_half_height_mm))
+                                 : !(camera.near_mm > 0 && std::isfinite(camera.far_mm) && camera.far_mm > camera.near_mm)) {
+    fault = "its depth range is not usable (near " + Length(camera.near_mm) + " mm, far " + Length(camera.far_mm) +
+            " mm: the camera is too far away, or the parts it frames are)";
+  } else if (!(camera.orthographic || (camera.fov_y_deg > 0 && camera.fov_y_deg < 180))) {
+    fault = "its fov_deg is not within (0, 180)";
+  }
+  if (fault.empty()) return;
+  char when[48];
+  std::snprintf(when, sizeof when, "%.3f", t_s);
+  throw InputError(view.loc, "view '" + view.name.value + "': at t = " + when + " s " + fault);
+}
+
 Camera ViewCamera::At(double t_s) const {
   if (!moving_) return fixed_;
+  Camera camera = Path(t_s);
+  CheckViewCamera(view_, t_s, camera);
+  return camera;
+}
+
+Camera ViewCamera::Path(double t_s) const {
   const CameraPose pose = CameraPoseAt(view_, t0_s_, t1_s_, t_s);
   const Axes a = AxesOf(pose);
   const bool ortho = view_.projection.value == "orthographic";

@@ -54,6 +54,14 @@ struct RowSpan {
 };
 std::vector<RowSpan> ProjectedRowSpans(const DrawList& list, int width, int height);
 
+// Throws InputError at `view`'s line, naming the view and t_s, when `camera` (the view's at t_s)
+// is one the renderer cannot draw with: an eye, target or up that is not finite, the eye on the
+// target, a zero up, or a depth range that is not finite 0 < near < far (an
+// orthographic half-height that is not finite and positive). A scene's own values give these (a
+// huge dolly_to or keyframe distance, keyframes whose path runs the eye through its target), so the
+// renderer's own checks of them, which know no scene line, are never the ones that fire.
+void CheckViewCamera(const ViewDesc& view, double t_s, const Camera& camera);
+
 // A view's camera at every instant: fixed, or a path framed once over the whole animation so that
 // it neither pumps nor loses the antenna.
 class ViewCamera {
@@ -71,11 +79,13 @@ class ViewCamera {
   ViewCamera(const ViewDesc& view, double t0_s, double t1_s, const std::vector<Eigen::Vector3d>& points,
              double aspect, double reserve_right);
 
-  // the camera at t_s
+  // the camera at t_s; throws as CheckViewCamera for a path that leaves the renderer no camera
   Camera At(double t_s) const;
   bool moving() const { return moving_; }
 
  private:
+  Camera Path(double t_s) const;  // At() before its check
+
   Camera fixed_;
   bool moving_ = false;
   ViewDesc view_;

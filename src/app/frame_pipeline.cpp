@@ -25,6 +25,7 @@ FramePipeline::~FramePipeline() {
     std::lock_guard<std::mutex> lock(mutex_);
     stop_ = true;
     queue_.clear();
+    kept_.clear();
   }
   work_.notify_all();
   thread_.join();
@@ -43,6 +44,7 @@ void FramePipeline::Submit(Image image, std::string relative_path, std::vector<s
   Job job{std::move(image), std::move(relative_path), std::move(keep), std::move(meta)};
   if (depth_ == 0) {
     Process(job, &times_);
+    for (std::vector<std::uint8_t>* keep : job.keep) *keep = png_;
     free_.push_back(std::move(job.image));
     return;
   }
@@ -60,6 +62,14 @@ void FramePipeline::Finish() {
   std::unique_lock<std::mutex> lock(mutex_);
   space_.wait(lock, [this] { return error_ != nullptr || (queue_.empty() && !busy_); });
   RethrowLocked();
+  DeliverLocked();
+}
+
+void FramePipeline::DeliverLocked() {
+  for (Kept& k : kept_) {
+    for (std::vector<std::uint8_t>* keep : k.keep) *keep = k.png;
+  }
+  kept_.clear();
 }
 
 FramePipeline::Times FramePipeline::times() const {
@@ -73,7 +83,6 @@ void FramePipeline::Process(const Job& job, Times* times) {
   const double encode_s = SecondsSince(start);
   const auto written = std::chrono::steady_clock::now();
   if (!job.path.empty()) out_->Write(job.path, png_, job.meta);
-  for (std::vector<std::uint8_t>* keep : job.keep) *keep = png_;
   times->encode_s += encode_s;
   times->write_s += SecondsSince(written);
 }
@@ -100,6 +109,8 @@ void FramePipeline::Run() {
       times_.encode_s += times.encode_s;
       times_.write_s += times.write_s;
       if (error != nullptr && error_ == nullptr) error_ = error;
+      // the bytes wait for the caller's Finish(): this thread writes nothing the caller owns
+      if (error == nullptr && !job.keep.empty()) kept_.push_back(Kept{std::move(job.keep), png_});
     }
     free_.push_back(std::move(job.image));
     busy_ = false;

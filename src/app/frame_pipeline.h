@@ -31,7 +31,8 @@ class FramePipeline {
   // caller's thread, with no second thread (the serial reference the tests compare against).
   // Throws std::system_error when the thread cannot be started.
   FramePipeline(OutputFolder* out, const PngOptions& png, int depth);
-  // Stops the thread; frames still queued are dropped (the caller is unwinding from an error).
+  // Stops the thread and joins it: the frame being written is finished, frames still queued and
+  // PNG bytes not yet copied to their `keep`s are dropped (the caller is unwinding from an error).
   ~FramePipeline();
   FramePipeline(const FramePipeline&) = delete;
   FramePipeline& operator=(const FramePipeline&) = delete;
@@ -40,14 +41,17 @@ class FramePipeline {
   Image TakeImage();
 
   // Queues `image` to be encoded and written to `relative_path` under the output folder (no file
-  // when the path is empty); the PNG bytes are also copied to each of `keep`, which the caller may
-  // read after Finish(); `meta` goes into its manifest entry (OutputFolder::Write). Blocks while
-  // `depth` frames wait. Rethrows, with its own type and text, the first error of an earlier
-  // frame's encode or write; after one nothing more is written.
+  // when the path is empty); the PNG bytes are also copied to each of `keep` by the Finish() that
+  // follows, on the caller's thread (the second thread never touches the caller's memory, so a
+  // buffer that dies while the caller unwinds from an error is never written: each of `keep` must
+  // live until that Finish() only); `meta` goes into its manifest entry (OutputFolder::Write).
+  // Blocks while `depth` frames wait. Rethrows, with its own type and text, the first error of an
+  // earlier frame's encode or write; after one nothing more is written.
   void Submit(Image image, std::string relative_path, std::vector<std::vector<std::uint8_t>*> keep = {},
               std::string meta = "");
 
-  // Waits until every queued frame is written; rethrows the first error as Submit does.
+  // Waits until every queued frame is written and copies their PNG bytes to their `keep`s;
+  // rethrows the first error as Submit does.
   void Finish();
 
   // the second thread's times so far; complete after Finish()
@@ -60,9 +64,16 @@ class FramePipeline {
     std::vector<std::vector<std::uint8_t>*> keep;
     std::string meta;
   };
+  // a written frame's PNG bytes for its `keep`s, held until the caller's Finish()
+  struct Kept {
+    std::vector<std::vector<std::uint8_t>*> keep;
+    std::vector<std::uint8_t> png;
+  };
 
   // encodes and writes one frame into png_ (reused from frame to frame); throws as Submit says
   void Process(const Job& job, Times* times);
+  // copies the written frames' bytes to their `keep`s; on the caller's thread, with mutex_ held
+  void DeliverLocked();
   void Run();
   void RethrowLocked();
 
@@ -76,6 +87,7 @@ class FramePipeline {
   std::condition_variable space_;  // a job is done
   std::deque<Job> queue_;
   std::vector<Image> free_;  // Images whose frames are written, for TakeImage()
+  std::vector<Kept> kept_;   // bytes the second thread made for the caller's `keep`s
   bool busy_ = false;        // the thread holds a job it took from the queue
   bool stop_ = false;
   std::exception_ptr error_;

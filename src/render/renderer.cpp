@@ -1009,15 +1009,10 @@ void Renderer::Render(const DrawList& list, Image* image) {
   const std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   Impl& im = *impl_;
   im.MakeCurrent();
-  if (static_cast<int>(list.lights.size()) > kMaxLights) {
-    throw InputError("draw list has " + std::to_string(list.lights.size()) +
-                     " lights; the renderer draws at most " + std::to_string(kMaxLights));
-  }
-  for (std::size_t i = 0; i < list.lights.size(); ++i) {
-    if (!(list.lights[i].direction_W.norm() > 1e-12f)) {
-      throw InputError("light " + std::to_string(i) + ": direction_W must not be zero");
-    }
-  }
+  // the lights are the caller's (animate's studio lights from a checked camera), never a scene's
+  // values: a bad one is a bug
+  UNFURL_CHECK(static_cast<int>(list.lights.size()) <= kMaxLights);
+  for (const DirectionalLight& light : list.lights) UNFURL_CHECK(light.direction_W.norm() > 1e-12f);
   // this frame's own meshes go when it is done, however it ends
   struct FrameMeshes {
     Impl& im;

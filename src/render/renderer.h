@@ -38,7 +38,10 @@ class Renderer {
 
   // Draws one frame and reads it back, rows top to bottom. Meshes are keyed by address: a mesh
   // must not change while the renderer lives, unless the item holds it as its frame_mesh, which is
-  // uploaded for this frame alone. Deterministic for the same inputs.
+  // uploaded for this frame alone. Deterministic for the same inputs. Precondition: at most 8
+  // lights (shaders/mesh.frag's kMaxLights), none of zero direction (else InternalError: a bug of
+  // the caller). Throws InputError for a camera it cannot use (animate's CheckViewCamera rejects
+  // those first, with the scene line).
   Image Render(const DrawList& list);
   // The same into `image`, whose buffer is reused when it already has the renderer's size (so a
   // frame loop allocates nothing); the same bytes as Render(list).
