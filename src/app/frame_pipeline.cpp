@@ -44,7 +44,7 @@ void FramePipeline::Submit(Image image, std::string relative_path, std::vector<s
   Job job{std::move(image), std::move(relative_path), std::move(keep), std::move(meta)};
   if (depth_ == 0) {
     Process(job, &times_);
-    for (std::vector<std::uint8_t>* keep : job.keep) *keep = png_;
+    for (std::vector<std::uint8_t>* kept : job.keep) *kept = png_;
     free_.push_back(std::move(job.image));
     return;
   }
