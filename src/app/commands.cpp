@@ -442,8 +442,9 @@ std::string JsonNumber(double value) {
 namespace {
 
 // The contact sheet, contact_sheet.png: a row per view or composite (in name order, so that render
-// and assemble agree), up to kContactColumns of its frames read back from disk, each captioned
-// from its manifest entry; then the manifest again with it.
+// and assemble agree), up to kContactColumns of its frames read back from disk (kept as their
+// thumbnails), each captioned from its manifest entry, split into contact_sheet_2.png ... past
+// kContactSheetMaxHeightPx (ContactPages); then the manifest again with them.
 void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int frames,
                        const std::vector<std::pair<std::string, std::string>>& fields) {
   std::sort(names.begin(), names.end());
@@ -458,7 +459,7 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     for (int i : ContactFrames(frames)) {
       const std::string path = "frames/" + FrameName(name, i);
       ContactCell cell;
-      cell.frame = ReadPng((fs::path(out->root()) / path).string());
+      cell.frame = ContactThumbnail(ReadPng((fs::path(out->root()) / path).string()));
       cell.caption = "frame " + std::to_string(i);
       for (const OutputFolder::Entry& e : out->entries()) {
         if (e.path != path) continue;
@@ -471,10 +472,14 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     }
     rows.push_back(std::move(row));
   }
-  const Image sheet = MakeContactSheet(rows);
-  out->Write("contact_sheet.png", EncodePng(sheet, PngOptions{}),
-             JsonFields({{"kind", JsonString("contact_sheet")}, {"rows", std::to_string(rows.size())},
-                         {"frames", std::to_string(ContactFrames(frames).size())}}));
+  const std::vector<std::vector<ContactRow>> pages = ContactPages(std::move(rows));
+  for (std::size_t k = 0; k < pages.size(); ++k) {
+    std::vector<std::pair<std::string, std::string>> meta = {{"kind", JsonString("contact_sheet")},
+                                                             {"rows", std::to_string(pages[k].size())},
+                                                             {"frames", std::to_string(ContactFrames(frames).size())}};
+    if (pages.size() > 1) meta.insert(meta.end(), {{"page", std::to_string(k + 1)}, {"pages", std::to_string(pages.size())}});
+    out->Write(ContactSheetName(static_cast<int>(k)), EncodePng(MakeContactSheet(pages[k]), PngOptions{}), JsonFields(meta));
+  }
   out->WriteManifest(fields);
 }
 

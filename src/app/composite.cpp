@@ -13,6 +13,7 @@
 #include "core/error.h"
 #include "core/suggest.h"
 #include "image/png.h"
+#include "plot/cairo_check.h"
 #include "plot/cairo_text.h"
 
 namespace unfurl {
@@ -169,6 +170,10 @@ std::string AxisLabel(const std::string& quantity, const std::string& unit) {
 std::string FitTitle(const std::string& title, double width, double scale) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
   cairo_t* cr = cairo_create(surface);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    CheckCairoContext(cr, "composite");
+  }
   SetFont(cr, 17.0 * scale, true);
   const double room = width - 2 * 14.0 * scale;
   std::string shown = title;
@@ -353,8 +358,10 @@ struct CairoDeleter {
 Image TitleStrip(const std::string& title, const std::string& when, int width, int height) {
   std::unique_ptr<cairo_surface_t, CairoSurfaceDeleter> surface(
       cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  CheckCairoSurface(surface.get(), "composite", width, height);
   std::unique_ptr<cairo_t, CairoDeleter> cr(cairo_create(surface.get()));
   cairo_t* c = cr.get();
+  CheckCairoContext(c, "composite");
   cairo_set_source_rgb(c, 1, 1, 1);
   cairo_paint(c);
   const double pad = 0.45 * height;

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "core/error.h"
+#include "plot/cairo_check.h"
 #include "plot/cairo_text.h"
 
 namespace unfurl {
@@ -58,26 +59,71 @@ struct ContextDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
 
-int ThumbHeight(const Image& frame) {
-  return std::max(1, static_cast<int>(std::lround(static_cast<double>(kContactThumbWidthPx) * frame.height / frame.width)));
+// a frame's thumbnail size: kContactThumbWidthPx wide, or kContactThumbMaxHeightPx high when
+// that is narrower
+struct ThumbSize {
+  int width, height;
+};
+ThumbSize ThumbOf(const Image& frame) {
+  UNFURL_CHECK(frame.width > 0 && frame.height > 0);
+  const double aspect = static_cast<double>(frame.height) / frame.width;
+  const int height = std::max(1, static_cast<int>(std::lround(kContactThumbWidthPx * aspect)));
+  if (height <= kContactThumbMaxHeightPx) return {kContactThumbWidthPx, height};
+  return {std::max(1, static_cast<int>(std::lround(kContactThumbMaxHeightPx / aspect))), kContactThumbMaxHeightPx};
+}
+
+int RowHeight(const ContactRow& row) {
+  int tallest = 0;
+  for (const ContactCell& cell : row.cells) tallest = std::max(tallest, ThumbOf(cell.frame).height);
+  return kTitleHeightPx + tallest + kCaptionHeightPx + kGapPx;
 }
 
 }  // namespace
 
+Image ContactThumbnail(const Image& frame) {
+  const ThumbSize size = ThumbOf(frame);
+  return BoxScale(frame, size.width, size.height);
+}
+
+int ContactSheetHeight(const std::vector<ContactRow>& rows) {
+  int height = kMarginPx;
+  for (const ContactRow& row : rows) height += RowHeight(row);
+  return height + kMarginPx - kGapPx;
+}
+
+std::vector<std::vector<ContactRow>> ContactPages(std::vector<ContactRow> rows) {
+  std::vector<std::vector<ContactRow>> pages(1);
+  int height = 2 * kMarginPx - kGapPx;
+  for (ContactRow& row : rows) {
+    const int h = RowHeight(row);
+    if (!pages.back().empty() && height + h > kContactSheetMaxHeightPx) {
+      pages.emplace_back();
+      height = 2 * kMarginPx - kGapPx;
+    }
+    height += h;
+    pages.back().push_back(std::move(row));
+  }
+  return pages;
+}
+
+std::string ContactSheetName(int page) {
+  return page == 0 ? "contact_sheet.png" : "contact_sheet_" + std::to_string(page + 1) + ".png";
+}
+
 Image MakeContactSheet(const std::vector<ContactRow>& rows) {
   std::size_t columns = 1;
-  int height = kMarginPx;
   for (const ContactRow& row : rows) {
+    UNFURL_CHECK(row.cells.size() <= static_cast<std::size_t>(kContactColumns));
     columns = std::max(columns, row.cells.size());
-    int tallest = 0;
-    for (const ContactCell& cell : row.cells) tallest = std::max(tallest, ThumbHeight(cell.frame));
-    height += kTitleHeightPx + tallest + kCaptionHeightPx + kGapPx;
   }
-  height += kMarginPx - kGapPx;
+  const int height = ContactSheetHeight(rows);
   const int width = 2 * kMarginPx + static_cast<int>(columns) * kContactThumbWidthPx + static_cast<int>(columns - 1) * kGapPx;
   std::unique_ptr<cairo_surface_t, SurfaceDeleter> surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  // a surface Cairo could not make (too large, no memory) has no pixels to write into
+  CheckCairoSurface(surface.get(), "contact sheet", width, height);
   std::unique_ptr<cairo_t, ContextDeleter> context(cairo_create(surface.get()));
   cairo_t* cr = context.get();
+  CheckCairoContext(cr, "contact sheet");
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_paint(cr);
   int y = kMarginPx;
@@ -91,16 +137,17 @@ Image MakeContactSheet(const std::vector<ContactRow>& rows) {
     for (std::size_t c = 0; c < row.cells.size(); ++c) {
       const ContactCell& cell = row.cells[c];
       const int x = kMarginPx + static_cast<int>(c) * (kContactThumbWidthPx + kGapPx);
-      const int h = ThumbHeight(cell.frame);
+      const ThumbSize size = ThumbOf(cell.frame);
+      const int w = size.width, h = size.height;
       tallest = std::max(tallest, h);
-      const Image thumb = BoxScale(cell.frame, kContactThumbWidthPx, h);
+      const Image thumb = BoxScale(cell.frame, w, h);
       // the thumbnail, opaque over white (a frame's alpha is 255)
       cairo_surface_flush(surface.get());
       unsigned char* data = cairo_image_surface_get_data(surface.get());
       const int stride = cairo_image_surface_get_stride(surface.get());
       for (int j = 0; j < h; ++j) {
         auto* out_row = reinterpret_cast<std::uint32_t*>(data + static_cast<std::ptrdiff_t>(top + j) * stride);
-        for (int i = 0; i < kContactThumbWidthPx; ++i) {
+        for (int i = 0; i < w; ++i) {
           const std::uint8_t* p = thumb.Pixel(i, j);
           const auto blend = [&](int k) { return static_cast<std::uint32_t>((p[k] * p[3] + 255 * (255 - p[3]) + 127) / 255); };
           out_row[x + i] = 0xff000000u | (blend(0) << 16) | (blend(1) << 8) | blend(2);
@@ -109,7 +156,7 @@ Image MakeContactSheet(const std::vector<ContactRow>& rows) {
       cairo_surface_mark_dirty(surface.get());
       cairo_set_source_rgb(cr, 0.75, 0.75, 0.75);
       cairo_set_line_width(cr, 1);
-      cairo_rectangle(cr, x - 0.5, top - 0.5, kContactThumbWidthPx + 1, h + 1);
+      cairo_rectangle(cr, x - 0.5, top - 0.5, w + 1, h + 1);
       cairo_stroke(cr);
       SetFont(cr, kCaptionFontPx, false);
       cairo_set_source_rgb(cr, 0.25, 0.25, 0.25);

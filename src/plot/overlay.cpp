@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "core/error.h"
+#include "plot/cairo_check.h"
 #include "plot/cairo_text.h"
 #include "plot/nice_ticks.h"
 
@@ -154,6 +155,10 @@ void DrawOnto(Image* image, const char* what, const Draw& draw) {
   ToCairo(*image, cairo_image_surface_get_data(surface), stride);
   cairo_surface_mark_dirty(surface);
   cairo_t* cr = cairo_create(surface);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    CheckCairoContext(cr, what);
+  }
   draw(cr);
   const cairo_status_t status = cairo_status(cr);
   cairo_destroy(cr);
@@ -211,6 +216,10 @@ template <typename Measure>
 auto Measure1x1(const Measure& measure) {
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
   cairo_t* cr = cairo_create(surface);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    CheckCairoContext(cr, "overlay");
+  }
   auto result = measure(cr);
   cairo_destroy(cr);
   cairo_surface_destroy(surface);
@@ -480,6 +489,10 @@ double ColorBarReservePx(const ColorBar& bar, int image_height) {
   Validate(bar);
   cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
   cairo_t* cr = cairo_create(surface);
+  if (cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(surface);
+    CheckCairoContext(cr, "colour bar");
+  }
   const BarLayout l = LayOut(cr, bar, image_height);
   cairo_destroy(cr);
   cairo_surface_destroy(surface);

@@ -64,3 +64,8 @@ unfurl_test(frame_pipeline_fault_test frame_pipeline_fault_test.cpp unfurl_image
 target_sources(frame_pipeline_fault_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/frame_pipeline.cpp)
 target_include_directories(frame_pipeline_fault_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(frame_pipeline_fault_test PRIVATE Threads::Threads)
+# contact sheets past Cairo's 32767 px: an error, not a crash; split into pages (issue 14 item 10)
+unfurl_test(contact_sheet_pages_test contact_sheet_pages_test.cpp unfurl_plot)
+target_sources(contact_sheet_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
+target_include_directories(contact_sheet_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(contact_sheet_pages_test PRIVATE PkgConfig::CAIRO)
