@@ -69,3 +69,6 @@ unfurl_test(contact_sheet_pages_test contact_sheet_pages_test.cpp unfurl_plot)
 target_sources(contact_sheet_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/src/app/contact_sheet.cpp)
 target_include_directories(contact_sheet_pages_test PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(contact_sheet_pages_test PRIVATE PkgConfig::CAIRO)
+# faults mid-render: a camera failing on the GL thread (exit 2, its line), a view that draws nothing
+unfurl_test(render_faults_gl_test render_faults_gl_test.cpp)
+add_dependencies(render_faults_gl_test unfurl)
