@@ -235,8 +235,10 @@ void CheckViewCamera(const ViewDesc& view, double t_s, const Camera& camera) {
     fault = "its eye reaches its target, so it looks nowhere";
   } else if (!camera.up_W.allFinite() || !(camera.up_W.norm() > 1e-12)) {
     fault = "its 'up' is zero (keyframes whose up directions turn through zero between them)";
-  } else if (camera.orthographic ? !(camera.ortho_half_height_mm > 0 && std::isfinite(camera.ortho_half_height_mm))
-                                 : !(camera.near_mm > 0 && std::isfinite(camera.far_mm) && camera.far_mm > camera.near_mm)) {
+  } else if (camera.orthographic && !(camera.ortho_half_height_mm > 0 && std::isfinite(camera.ortho_half_height_mm))) {
+    fault = "its picture's half-height is not usable (" + Length(camera.ortho_half_height_mm) +
+            " mm: the parts it frames are too far apart)";
+  } else if (!(camera.near_mm > 0 && std::isfinite(camera.far_mm) && camera.far_mm > camera.near_mm)) {
     fault = "its depth range is not usable (near " + Length(camera.near_mm) + " mm, far " + Length(camera.far_mm) +
             " mm: the camera is too far away, or the parts it frames are)";
   } else if (!(camera.orthographic || (camera.fov_y_deg > 0 && camera.fov_y_deg < 180))) {
