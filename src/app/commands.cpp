@@ -20,8 +20,8 @@
 #include "plot/overlay.h"
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
-#include "app/composite.h"
 #include "app/blank_view.h"
+#include "app/composite.h"
 #include "app/contact_sheet.h"
 #include "app/frame_pipeline.h"
 #include "app/golden.h"
@@ -477,8 +477,11 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     std::vector<std::pair<std::string, std::string>> meta = {{"kind", JsonString("contact_sheet")},
                                                              {"rows", std::to_string(pages[k].size())},
                                                              {"frames", std::to_string(ContactFrames(frames).size())}};
-    if (pages.size() > 1) meta.insert(meta.end(), {{"page", std::to_string(k + 1)}, {"pages", std::to_string(pages.size())}});
-    out->Write(ContactSheetName(static_cast<int>(k)), EncodePng(MakeContactSheet(pages[k]), PngOptions{}), JsonFields(meta));
+    if (pages.size() > 1) {
+      meta.insert(meta.end(), {{"page", std::to_string(k + 1)}, {"pages", std::to_string(pages.size())}});
+    }
+    out->Write(ContactSheetName(static_cast<int>(k)), EncodePng(MakeContactSheet(pages[k]), PngOptions{}),
+               JsonFields(meta));
   }
   out->WriteManifest(fields);
 }
