@@ -21,6 +21,7 @@
 #include "plot/overlay.h"
 #include "reflector/surface_accuracy.h"
 #include "app/cli.h"
+#include "app/blank_view.h"
 #include "app/composite.h"
 #include "app/contact_sheet.h"
 #include "app/frame_pipeline.h"
@@ -245,6 +246,7 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   renderer.Render(list, image);
   times->draw_s += renderer.LastFrameTimes().draw_s;
   times->read_back_s += renderer.LastFrameTimes().read_back_s;
+  if (ShowsOnlyBackground(renderer, list, *image)) WarnDrawsNothing(view, t_s);
   const std::chrono::steady_clock::time_point overlays = std::chrono::steady_clock::now();
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), image);
   // perspective: the scale holds at the target's depth only, nearer parts look longer;
@@ -447,8 +449,9 @@ std::string JsonNumber(double value) {
 namespace {
 
 // The contact sheet, contact_sheet.png: a row per view or composite (in name order, so that render
-// and assemble agree), up to kContactColumns of its frames read back from disk, each captioned
-// from its manifest entry (the caller writes the manifest after it).
+// and assemble agree), up to kContactColumns of its frames read back from disk (kept as their
+// thumbnails), each captioned from its manifest entry, split into contact_sheet_2.png ... past
+// kContactSheetMaxHeightPx (ContactPages); the caller writes the manifest after it.
 void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int frames) {
   std::sort(names.begin(), names.end());
   auto number = [](const std::string& meta, const std::string& key) {
@@ -463,7 +466,7 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     for (int i : ContactFrames(frames)) {
       const std::string path = "frames/" + FrameName(name, i);
       ContactCell cell;
-      cell.frame = ReadPng((fs::path(out->root()) / path).string());
+      cell.frame = ContactThumbnail(ReadPng((fs::path(out->root()) / path).string()));
       cell.caption = "frame " + std::to_string(i);
       for (const OutputFolder::Entry& e : entries) {
         if (e.path != path) continue;
@@ -476,10 +479,17 @@ void WriteContactSheet(OutputFolder* out, std::vector<std::string> names, int fr
     }
     rows.push_back(std::move(row));
   }
-  const Image sheet = MakeContactSheet(rows);
-  out->Write("contact_sheet.png", EncodePng(sheet, PngOptions{}),
-             JsonFields({{"kind", JsonString("contact_sheet")}, {"rows", std::to_string(rows.size())},
-                         {"frames", std::to_string(ContactFrames(frames).size())}}));
+  const std::vector<std::vector<ContactRow>> pages = ContactPages(std::move(rows));
+  for (std::size_t k = 0; k < pages.size(); ++k) {
+    std::vector<std::pair<std::string, std::string>> meta = {{"kind", JsonString("contact_sheet")},
+                                                             {"rows", std::to_string(pages[k].size())},
+                                                             {"frames", std::to_string(ContactFrames(frames).size())}};
+    if (pages.size() > 1) {
+      meta.insert(meta.end(), {{"page", std::to_string(k + 1)}, {"pages", std::to_string(pages.size())}});
+    }
+    out->Write(ContactSheetName(static_cast<int>(k)), EncodePng(MakeContactSheet(pages[k]), PngOptions{}),
+               JsonFields(meta));
+  }
 }
 
 // One video a view from its frames on disk, frames/<view>_NNNNN.png, through ffmpeg; returns the

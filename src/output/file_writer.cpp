@@ -302,6 +302,11 @@ bool IsFrameOf(const std::string& name, const std::string& view) {
 
 bool IsUnfurlOutputName(const std::string& relative_path) {
   if (relative_path == "manifest.json" || relative_path == "contact_sheet.png") return true;
+  // the contact sheet's further pages, contact_sheet_2.png ... (ContactSheetName)
+  if (relative_path.rfind("contact_sheet_", 0) == 0 && EndsWith(relative_path, ".png")) {
+    const std::string page = relative_path.substr(14, relative_path.size() - 18);
+    return !page.empty() && page.find_first_not_of("0123456789") == std::string::npos;
+  }
   const std::size_t slash = relative_path.find('/');
   if (slash == std::string::npos || relative_path.find('/', slash + 1) != std::string::npos) return false;
   const std::string folder = relative_path.substr(0, slash), name = relative_path.substr(slash + 1);
