@@ -189,11 +189,12 @@ TEST(OutputFolderTest, TemporariesOfUnfurlsNamesAreSweptAndNothingElse) {
 TEST(OutputFolderTest, UnfurlOutputNames) {
   for (const char* yes : {"manifest.json", "contact_sheet.png", "frames/iso_00001.png", "frames/a_b_99999.png",
                           "figures/stowed_iso.png", "plots/a.svg", "plots/a.png", "data/a.csv", "video/iso.mp4",
-                          "video/iso.gif"}) {
+                          "video/iso.gif", "contact_sheet_2.png", "contact_sheet_12.png"}) {
     EXPECT_TRUE(IsUnfurlOutputName(yes)) << yes;
   }
   for (const char* no : {"notes.txt", "frames/iso_1.png", "frames/_00001.png", "frames/iso_holiday.jpg", "figures/.png",
-                         "figures/a/b.png", "plots/a.pdf", "video/a.avi", "other/a.png"}) {
+                         "figures/a/b.png", "plots/a.pdf", "video/a.avi", "other/a.png",
+                         "contact_sheet_.png", "contact_sheet_x.png", "contact_sheet_2.jpg"}) {
     EXPECT_FALSE(IsUnfurlOutputName(no)) << no;
   }
   EXPECT_TRUE(IsFrameOf("iso_00012.png", "iso"));
