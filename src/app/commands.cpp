@@ -1369,17 +1369,21 @@ int RunAssemble(const std::vector<std::string>& args) {
   for (const auto& field : first.fields) {
     if (field.first != "selection") fields.push_back(field);
   }
-  OutputFolder out(out_dir);
-  out.Begin(fields, [](const std::string&) { return true; });  // the merged render replaces what was there
-  ManifestOnFailure on_failure(&out, &fields);
-  for (const Source& s : sources) {
+  // every source as its manifest says before the first file is written (a damaged one is bad
+  // input, and leaves the output folder as it was); read again, and checked again, to copy it
+  auto verified = [](const Source& s) {
     const fs::path from = fs::path(s.dir) / s.entry.path;
-    const std::vector<std::uint8_t> bytes = ReadFileBytes(from.string());
+    std::vector<std::uint8_t> bytes = ReadFileBytes(from.string());
     if (bytes.size() != s.entry.bytes || Sha256Hex(bytes) != s.entry.sha256) {
       throw InputError(SourceLoc{from.string(), 0, 0}, "does not match its manifest's size and SHA-256: damaged, or changed since");
     }
-    out.Write(s.entry.path, bytes, s.entry.meta);
-  }
+    return bytes;
+  };
+  for (const Source& s : sources) verified(s);
+  OutputFolder out(out_dir);
+  out.Begin(fields, [](const std::string&) { return true; });  // the merged render replaces what was there
+  ManifestOnFailure on_failure(&out, &fields);
+  for (const Source& s : sources) out.Write(s.entry.path, verified(s), s.entry.meta);
   WriteContactSheet(&out, views, frames);
   const std::string recorded = JsonStringField("{" + JsonFields(first.fields) + "}", "video");
   const std::string video_name = parsed.Has("--video") ? parsed.Get("--video") : (recorded.empty() ? "mp4" : recorded);

@@ -86,7 +86,7 @@ TEST(ImportBoundaryCli, AnObjMtllibNamingAFifoIsSkippedWithAWarning) {
   EXPECT_EQ(c.result.exit_code, 0) << c.result.err;
   EXPECT_EQ(c.result.err, c.scene + ":3:8: warning: " + c.mesh +
                               ": skipped a file it names: part.mtl is a FIFO (only regular files are read)\n");
-  EXPECT_NE(c.result.out.find("1 parts (1 triangles drawn)"), std::string::npos) << c.result.out;
+  EXPECT_NE(c.result.out.find("1 part (1 triangle drawn)"), std::string::npos) << c.result.out;
 }
 
 TEST(ImportBoundaryCli, AnOrdinaryFileStillImportsAsBefore) {
@@ -95,7 +95,7 @@ TEST(ImportBoundaryCli, AnOrdinaryFileStillImportsAsBefore) {
   });
   EXPECT_EQ(c.result.exit_code, 0) << c.result.err;
   EXPECT_EQ(c.result.err, "");
-  EXPECT_NE(c.result.out.find("1 parts (12 triangles drawn)"), std::string::npos) << c.result.out;
+  EXPECT_NE(c.result.out.find("1 part (12 triangles drawn)"), std::string::npos) << c.result.out;
 }
 
 }  // namespace

@@ -83,12 +83,15 @@ TEST(RenderFaultsGlTest, HugeDollyIsExitTwoNamingTheScene) {
   EXPECT_EQ(Lines(r.err), 1) << r.err;
 }
 
-// a part 1e30 mm away: the view is framed on everything, so the parts shrink below a pixel and
-// the picture is the background alone; the render goes on, with one warning a view
+// a camera placed by hand 3 m above the antenna and looking further up: every part is behind it,
+// and the picture is the background alone; the render goes on, with one warning a view (a part
+// 1e30 mm away did the same, and is now refused where the scene is read: scene_bounds_test)
 TEST(RenderFaultsGlTest, ViewThatDrawsNothingIsWarnedOnce) {
   const fs::path dir = ScratchDir("render_faults_blank");
-  const std::string scene =
-      WriteText(dir / "far.toml", "[[view]]\nname = \"iso\"\n" + Parts("translate_mm = [1e30, 0.0, 0.0]\n"));
+  const std::string scene = WriteText(dir / "far.toml",
+                                      "[[view]]\nname = \"iso\"\nposition_mm = [0.0, 0.0, 3000.0]\n"
+                                      "target_mm = [0.0, 0.0, 6000.0]\nup = [0.0, 1.0, 0.0]\n" +
+                                          Parts());
   const std::string warning =
       scene + ":1:1: warning: view 'iso' draws nothing at t = 0.000 s: the picture is the background alone (a part "
               "far from the others, or out of the camera's view?)\n";
