@@ -366,9 +366,8 @@ void AntennaAnimation::BindParts() {
                       desc.body.value == "release_spring";
     part.turns_with_rib = desc.body.value == "release_rib";
     part.wound_spring = desc.body.value == "release_spring";
-    if (part.on_release && scene_.mechanism.type.value != "torsion_spring") {
-      throw InputError(desc.body.loc, "body '" + desc.body.value + "' needs mechanism type torsion_spring");
-    }
+    // the parser refuses a release body in a six-bar scene, naming its line
+    UNFURL_CHECK(!part.on_release || scene_.mechanism.type.value == "torsion_spring");
     if (!body && !ring_body && !part.on_release) {
       throw InputError(desc.body.loc, "unknown body '" + desc.body.value + "'");
     }

@@ -709,7 +709,7 @@ int RunRender(const std::vector<std::string>& args) {
                                                              {"mesh_sha256", MeshFilesField(scene)},
                                                              {"renderer", JsonString(renderer.Description())},
                                                              {"size", JsonString(size_text)},
-                                                             {"msaa", std::to_string(options.msaa)},
+                                                             {"msaa", std::to_string(renderer.Samples())},
                                                              {"png_level", std::to_string(png.compression_level)},
                                                              {"deviation", animation.color_by_deviation() ? "true" : "false"},
                                                              {"frames", std::to_string(frames)},

@@ -31,7 +31,8 @@ std::unique_ptr<GlContext> GlContext::Create(GlBackend backend) {
     case GlBackend::kEgl:
       return CreateEglContext();
   }
-  throw SystemError("OpenGL", "unknown backend");
+  UNFURL_CHECK(!"a GlBackend the switch does not handle");
+  return nullptr;
 }
 
 GlContext::~GlContext() {

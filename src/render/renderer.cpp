@@ -78,7 +78,9 @@ std::array<GLfloat, 16> ToFloat(const Eigen::Matrix4d& m) {
 // looking along -z). Throws InputError when the eye sits on the target.
 Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
   const Eigen::Vector3d back_W = camera.p_WEye - camera.p_WTarget;
-  if (back_W.norm() < 1e-9) throw InputError("camera: the eye and the target coincide");
+  // a scene's camera is checked where it is made (CheckViewCamera, animate/camera_path.h), with the
+  // view's line: one that gets here bad is a bug
+  UNFURL_CHECK(back_W.norm() >= 1e-9);
   const Eigen::Vector3d z_W = back_W.normalized();
   Eigen::Vector3d up_W = camera.up_W;
   // an up parallel to the view direction leaves roll undefined: borrow another axis
@@ -103,13 +105,8 @@ Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
 Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
   if (camera.orthographic) {
     const double h = camera.ortho_half_height_mm;
-    if (!(h > 0.0 && std::isfinite(h))) {
-      throw InputError("camera: ortho_half_height_mm must be positive, got " + std::to_string(h));
-    }
-    if (!(camera.far_mm > camera.near_mm)) {
-      throw InputError("camera: need near_mm < far_mm, got " + std::to_string(camera.near_mm) + " and " +
-                       std::to_string(camera.far_mm));
-    }
+    UNFURL_CHECK(h > 0.0 && std::isfinite(h));
+    UNFURL_CHECK(camera.far_mm > camera.near_mm);
     const double n = camera.near_mm, fa = camera.far_mm;
     Eigen::Matrix4d T_DC = Eigen::Matrix4d::Identity();
     T_DC(0, 0) = 1.0 / (h * aspect);
@@ -118,14 +115,8 @@ Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
     T_DC(2, 3) = -(fa + n) / (fa - n);
     return T_DC;
   }
-  if (!(camera.fov_y_deg > 0.0 && camera.fov_y_deg < 180.0)) {
-    throw InputError("camera: fov_y_deg must be within (0, 180), got " +
-                     std::to_string(camera.fov_y_deg));
-  }
-  if (!(camera.near_mm > 0.0 && camera.far_mm > camera.near_mm)) {
-    throw InputError("camera: need 0 < near_mm < far_mm, got " + std::to_string(camera.near_mm) +
-                     " and " + std::to_string(camera.far_mm));
-  }
+  UNFURL_CHECK(camera.fov_y_deg > 0.0 && camera.fov_y_deg < 180.0);
+  UNFURL_CHECK(camera.near_mm > 0.0 && camera.far_mm > camera.near_mm);
   const double f = 1.0 / std::tan(camera.fov_y_deg * M_PI / 360.0);
   const double n = camera.near_mm;
   const double fa = camera.far_mm;
@@ -228,7 +219,7 @@ struct MeshUniforms {
 ShaderProgram FullScreenProgram(const std::string& name) {
   auto load = [](const std::string& path) {
     const char* text = FindEmbeddedShader(path);
-    if (text == nullptr) throw SystemError(path, "shader was not embedded at build time");
+    UNFURL_CHECK(text != nullptr);  // every shader is embedded at build time (shaders/CMakeLists.txt)
     return ShaderFile{path, text};
   };
   return ShaderProgram(load("shaders/common.glsl"), load("shaders/background.vert"),
@@ -1091,5 +1082,7 @@ void Renderer::Render(const DrawList& list, Image* image) {
 RenderTimes Renderer::LastFrameTimes() const { return impl_->last_times_; }
 
 std::string Renderer::Description() const { return impl_->description_; }
+
+int Renderer::Samples() const { return impl_->samples_; }
 
 }  // namespace unfurl

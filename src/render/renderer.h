@@ -53,6 +53,9 @@ class Renderer {
   // GL_RENDERER, GL_VERSION and the backend, e.g.
   // "llvmpipe (LLVM 15.0.6, 256 bits); 4.5 (Core Profile) Mesa 22.3.6; EGL surfaceless"
   std::string Description() const;
+  // the samples a pixel the colour buffer really has: RenderOptions::msaa, or fewer where the
+  // context supports fewer (llvmpipe: 4); what the manifest records, as it made the pixels
+  int Samples() const;
 
  private:
   struct Impl;

@@ -159,7 +159,7 @@ ShaderProgram::ShaderProgram(const ShaderFile& common, const ShaderFile& vertex,
 ShaderProgram ShaderProgram::FromEmbedded(const std::string& name) {
   auto load = [](const std::string& path) {
     const char* text = FindEmbeddedShader(path);
-    if (text == nullptr) throw SystemError(path, "shader was not embedded at build time");
+    UNFURL_CHECK(text != nullptr);  // every shader is embedded at build time (shaders/CMakeLists.txt)
     return ShaderFile{path, text};
   };
   return ShaderProgram(load(kCommonPath), load("shaders/" + name + ".vert"),

@@ -108,3 +108,6 @@ target_link_libraries(contact_sheet_pages_test PRIVATE PkgConfig::CAIRO)
 # faults mid-render: a camera failing on the GL thread (exit 2, its line), a view that draws nothing
 unfurl_test(render_faults_gl_test render_faults_gl_test.cpp)
 add_dependencies(render_faults_gl_test unfurl)
+# the manifest's msaa is the samples the frames have, not the number asked for
+unfurl_test(manifest_msaa_gl_test manifest_msaa_gl_test.cpp unfurl_output)
+add_dependencies(manifest_msaa_gl_test unfurl)
