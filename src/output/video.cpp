@@ -105,6 +105,17 @@ std::vector<std::uint8_t> EncodeVideo(const std::string& ffmpeg, const VideoJob&
   TempFiles temps;
   const std::string video = stem + "." + Extension(job.format);
   const std::string log = stem + ".log";
+  // ffmpeg's names: free, or a regular file an earlier process of this pid left (removed); a
+  // link, FIFO, device or folder there is never written through nor removed
+  for (const std::string& p : {video, log}) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) continue;
+    if (!S_ISREG(st.st_mode)) {
+      throw InputError(SourceLoc{p, 0, 0}, std::string(S_ISLNK(st.st_mode) ? "a symbolic link" : "something not a regular file") +
+                                              " is in the way of the video's temporary file: unfurl replaces only regular files");
+    }
+    ::unlink(p.c_str());
+  }
   temps.paths = {video, log};
 
   std::vector<std::string> args = FfmpegArguments(job, video);
@@ -117,7 +128,7 @@ std::vector<std::uint8_t> EncodeVideo(const std::string& ffmpeg, const VideoJob&
   posix_spawn_file_actions_init(&actions);
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW, 0644);
   pid_t pid = 0;
   const int spawned = posix_spawn(&pid, ffmpeg.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

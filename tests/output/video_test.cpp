@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/error.h"
@@ -188,6 +189,33 @@ TEST(VideoTest, EnvironmentChoosesTheProgram) {
   ::unsetenv("UNFURL_FFMPEG");
   ::setenv("PATH", "/nonexistent", 1);
   EXPECT_EQ(FindFfmpeg(), "");
+}
+
+// a symbolic link planted at ffmpeg's temporary name is refused, and what it points to is left
+// as it was (ffmpeg's -y would have written through it)
+TEST(VideoTest, ALinkAtTheTemporaryNameIsRefusedAndItsTargetKept) {
+  const std::string ffmpeg = FindFfmpeg();
+  UNFURL_REQUIRE(!ffmpeg.empty(), "ffmpeg is not installed", UNFURL_DEBIAN("ffmpeg"));
+  const fs::path dir = Scratch("planted_link");
+  VideoJob job;
+  job.frame_pattern = WriteFrames(dir, 3);
+  job.frame_count = 3;
+  job.fps = 10;
+  const fs::path victim = dir / "victim.txt";
+  std::ofstream(victim) << "keep me";
+  const fs::path planted = dir / (".video-" + std::to_string(::getpid()) + ".mp4");
+  fs::create_symlink(victim, planted);
+  try {
+    EncodeVideo(ffmpeg, job, dir.string());
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), planted.string() + ": error: a symbolic link is in the way of the video's "
+                                                        "temporary file: unfurl replaces only regular files");
+  }
+  std::ifstream in(victim);
+  const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(kept, "keep me");
+  EXPECT_TRUE(fs::is_symlink(planted));
 }
 
 }  // namespace
