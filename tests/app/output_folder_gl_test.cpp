@@ -135,7 +135,7 @@ TEST(OutputFolderCliTest, ResumeRefusesADifferentRenderSayingWhatDiffers) {
       {" --png-level 6", "png_level was 1, now 6"},
       {" --deviation", "deviation was false, now true"},
       {" --view review", "views was [\"iso\"], now [\"review\"]"},
-      {" --msaa 2", "msaa was 1, now 2"},
+      {" --msaa 4", "msaa was 1, now 4"},  // the samples drawn: llvmpipe draws 2 as 4
   };
   for (const auto& [option, what] : refused) {
     r = RunUnfurl(render + " --resume" + option);
