@@ -672,7 +672,7 @@ int RunRender(const std::vector<std::string>& args) {
   if (parsed.Has("--frames") && !frames_is_range) {
     sel.count = ParseInt("--frames", frames_arg, 1, kMaxFrames);
   } else if (fps > 0) {
-    sel.count = static_cast<int>(std::min(100000.0, std::round(duration_s * fps) + 1));
+    sel.count = static_cast<int>(std::min(static_cast<double>(kMaxFrames), std::round(duration_s * fps) + 1));
   } else {
     sel.count = scene.render.frames.value;
   }
@@ -721,9 +721,18 @@ int RunRender(const std::vector<std::string>& args) {
   // --resume: what an earlier run of the same render left, checked file by file
   std::vector<OutputFolder::Entry> done_files;
   const std::string earlier_manifest = (fs::path(out_dir) / "manifest.json").string();
-  std::error_code exists_ec;
-  if (parsed.Has("--resume") && fs::exists(earlier_manifest, exists_ec)) {
-    if (out.earlier() == nullptr) ReadManifest(earlier_manifest);  // throws what is wrong with it
+  std::error_code status_ec;
+  const fs::file_status there = fs::symlink_status(earlier_manifest, status_ec);  // a link is not followed
+  if (parsed.Has("--resume") && fs::exists(there)) {
+    if (out.earlier() == nullptr) {
+      // the folder read none: say why, never open what is not a regular file (a FIFO would hang)
+      if (!fs::is_regular_file(there)) {
+        throw InputError(SourceLoc{earlier_manifest, 0, 0},
+                         "--resume: not a regular file, so not a manifest unfurl wrote; start without --resume");
+      }
+      ReadManifest(earlier_manifest);  // throws what is wrong with it
+    }
+    UNFURL_CHECK(out.earlier() != nullptr);
     CheckResumeMatches(*out.earlier(), fields, out_dir);
     done_files = VerifiedEarlierFiles(*out.earlier(), out_dir);
   }

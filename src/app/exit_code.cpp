@@ -1,6 +1,8 @@
 // main()'s mapping of errors to exit codes (exit_code.h).
 #include "app/exit_code.h"
 
+#include <system_error>
+
 #include <new>
 
 #include "core/error.h"
@@ -18,6 +20,10 @@ ExitReport ReportFor(std::exception_ptr error) {
     return {3, "error: out of memory"};
   } catch (const InternalError& e) {
     return {4, e.what()};
+  } catch (const std::system_error& e) {
+    // the system refused (a thread that cannot start, a folder that cannot be listed): the
+    // machine's failure, as DESIGN.md's exit 3 says, with the system's own words
+    return {3, std::string("error: ") + e.what()};
   } catch (const std::exception& e) {
     return {4, std::string("internal error: ") + e.what()};
   } catch (...) {

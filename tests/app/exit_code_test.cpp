@@ -5,6 +5,7 @@
 
 #include <new>
 #include <stdexcept>
+#include <system_error>
 
 #include "core/error.h"
 
@@ -28,6 +29,13 @@ TEST(ExitCodeTest, MachineAndMemoryAreThree) {
   const ExitReport r = Of(std::bad_alloc());
   EXPECT_EQ(r.code, 3);
   EXPECT_EQ(r.message, "error: out of memory");
+}
+
+// the system refusing (std::thread's EAGAIN, std::filesystem's EACCES) is the machine's failure
+TEST(ExitCodeTest, SystemErrorFromTheLibraryIsThree) {
+  const ExitReport r = Of(std::system_error(std::make_error_code(std::errc::resource_unavailable_try_again), "thread"));
+  EXPECT_EQ(r.code, 3);
+  EXPECT_EQ(r.message.rfind("error: thread: ", 0), 0u) << r.message;
 }
 
 TEST(ExitCodeTest, FailedCheckIsFour) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/mount.h>
+#include <sys/stat.h>
 #include <sys/statvfs.h>
 #include <fcntl.h>
 #include <unistd.h>
@@ -104,6 +105,28 @@ TEST(OutputFolderCliTest, ASecondRunIntoALockedFolderExits2NamingTheFolderAndThe
   r = RunUnfurl(std::string(kRender) + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(fs::file_size(dir / ".unfurl.lock"), 0u);
+}
+
+// --resume where manifest.json is a link (to a true manifest) or a FIFO: exit 2 naming it, never a
+// crash on the manifest the folder did not read, never a wait on the FIFO
+TEST(OutputFolderCliTest, ResumeRefusesAManifestThatIsNotARegularFile) {
+  const fs::path dir = ScratchDir("of_resume_link");
+  const fs::path real = dir / "real.json", manifest = dir / "out" / "manifest.json";
+  RunResult r = RunUnfurl(std::string(kRender) + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  fs::rename(manifest, real);
+  fs::create_symlink(real, manifest);
+  const std::string refused = manifest.string() + ": error: --resume: not a regular file, so not a manifest unfurl "
+                                                  "wrote; start without --resume\n";
+  r = RunUnfurl(std::string(kRender) + " --resume --out " + (dir / "out").string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, refused);
+  EXPECT_TRUE(fs::is_symlink(manifest));
+  fs::remove(manifest);
+  ASSERT_EQ(::mkfifo(manifest.c_str(), 0644), 0);
+  r = RunUnfurl(std::string(kRender) + " --resume --out " + (dir / "out").string(), "timeout -s KILL 60");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, refused);
 }
 
 // item 5: --resume of a render whose options or inputs differ is refused, naming what differs
