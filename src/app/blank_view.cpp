@@ -9,6 +9,18 @@
 
 namespace unfurl {
 
+namespace {
+
+// the views warned about in this run; the GL thread alone renders, so no lock
+std::set<std::string>& Warned() {
+  static std::set<std::string> warned;
+  return warned;
+}
+
+}  // namespace
+
+bool WarnedDrawsNothing(const ViewDesc& view) { return Warned().count(view.name.value) > 0; }
+
 bool ShowsOnlyBackground(Renderer& renderer, const DrawList& list, const Image& image) {
   if (list.items.empty()) return false;  // nothing to draw is what was asked for
   const std::size_t row_bytes = static_cast<std::size_t>(image.width) * 4;
@@ -26,9 +38,7 @@ bool ShowsOnlyBackground(Renderer& renderer, const DrawList& list, const Image& 
 }
 
 void WarnDrawsNothing(const ViewDesc& view, double t_s) {
-  // the GL thread alone renders, so no lock
-  static std::set<std::string> warned;
-  if (!warned.insert(view.name.value).second) return;
+  if (!Warned().insert(view.name.value).second) return;
   char when[48];
   std::snprintf(when, sizeof when, "%.3f", t_s);
   Warn(view.loc, "view '" + view.name.value + "' draws nothing at t = " + when +

@@ -21,5 +21,7 @@ bool ShowsOnlyBackground(Renderer& renderer, const DrawList& list, const Image& 
 // Warns, the first time a view is named in this run, that `view` draws nothing at t_s: one line
 // at the view's scene line, "view 'NAME' draws nothing at t = T s: ...".
 void WarnDrawsNothing(const ViewDesc& view, double t_s);
+// whether WarnDrawsNothing has warned about `view` already: then its frames need no checking
+bool WarnedDrawsNothing(const ViewDesc& view);
 
 }  // namespace unfurl

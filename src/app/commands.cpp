@@ -246,7 +246,7 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   renderer.Render(list, image);
   times->draw_s += renderer.LastFrameTimes().draw_s;
   times->read_back_s += renderer.LastFrameTimes().read_back_s;
-  if (ShowsOnlyBackground(renderer, list, *image)) WarnDrawsNothing(view, t_s);
+  if (!WarnedDrawsNothing(view) && ShowsOnlyBackground(renderer, list, *image)) WarnDrawsNothing(view, t_s);
   const std::chrono::steady_clock::time_point overlays = std::chrono::steady_clock::now();
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), image);
   // perspective: the scale holds at the target's depth only, nearer parts look longer;

@@ -157,8 +157,9 @@ int RunDiff(const std::vector<std::string>& args) {
     }
     entries.push_back(CompareEntry(fs::path(path_b).filename().string(), path_a, a, path_b, b, options));
     if (parsed.Has("--diff-image")) {
-      if (parsed.Get("--diff-image") == "-" && parsed.Has("--json")) {
-        throw InputError("--diff-image - and --json would both go to standard output; write the image to a file");
+      if (NamesStandardOutput(parsed.Get("--diff-image")) && parsed.Has("--json")) {
+        throw InputError("--diff-image " + parsed.Get("--diff-image") +
+                         " and --json would both go to standard output; write the image to a file");
       }
       // --diff-image - (or /dev/stdout): the PNG alone on standard output, the verdict the exit code
       diff_on_stdout = WriteOutputFile(parsed.Get("--diff-image"), EncodePng(MakeDiffImage(a, b, options))) ==

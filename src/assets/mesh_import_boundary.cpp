@@ -214,7 +214,7 @@ void SetLimit(int resource, rlim_t value) {
 }
 
 [[noreturn]] void RunChild(const IsolatedWorker::Body& body, const ImportLimits& limits,
-                           std::uint64_t address_space, int socket_fd, int stderr_fd) {
+                           std::uint64_t budget, int socket_fd, int stderr_fd) {
   // the parent's socket on a descriptor of its own, stderr to the parent, nothing else open
   const int socket_high = ::fcntl(socket_fd, F_DUPFD, 10);
   const int stderr_high = ::fcntl(stderr_fd, F_DUPFD, 10);
@@ -231,7 +231,6 @@ void SetLimit(int resource, rlim_t value) {
   ::signal(SIGINT, SIG_DFL);
   ::signal(SIGTERM, SIG_DFL);
   ::signal(SIGPIPE, SIG_DFL);
-  SetLimit(RLIMIT_AS, static_cast<rlim_t>(address_space));
   SetLimit(RLIMIT_NOFILE, static_cast<rlim_t>(std::max(limits.open_files, kAnswerFd + 1)));
   SetLimit(RLIMIT_CORE, 0);
   SetLimit(RLIMIT_FSIZE, 0);  // an importer writes no files
@@ -245,6 +244,9 @@ void SetLimit(int resource, rlim_t value) {
     try {
       request.resize(static_cast<std::size_t>(size));
       if (!ReadAll(kAnswerFd, request.data(), request.size())) ::_exit(0);
+      // each file its own budget above what the child maps now, not what is left of the first
+      // file's (glibc keeps freed heap mapped; the soft limit may rise again to the hard one)
+      SetLimit(RLIMIT_AS, static_cast<rlim_t>(MappedBytes() + budget));
       answer = body(request);
     } catch (const std::bad_alloc&) {
       ::_exit(kExitNoMemory);
@@ -401,7 +403,7 @@ void IsolatedWorker::Start(const std::string& path) {
   }
   std::fflush(nullptr);  // nothing buffered is written twice
   const pid_t pid = ::fork();
-  if (pid == 0) RunChild(body_, limits_, mapped + budget_, sockets[1], err_pipe[1]);
+  if (pid == 0) RunChild(body_, limits_, budget_, sockets[1], err_pipe[1]);
   const int fork_errno = errno;
   ::close(sockets[1]);
   ::close(err_pipe[1]);

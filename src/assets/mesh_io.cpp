@@ -252,6 +252,9 @@ std::string ImportInChild(const std::string& path, std::uint64_t file_cap_bytes)
       o.indices.insert(o.indices.end(), face.mIndices, face.mIndices + 3);
     }
   }
+  // assimp's scene is copied out: freed before the answer is encoded, so that the child holds two
+  // copies of the mesh at its peak, not three
+  importer.reset();
   return EncodeImportedScene(out);
 }
 
@@ -306,11 +309,7 @@ std::unique_ptr<MeshFile> MeshFile::Read(const std::string& path, const SourceLo
   auto impl = std::make_unique<Impl>();
   impl->path = path;
   impl->facet_normals = LowerExtension(path) == ".stl";
-  try {
-    impl->scene = DecodeImportAnswer(answer, path, blame);
-  } catch (const std::bad_alloc&) {
-    throw SystemError(path, "out of memory reading the mesh");
-  }
+  impl->scene = DecodeImportAnswer(answer, path, blame);  // out of memory there is its SystemError
   // a file the importer could do without (an OBJ's material library) and was refused
   for (const std::string& refused : impl->scene.refused) {
     Warn(blame, path + ": skipped a file it names: " + refused + " (only regular files are read)");

@@ -203,6 +203,8 @@ void WriteFileAtomically(const std::string& path, const std::vector<std::uint8_t
   SyncFolder(path);
 }
 
+bool NamesStandardOutput(const std::string& path) { return path == "-" || OwnDescriptor(path) == 1; }
+
 WrittenTo WriteOutputFile(const std::string& path, const std::vector<std::uint8_t>& bytes) {
   const int own = path == "-" ? 1 : OwnDescriptor(path);
   if (own >= 0) {

@@ -50,6 +50,9 @@ enum class WrittenTo {
 // Throws as WriteFileAtomically; a write error on a device is an InputError, ENOSPC/EIO a
 // SystemError.
 WrittenTo WriteOutputFile(const std::string& path, const std::vector<std::uint8_t>& bytes);
+// Whether WriteOutputFile(path, ...) would write to standard output: "-", or a name of this
+// process's descriptor 1 (/dev/stdout, /dev/fd/1, /proc/self/fd/1).
+bool NamesStandardOutput(const std::string& path);
 
 // The whole file. Throws InputError "<path>: error: cannot read: <why>".
 std::vector<std::uint8_t> ReadFileBytes(const std::string& path);

@@ -75,7 +75,7 @@ std::array<GLfloat, 16> ToFloat(const Eigen::Matrix4d& m) {
 }
 
 // Pose of the world in the camera frame C: x right, y up, z back toward the eye (right-handed,
-// looking along -z). Throws InputError when the eye sits on the target.
+// looking along -z). An eye on its target is a bug (InternalError): CheckViewCamera refused it.
 Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
   const Eigen::Vector3d back_W = camera.p_WEye - camera.p_WTarget;
   // a scene's camera is checked where it is made (CheckViewCamera, animate/camera_path.h), with the
@@ -100,8 +100,8 @@ Eigen::Matrix4d CameraFromWorld(const Camera& camera) {
 }
 
 // OpenGL perspective or orthographic projection, camera frame C to clip space D (depth -1 at
-// near, +1 at far). Throws InputError for a field of view outside (0, 180) degrees, a
-// non-positive orthographic height, or near/far out of order.
+// near, +1 at far). A field of view outside (0, 180) degrees, a non-positive orthographic height
+// or near/far out of order is a bug (InternalError): CheckViewCamera refused them.
 Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
   if (camera.orthographic) {
     const double h = camera.ortho_half_height_mm;

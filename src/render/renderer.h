@@ -40,8 +40,8 @@ class Renderer {
   // must not change while the renderer lives, unless the item holds it as its frame_mesh, which is
   // uploaded for this frame alone. Deterministic for the same inputs. Precondition: at most 8
   // lights (shaders/mesh.frag's kMaxLights), none of zero direction (else InternalError: a bug of
-  // the caller). Throws InputError for a camera it cannot use (animate's CheckViewCamera rejects
-  // those first, with the scene line).
+  // the caller). A camera it cannot use is a bug (InternalError): animate's
+  // CheckViewCamera refuses those first, with the scene line.
   Image Render(const DrawList& list);
   // The same into `image`, whose buffer is reused when it already has the renderer's size (so a
   // frame loop allocates nothing); the same bytes as Render(list).

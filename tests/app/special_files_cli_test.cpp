@@ -157,8 +157,9 @@ TEST(SpecialFilesCliTest, LinksThatLeadNowhereUsableAreBadInput) {
 }
 
 TEST(SpecialFilesCliTest, ABlockDeviceIsRefused) {
+  // major 60 is reserved for local and experimental use: no driver, so a regression cannot write a disk
   const fs::path dir = ScratchDir("special_blk");
-  ASSERT_EQ(::mknod((dir / "disk").c_str(), S_IFBLK | 0600, makedev(7, 0)), 0) << "mknod needs root";
+  ASSERT_EQ(::mknod((dir / "disk").c_str(), S_IFBLK | 0600, makedev(60, 0)), 0) << "mknod needs root";
   const testing::RunResult r = RunUnfurl(Solve((dir / "disk").string()));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, (dir / "disk").string() +
@@ -185,6 +186,12 @@ TEST(SpecialFilesCliTest, DiffImageToDashIsThePngAloneOnStandardOutput) {
   const testing::RunResult json = RunUnfurl("diff " + png + " " + png + " --diff-image - --json");
   EXPECT_EQ(json.exit_code, 2);
   EXPECT_EQ(json.err, "error: --diff-image - and --json would both go to standard output; write the image to a file\n");
+  // another name of standard output is the same conflict (the JSON was lost, exit 0)
+  const testing::RunResult named = RunUnfurl("diff " + png + " " + png + " --diff-image /dev/stdout --json");
+  EXPECT_EQ(named.exit_code, 2);
+  EXPECT_EQ(named.err,
+            "error: --diff-image /dev/stdout and --json would both go to standard output; write the image to a file\n");
+  EXPECT_EQ(named.out, "");
 }
 
 TEST(SpecialFilesCliTest, AFifoInsideAnOutputFolderIsNeverReplaced) {

@@ -94,6 +94,6 @@ echo "scene_parser_fuzz: $(ls "$seeds"/big "$seeds"/small | grep -c toml) hostil
 start=$SECONDS
 "$fuzzer" "${options[@]}" -max_total_time="$seconds" -print_final_stats=1 "$@" "$corpus" >"$out/fuzz.log" 2>&1 ||
   { tail -n 80 "$out/fuzz.log" >&2; finding "fuzzing" "the file named above, under $out/artifacts/"; }
-grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^stat::new_units_added' "$out/fuzz.log" | tr '\n' ' '
+{ grep -E '^stat::number_of_executed_units|^stat::peak_rss_mb|^stat::new_units_added' "$out/fuzz.log" || true; } | tr '\n' ' '  # workers (-jobs) log elsewhere
 echo
 echo "scene_parser_fuzz: fuzzed $((SECONDS - start)) s, no finding; corpus $(ls "$corpus" | wc -l) inputs (log: $out/fuzz.log)"

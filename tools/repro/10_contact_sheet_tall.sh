@@ -17,4 +17,6 @@ parts = text[text.index("[[part]]"):text.index("[[composite]]")].replace("../ass
 views = "".join(f'[[view]]\nname = "v{i:03d}"\nazimuth_deg = {-90 + i}.0\nelevation_deg = 20.0\n\n' for i in range(64))
 open(out, "w").write(head + views + parts)
 PY
-exec "$UNFURL" render "$SCRATCH/many_views.toml" --out "$SCRATCH/out" --size 36x64 --frames 2 --msaa 1 --video none --quiet
+"$UNFURL" render "$SCRATCH/many_views.toml" --out "$SCRATCH/out" --size 36x64 --frames 2 --msaa 1 --video none --quiet || exit $?
+# a reproducer that no longer reaches the split proves nothing: exit 1, which the runner fails
+test -f "$SCRATCH/out/contact_sheet_2.png" || { echo "10_contact_sheet_tall: no contact_sheet_2.png: the sheet was not split" >&2; exit 1; }
