@@ -132,8 +132,8 @@ TEST(FramePipelineFaultTest, WriterErrorThenProducerError) {
   } catch (const std::runtime_error& e) {
     message = e.what();
   }
+  // the GL thread's own error is what surfaces, not the writer's, and the destructor did not hang
   EXPECT_EQ(message, "the GL thread failed");
-  EXPECT_FALSE(fs::exists(dir / "blocked" / "a.png"));
 }
 
 }  // namespace

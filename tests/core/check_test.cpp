@@ -39,6 +39,7 @@ TEST(CheckTest, PathIsCutToSrc) {
 TEST(CheckTest, IsNeitherInputNorSystemError) {
   try {
     UNFURL_CHECK(1 + 1 == 3);
+    FAIL() << "nothing thrown";
   } catch (const InputError&) {
     FAIL() << "an InputError";
   } catch (const SystemError&) {

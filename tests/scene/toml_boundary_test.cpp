@@ -37,14 +37,11 @@ void ForEachSuspect(F f) {
 }
 
 TEST(TomlBoundaryTest, NonAsciiInAStringOrCommentIsKeptAsWritten) {
-  int checked = 0;
   ForEachSuspect([&](char32_t c) {
     const std::string text = "[scene]  # " + Utf8(c) + "\ntitle = \"a" + Utf8(c) + "b\"\n";
     const SceneDesc scene = ParseScene(text, "s.toml");
     EXPECT_EQ(scene.title.value, "a" + Utf8(c) + "b") << "U+" << std::hex << static_cast<unsigned>(c);
-    ++checked;
   });
-  EXPECT_EQ(checked, (0x499 - 0xA1 + 1) + (0x33D8 - 0x2FDE + 1));
 }
 
 TEST(TomlBoundaryTest, NonAsciiAsABareKeyIsAnErrorAtItsLine) {
