@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <string_view>
 
 #include "animate/antenna_animation.h"
 #include "animate/colormap.h"
@@ -229,6 +230,20 @@ struct StageTimes {
   double read_back_s = 0.0;
   double overlay_s = 0.0;
   int drawn = 0;
+  // the renderer's passes, summed by name in the order first drawn
+  std::vector<PassTime> passes;
+  void AddPasses(const std::vector<PassTime>& frame) {
+    for (const PassTime& pass : frame) {
+      auto same = std::find_if(passes.begin(), passes.end(),
+                               [&](const PassTime& p) { return std::string_view(p.name) == pass.name; });
+      if (same == passes.end()) {
+        passes.push_back(pass);
+      } else {
+        same->cpu_s += pass.cpu_s;
+        same->gl_s += pass.gl_s;
+      }
+    }
+  }
 };
 
 double SecondsSince(std::chrono::steady_clock::time_point start) {
@@ -246,6 +261,7 @@ void RenderFrame(Renderer& renderer, const AntennaAnimation& animation, double t
   renderer.Render(list, image);
   times->draw_s += renderer.LastFrameTimes().draw_s;
   times->read_back_s += renderer.LastFrameTimes().read_back_s;
+  times->AddPasses(renderer.LastFrameTimes().passes);
   if (!WarnedDrawsNothing(view) && ShowsOnlyBackground(renderer, list, *image)) WarnDrawsNothing(view, t_s);
   const std::chrono::steady_clock::time_point overlays = std::chrono::steady_clock::now();
   if (animation.color_by_deviation()) DrawColorBar(DeviationBar(animation), image);
@@ -319,6 +335,15 @@ void PrintStats(const StageTimes& gl, const FramePipeline::Times& writer, int fr
   for (const auto& stage : stages) {
     std::fprintf(stderr, "  %-18s %9.3f %9.2f %6.1f %%\n", stage.first, stage.second,
                  gl.drawn > 0 ? 1000.0 * stage.second / gl.drawn : 0.0, sum > 0 ? 100.0 * stage.second / sum : 0.0);
+  }
+  // the GL draw's passes: the GL thread's time issuing each (llvmpipe's vertex shading and
+  // binning run there) and the GL timeline's between its start and the next pass's
+  if (!gl.passes.empty()) {
+    std::fprintf(stderr, "  %-18s %9s %9s\n", "GL pass", "CPU ms", "GL ms");
+    for (const PassTime& pass : gl.passes) {
+      std::fprintf(stderr, "  %-18s %9.2f %9.2f\n", pass.name, gl.drawn > 0 ? 1000.0 * pass.cpu_s / gl.drawn : 0.0,
+                   gl.drawn > 0 ? 1000.0 * pass.gl_s / gl.drawn : 0.0);
+    }
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

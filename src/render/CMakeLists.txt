@@ -12,7 +12,11 @@ set(unfurl_shaders
   shaders/line.frag
   shaders/ao.frag
   shaders/ao_blur.frag
-  shaders/oit_composite.frag)
+  shaders/oit_composite.frag
+  shaders/lighting.glsl
+  shaders/gbuffer.vert
+  shaders/gbuffer.frag
+  shaders/deferred.frag)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

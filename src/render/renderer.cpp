@@ -38,6 +38,9 @@ constexpr GLuint kShadowTextureUnit = 0;
 // the full-screen passes' inputs (unit 0 stays the shadow map's)
 constexpr GLuint kAccumMsUnit = 1, kRevealMsUnit = 2, kAccumUnit = 3, kRevealUnit = 4;
 constexpr GLuint kAoDepthUnit = 5, kAoRawUnit = 6, kAoUnit = 7;
+// the deferred pass's surfaces, multisampled or not (a unit serves one sampler type a program)
+constexpr GLuint kNormalMsUnit = 8, kMaterialMsUnit = 9, kDepthMsUnit = 10;
+constexpr GLuint kNormalUnit = 11, kMaterialUnit = 12, kDepthUnit = 13;
 
 // Ambient occlusion: the radius of the neighbourhood that occludes (world mm: a rib's depth,
 // the gap between a rib root and the hub), how strongly, and the blur's depth tolerance
@@ -189,16 +192,9 @@ MeshEdges FindEdges(const TriangleMesh& m) {
   return out;
 }
 
-struct MeshUniforms {
-  GLint X_WM = -1;
-  GLint T_DW = -1;
+// shaders/lighting.glsl's uniforms, in each program that includes it
+struct LightingUniforms {
   GLint p_WEye = -1;
-  GLint base_color_linear = -1;
-  GLint vertex_colors = -1;
-  GLint opacity = -1;
-  GLint unlit = -1;
-  GLint metallic = -1;
-  GLint roughness = -1;
   GLint light_count = -1;
   GLint l_W = -1;
   GLint light_radiance = -1;
@@ -209,22 +205,70 @@ struct MeshUniforms {
   GLint shadow_map = -1;
   GLint T_SW = -1;
   GLint shadow_texel_mm = -1;
+  void Find(const ShaderProgram& program) {
+    p_WEye = program.Uniform("u_p_WEye");
+    light_count = program.Uniform("u_light_count");
+    l_W = program.Uniform("u_l_W");
+    light_radiance = program.Uniform("u_light_radiance");
+    ambient_sky_linear = program.Uniform("u_ambient_sky_linear");
+    ambient_ground_linear = program.Uniform("u_ambient_ground_linear");
+    env_floor_linear = program.Uniform("u_env_floor_linear");
+    shadow_enabled = program.Uniform("u_shadow_enabled");
+    shadow_map = program.Uniform("u_shadow_map");
+    T_SW = program.Uniform("u_T_SW");
+    shadow_texel_mm = program.Uniform("u_shadow_texel_mm");
+  }
+};
+
+// a mesh program's per-item and per-frame uniforms (shaders/mesh.* and shaders/gbuffer.*; a
+// uniform a program lacks is -1, which GL ignores)
+struct MeshUniforms {
+  GLint X_WM = -1;
+  GLint T_DW = -1;
+  GLint base_color_linear = -1;
+  GLint vertex_colors = -1;
+  GLint opacity = -1;
+  GLint unlit = -1;
+  GLint metallic = -1;
+  GLint roughness = -1;
   GLint knit_pitch_mm = -1;
   GLint oit = -1;
   GLint view_dir_W = -1;
   GLint oit_depth_mm = -1;
+  void Find(const ShaderProgram& program) {
+    X_WM = program.Uniform("u_X_WM");
+    T_DW = program.Uniform("u_T_DW");
+    base_color_linear = program.Uniform("u_base_color_linear");
+    vertex_colors = program.Uniform("u_vertex_colors");
+    opacity = program.Uniform("u_opacity");
+    unlit = program.Uniform("u_unlit");
+    metallic = program.Uniform("u_metallic");
+    roughness = program.Uniform("u_roughness");
+    knit_pitch_mm = program.Uniform("u_knit_pitch_mm");
+    oit = program.Uniform("u_oit");
+    view_dir_W = program.Uniform("u_view_dir_W");
+    oit_depth_mm = program.Uniform("u_oit_depth_mm");
+  }
 };
 
-// a program drawn as the full-screen triangle of background.vert
-ShaderProgram FullScreenProgram(const std::string& name) {
-  auto load = [](const std::string& path) {
-    const char* text = FindEmbeddedShader(path);
-    UNFURL_CHECK(text != nullptr);  // every shader is embedded at build time (shaders/CMakeLists.txt)
-    return ShaderFile{path, text};
-  };
-  return ShaderProgram(load("shaders/common.glsl"), load("shaders/background.vert"),
-                       load("shaders/" + name + ".frag"));
-}
+// shaders/deferred.frag's own uniforms
+struct DeferredUniforms {
+  GLint multisampled = -1, samples = -1, projection = -1, orthographic = -1, R_WC = -1, size_px = -1;
+  GLint top_linear = -1, bottom_linear = -1, ao = -1, sample_xy = -1, mm_per_px = -1;
+  void Find(const ShaderProgram& program) {
+    mm_per_px = program.Uniform("u_mm_per_px");
+    sample_xy = program.Uniform("u_sample_xy");
+    multisampled = program.Uniform("u_multisampled");
+    samples = program.Uniform("u_samples");
+    projection = program.Uniform("u_projection");
+    orthographic = program.Uniform("u_orthographic");
+    R_WC = program.Uniform("u_R_WC");
+    size_px = program.Uniform("u_size_px");
+    top_linear = program.Uniform("u_top_linear");
+    bottom_linear = program.Uniform("u_bottom_linear");
+    ao = program.Uniform("u_ao");
+  }
+};
 
 // a texture made to be rendered into and read with texelFetch: one level, nearest
 GLuint RenderTexture(int w, int h, int samples, GLenum format) {
@@ -246,6 +290,55 @@ GLuint RenderTexture(int w, int h, int samples, GLenum format) {
   return texture;
 }
 
+// The frame's passes on two clocks: the calling thread's and the GL timeline's (a timestamp
+// query where each pass starts, and one where the frame's drawing ends). Read after glFinish, when
+// every query's result is there, so reading them never waits.
+class PassClock {
+ public:
+  static constexpr int kMaxPasses = 15;
+  void Create() { glGenQueries(kMaxPasses + 1, queries_.data()); }
+  void Delete() {
+    if (queries_[0] != 0) glDeleteQueries(kMaxPasses + 1, queries_.data());
+    queries_.fill(0);
+  }
+  void Start() { count_ = 0; }
+  // the pass `name` (a string literal) starts here; the one before it ends
+  void Mark(const char* name) {
+    UNFURL_CHECK(count_ < kMaxPasses);  // the renderer names at most kMaxPasses passes a frame
+    Stamp();
+    names_[static_cast<std::size_t>(count_++)] = name;
+  }
+  // the frame's drawing ends here (call before glFinish); then Read() after it
+  void Stop() { Stamp(); }
+  void Read(std::vector<PassTime>* passes) const {
+    passes->clear();
+    std::array<GLuint64, kMaxPasses + 1> gl_ns{};
+    for (int i = 0; i <= count_; ++i) {
+      glGetQueryObjectui64v(queries_[static_cast<std::size_t>(i)], GL_QUERY_RESULT, &gl_ns[static_cast<std::size_t>(i)]);
+    }
+    for (int i = 0; i < count_; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      PassTime pass;
+      pass.name = names_[k];
+      pass.cpu_s = std::chrono::duration<double>(cpu_[k + 1] - cpu_[k]).count();
+      // a timeline that stamps out of order (never seen) reads as zero, not as years
+      pass.gl_s = gl_ns[k + 1] > gl_ns[k] ? 1e-9 * static_cast<double>(gl_ns[k + 1] - gl_ns[k]) : 0.0;
+      passes->push_back(pass);
+    }
+  }
+
+ private:
+  void Stamp() {
+    const std::size_t k = static_cast<std::size_t>(count_);
+    glQueryCounter(queries_[k], GL_TIMESTAMP);
+    cpu_[k] = std::chrono::steady_clock::now();
+  }
+  std::array<GLuint, kMaxPasses + 1> queries_{};
+  std::array<const char*, kMaxPasses> names_{};
+  std::array<std::chrono::steady_clock::time_point, kMaxPasses + 1> cpu_{};
+  int count_ = 0;
+};
+
 }  // namespace
 
 struct Renderer::Impl {
@@ -253,8 +346,14 @@ struct Renderer::Impl {
   int samples_ = 1;  // what the colour buffer really has
   std::unique_ptr<GlContext> context_;
 
+  // the scene's colour and depth: msaa_* when samples_ > 1, else final_*; the depth is a texture,
+  // read by the deferred pass
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;  // only when samples_ > 1
   GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
+  // the opaque items' surfaces (shaders/gbuffer.frag) at the scene's samples, with its depth; and
+  // the scene's colour alone, which the deferred pass draws into while it reads that depth
+  GLuint gbuffer_fbo_ = 0, gbuffer_normal_ = 0, gbuffer_material_ = 0;
+  GLuint shade_fbo_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
   GLuint empty_vao_ = 0;
   // weighted blended OIT: accumulation and revealage at the colour buffer's sample count, drawn
@@ -266,12 +365,16 @@ struct Renderer::Impl {
   GLuint ao_fbo_ = 0, ao_ = 0;
 
   ShaderProgram background_;
-  ShaderProgram mesh_;
+  ShaderProgram mesh_;      // the translucent items, forward
+  ShaderProgram gbuffer_;   // the opaque items' surfaces
+  ShaderProgram deferred_;  // and their shading
   ShaderProgram shadow_;
   ShaderProgram ao_program_, ao_blur_program_, composite_program_;
   GLint bg_top_ = -1, bg_bottom_ = -1, bg_height_ = -1;
   GLint shadow_X_WM_ = -1, shadow_T_SW_ = -1;
-  MeshUniforms mu_;
+  MeshUniforms mu_, gu_;  // mesh_'s and gbuffer_'s
+  LightingUniforms mesh_lights_, deferred_lights_;
+  DeferredUniforms du_;
 
   std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
   std::unordered_map<const TriangleMesh*, MeshEdges> edges_;  // for feature lines, on first need
@@ -281,6 +384,7 @@ struct Renderer::Impl {
   std::string description_;
   RenderTimes last_times_;
   int pack_invert_ = -1;  // GL_MESA_pack_invert: -1 not asked yet, 0 absent, 1 present
+  PassClock clock_;
 
   void MakeCurrent() { context_->MakeCurrent(); }
   void CreateFramebuffers();
@@ -293,14 +397,19 @@ struct Renderer::Impl {
                        double* texel_mm);
   void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
   void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
+  // the opaque items shaded from their surfaces, into the scene's colour (see shaders/deferred.frag)
+  void DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC);
+  // the window rectangle (x, y, width, height; y up) that holds every opaque item's bounds, or
+  // the whole picture when one reaches behind the eye; empty when there is none
+  std::array<int, 4> OpaqueWindowBox(const DrawList& list, const Eigen::Matrix4d& T_DW) const;
   // the view depth range (mm, along the camera's -z) of the translucent items' bounds, for the
   // OIT weight; false when there is no translucent item
   bool TranslucentDepthRange(const DrawList& list, const Eigen::Matrix4d& X_CW, float* near_mm,
                              float* far_mm) const;
   // the occlusion of the opaque depth now in the scene's framebuffer, blurred, into ao_
   void DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC);
-  // occlusion and translucent layers over the opaque colour, in the scene's framebuffer
-  void Composite(bool oit, bool ao);
+  // the translucent layers over the opaque colour, in the scene's framebuffer
+  void Composite();
   // the feature lines of every opaque item, in world space, drawn over the opaque pass
   void DrawFeatureLines(const DrawList& list, const Eigen::Matrix4d& T_DW);
   void Delete(GpuMesh& gpu);
@@ -355,8 +464,8 @@ void Renderer::Impl::CreateFramebuffers() {
   glBindFramebuffer(GL_FRAMEBUFFER, final_fbo_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, final_color_);
   if (wanted <= 1) {
-    make_renderbuffer(&final_depth_, 1, GL_DEPTH_COMPONENT24);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, final_depth_);
+    final_depth_ = RenderTexture(w, h, 1, GL_DEPTH_COMPONENT24);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, final_depth_, 0);
   }
   check(final_fbo_, "colour");
   samples_ = 1;
@@ -366,13 +475,33 @@ void Renderer::Impl::CreateFramebuffers() {
     GLint got = 1;
     glGetRenderbufferParameteriv(GL_RENDERBUFFER, GL_RENDERBUFFER_SAMPLES, &got);
     samples_ = std::max(got, 1);
-    make_renderbuffer(&msaa_depth_, wanted, GL_DEPTH_COMPONENT24);
+    msaa_depth_ = RenderTexture(w, h, samples_, GL_DEPTH_COMPONENT24);
     glGenFramebuffers(1, &msaa_fbo_);
     glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, msaa_color_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, msaa_depth_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D_MULTISAMPLE, msaa_depth_, 0);
     check(msaa_fbo_, "multisampled");
   }
+  const GLenum scene_target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+  const GLuint scene_depth = samples_ > 1 ? msaa_depth_ : final_depth_;
+  const GLuint scene_color = samples_ > 1 ? msaa_color_ : final_color_;
+
+  // the opaque surfaces: a float normal (and the roughness) and the sRGB-stored material, drawn
+  // with the scene's depth; the deferred pass shades them into the scene's colour alone
+  gbuffer_normal_ = RenderTexture(w, h, samples_, GL_RGBA16F);
+  gbuffer_material_ = RenderTexture(w, h, samples_, GL_SRGB8_ALPHA8);
+  glGenFramebuffers(1, &gbuffer_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, scene_target, gbuffer_normal_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, scene_target, gbuffer_material_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, scene_target, scene_depth, 0);
+  const GLenum gbuffer_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+  glDrawBuffers(2, gbuffer_buffers);
+  check(gbuffer_fbo_, "surface");
+  glGenFramebuffers(1, &shade_fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, shade_fbo_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scene_color);
+  check(shade_fbo_, "shading");
 
   // OIT targets sharing the scene's depth: RGBA16F sums (weights are at most 100 times an
   // opacity, so a few dozen layers stay far inside half floats) and R16F revealage (a product of
@@ -384,8 +513,7 @@ void Renderer::Impl::CreateFramebuffers() {
   glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, oit_target, oit_accum_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, oit_target, oit_reveal_, 0);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                            samples_ > 1 ? msaa_depth_ : final_depth_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, scene_target, scene_depth, 0);
   const GLenum oit_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, oit_buffers);
   check(oit_fbo_, "transparency");
@@ -442,7 +570,9 @@ void Renderer::Impl::CreateFramebuffers() {
 
 void Renderer::Impl::CreatePrograms() {
   background_ = ShaderProgram::FromEmbedded("background");
-  mesh_ = ShaderProgram::FromEmbedded("mesh");
+  mesh_ = ShaderProgram::FromEmbedded("mesh", {"shaders/lighting.glsl"});
+  gbuffer_ = ShaderProgram::FromEmbedded("gbuffer");
+  deferred_ = ShaderProgram::FullScreen("deferred", {"shaders/lighting.glsl"});
   shadow_ = ShaderProgram::FromEmbedded("shadow");
   line_ = ShaderProgram::FromEmbedded("line");
   line_T_DW_ = line_.Uniform("u_T_DW");
@@ -452,32 +582,14 @@ void Renderer::Impl::CreatePrograms() {
   bg_height_ = background_.Uniform("u_height_px");
   shadow_X_WM_ = shadow_.Uniform("u_X_WM");
   shadow_T_SW_ = shadow_.Uniform("u_T_SW");
-  mu_.X_WM = mesh_.Uniform("u_X_WM");
-  mu_.T_DW = mesh_.Uniform("u_T_DW");
-  mu_.p_WEye = mesh_.Uniform("u_p_WEye");
-  mu_.base_color_linear = mesh_.Uniform("u_base_color_linear");
-  mu_.vertex_colors = mesh_.Uniform("u_vertex_colors");
-  mu_.opacity = mesh_.Uniform("u_opacity");
-  mu_.unlit = mesh_.Uniform("u_unlit");
-  mu_.metallic = mesh_.Uniform("u_metallic");
-  mu_.roughness = mesh_.Uniform("u_roughness");
-  mu_.light_count = mesh_.Uniform("u_light_count");
-  mu_.l_W = mesh_.Uniform("u_l_W");
-  mu_.light_radiance = mesh_.Uniform("u_light_radiance");
-  mu_.ambient_sky_linear = mesh_.Uniform("u_ambient_sky_linear");
-  mu_.ambient_ground_linear = mesh_.Uniform("u_ambient_ground_linear");
-  mu_.env_floor_linear = mesh_.Uniform("u_env_floor_linear");
-  mu_.shadow_enabled = mesh_.Uniform("u_shadow_enabled");
-  mu_.shadow_map = mesh_.Uniform("u_shadow_map");
-  mu_.T_SW = mesh_.Uniform("u_T_SW");
-  mu_.shadow_texel_mm = mesh_.Uniform("u_shadow_texel_mm");
-  mu_.knit_pitch_mm = mesh_.Uniform("u_knit_pitch_mm");
-  mu_.oit = mesh_.Uniform("u_oit");
-  mu_.view_dir_W = mesh_.Uniform("u_view_dir_W");
-  mu_.oit_depth_mm = mesh_.Uniform("u_oit_depth_mm");
-  ao_program_ = FullScreenProgram("ao");
-  ao_blur_program_ = FullScreenProgram("ao_blur");
-  composite_program_ = FullScreenProgram("oit_composite");
+  mu_.Find(mesh_);
+  mesh_lights_.Find(mesh_);
+  gu_.Find(gbuffer_);
+  deferred_lights_.Find(deferred_);
+  du_.Find(deferred_);
+  ao_program_ = ShaderProgram::FullScreen("ao");
+  ao_blur_program_ = ShaderProgram::FullScreen("ao_blur");
+  composite_program_ = ShaderProgram::FullScreen("oit_composite");
   // samplers never change unit
   glUseProgram(ao_program_.id());
   glUniform1i(ao_program_.Uniform("u_depth"), static_cast<GLint>(kAoDepthUnit));
@@ -488,7 +600,29 @@ void Renderer::Impl::CreatePrograms() {
   glUniform1i(composite_program_.Uniform("u_reveal_ms"), static_cast<GLint>(kRevealMsUnit));
   glUniform1i(composite_program_.Uniform("u_accum"), static_cast<GLint>(kAccumUnit));
   glUniform1i(composite_program_.Uniform("u_reveal"), static_cast<GLint>(kRevealUnit));
-  glUniform1i(composite_program_.Uniform("u_ao_map"), static_cast<GLint>(kAoUnit));
+  glUseProgram(deferred_.id());
+  glUniform1i(deferred_.Uniform("u_normal_ms"), static_cast<GLint>(kNormalMsUnit));
+  glUniform1i(deferred_.Uniform("u_material_ms"), static_cast<GLint>(kMaterialMsUnit));
+  glUniform1i(deferred_.Uniform("u_depth_ms"), static_cast<GLint>(kDepthMsUnit));
+  glUniform1i(deferred_.Uniform("u_normal"), static_cast<GLint>(kNormalUnit));
+  glUniform1i(deferred_.Uniform("u_material"), static_cast<GLint>(kMaterialUnit));
+  glUniform1i(deferred_.Uniform("u_depth"), static_cast<GLint>(kDepthUnit));
+  glUniform1i(deferred_.Uniform("u_ao_map"), static_cast<GLint>(kAoUnit));
+  // where the colour buffer's samples lie in a pixel, for the deferred pass to put each where
+  // its depth was found
+  if (samples_ > 1) {
+    std::array<GLfloat, 2 * kMaxMsaa> sample_xy{};
+    glBindFramebuffer(GL_FRAMEBUFFER, msaa_fbo_);
+    for (int s = 0; s < samples_; ++s) glGetMultisamplefv(GL_SAMPLE_POSITION, static_cast<GLuint>(s), &sample_xy[static_cast<std::size_t>(2 * s)]);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glUniform2fv(du_.sample_xy, samples_, sample_xy.data());
+  } else {
+    const GLfloat centre[2] = {0.5f, 0.5f};
+    glUniform2fv(du_.sample_xy, 1, centre);
+  }
+  glUniform1i(deferred_lights_.shadow_map, static_cast<GLint>(kShadowTextureUnit));
+  glUseProgram(mesh_.id());
+  glUniform1i(mesh_lights_.shadow_map, static_cast<GLint>(kShadowTextureUnit));
   glUseProgram(0);
 }
 
@@ -649,6 +783,7 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glDepthMask(GL_TRUE);
   glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
   glClearDepth(1.0);
+  clock_.Mark("clear + background");
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // background: a full-screen triangle, no depth
@@ -681,86 +816,182 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
     }
     ++light_count;
   }
-  glUseProgram(mesh_.id());
   const std::array<GLfloat, 16> T_DW_f = ToFloat(T_DW);
   const std::array<GLfloat, 16> T_SW_f = ToFloat(T_SW);
   const Eigen::Vector3f p_WEye = list.camera.p_WEye.cast<float>();
-  glUniformMatrix4fv(mu_.T_DW, 1, GL_FALSE, T_DW_f.data());
-  glUniform3fv(mu_.p_WEye, 1, p_WEye.data());
-  glUniform1i(mu_.light_count, light_count);
-  glUniform3fv(mu_.l_W, kMaxLights, l_W.data());
-  glUniform3fv(mu_.light_radiance, kMaxLights, radiance.data());
-  glUniform3fv(mu_.ambient_sky_linear, 1, list.ambient_sky_linear.data());
-  glUniform3fv(mu_.ambient_ground_linear, 1, list.ambient_ground_linear.data());
-  glUniform3fv(mu_.env_floor_linear, 1, env_floor.data());
-  glUniform1i(mu_.shadow_enabled, shadowed ? 1 : 0);
-  glUniform1i(mu_.shadow_map, static_cast<GLint>(kShadowTextureUnit));
-  glUniformMatrix4fv(mu_.T_SW, 1, GL_FALSE, T_SW_f.data());
-  glUniform1f(mu_.shadow_texel_mm, static_cast<GLfloat>(texel_mm));
   const Eigen::Vector3f view_dir_W = -X_CW.block<1, 3>(2, 0).transpose().cast<float>();
+  // the same lights in both programs that shade
+  auto set_lighting = [&](const LightingUniforms& u) {
+    glUniform3fv(u.p_WEye, 1, p_WEye.data());
+    glUniform1i(u.light_count, light_count);
+    glUniform3fv(u.l_W, kMaxLights, l_W.data());
+    glUniform3fv(u.light_radiance, kMaxLights, radiance.data());
+    glUniform3fv(u.ambient_sky_linear, 1, list.ambient_sky_linear.data());
+    glUniform3fv(u.ambient_ground_linear, 1, list.ambient_ground_linear.data());
+    glUniform3fv(u.env_floor_linear, 1, env_floor.data());
+    glUniform1i(u.shadow_enabled, shadowed ? 1 : 0);
+    glUniformMatrix4fv(u.T_SW, 1, GL_FALSE, T_SW_f.data());
+    glUniform1f(u.shadow_texel_mm, static_cast<GLfloat>(texel_mm));
+  };
+  glUseProgram(mesh_.id());
+  glUniformMatrix4fv(mu_.T_DW, 1, GL_FALSE, T_DW_f.data());
+  set_lighting(mesh_lights_);
   glUniform3fv(mu_.view_dir_W, 1, view_dir_W.data());
   float oit_near_mm = 0.0f, oit_far_mm = 0.0f;
   const bool oit = TranslucentDepthRange(list, X_CW, &oit_near_mm, &oit_far_mm);
   const GLfloat oit_depth_mm[2] = {oit_near_mm, oit_far_mm};
   glUniform2fv(mu_.oit_depth_mm, 1, oit_depth_mm);
-  glUniform1i(mu_.oit, 0);
+  glUniform1i(mu_.oit, 1);
+  glUseProgram(deferred_.id());
+  set_lighting(deferred_lights_);
+  glUseProgram(gbuffer_.id());
+  glUniformMatrix4fv(gu_.T_DW, 1, GL_FALSE, T_DW_f.data());
+  glUniform3fv(gu_.view_dir_W, 1, view_dir_W.data());
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindTexture(GL_TEXTURE_2D, shadow_depth_);
 
-  // opaque meshes in list order; both faces drawn, since parts may be open shells
+  // both faces drawn, since parts may be open shells
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDisable(GL_CULL_FACE);
-  auto draw_items = [&](bool translucent) {
+  // the items of one kind in list order, with `u`'s program in use
+  auto draw_items = [&](bool translucent, const MeshUniforms& u) {
     for (const DrawItem& item : list.items) {
       if (item.mesh == nullptr || (item.material.opacity < 1.0f) != translucent) continue;
       const GpuMesh& gpu = meshes_.at(item.mesh);
       if (gpu.index_count == 0) continue;
       const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
-      glUniformMatrix4fv(mu_.X_WM, 1, GL_FALSE, X_WM_f.data());
-      glUniform3fv(mu_.base_color_linear, 1, item.material.base_color_linear.data());
-      glUniform1i(mu_.vertex_colors, gpu.vertex_colors ? 1 : 0);
-      glUniform1i(mu_.unlit, item.material.unlit ? 1 : 0);
-      glUniform1f(mu_.opacity, translucent ? std::max(item.material.opacity, 0.0f) : 1.0f);
-      glUniform1f(mu_.metallic, item.material.metallic);
-      glUniform1f(mu_.roughness, item.material.roughness);
-      glUniform1f(mu_.knit_pitch_mm, translucent ? std::max(item.material.knit_pitch_mm, 0.0f) : 0.0f);
+      glUniformMatrix4fv(u.X_WM, 1, GL_FALSE, X_WM_f.data());
+      glUniform3fv(u.base_color_linear, 1, item.material.base_color_linear.data());
+      glUniform1i(u.vertex_colors, gpu.vertex_colors ? 1 : 0);
+      glUniform1i(u.unlit, item.material.unlit ? 1 : 0);
+      glUniform1f(u.opacity, translucent ? std::max(item.material.opacity, 0.0f) : 1.0f);
+      glUniform1f(u.metallic, item.material.metallic);
+      glUniform1f(u.roughness, item.material.roughness);
+      glUniform1f(u.knit_pitch_mm, translucent ? std::max(item.material.knit_pitch_mm, 0.0f) : 0.0f);
       glBindVertexArray(gpu.vao);
       glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
     }
   };
-  // with feature lines the opaque faces sit a little behind their edges' lines
+  // the opaque surfaces, into the surface buffers and the scene's depth (cleared above); with
+  // feature lines the faces sit a little behind their edges' lines. The surface buffers are not
+  // cleared: the deferred pass reads them only where the depth says a surface was drawn.
+  clock_.Mark("opaque surfaces");
+  glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo_);
   if (list.feature_lines) {
     glEnable(GL_POLYGON_OFFSET_FILL);
     glPolygonOffset(1.0f, 2.0f);
   }
-  draw_items(false);
+  draw_items(false, gu_);
   glDisable(GL_POLYGON_OFFSET_FILL);
-  if (list.feature_lines) DrawFeatureLines(list, T_DW);
+  // occlusion from the opaque depth, then the opaque shading, which it darkens
+  if (list.ambient_occlusion) {
+    clock_.Mark("occlusion + blur");
+    DrawAmbientOcclusion(list.camera, T_DC);
+  }
+  clock_.Mark("opaque shading");
+  DrawDeferred(list, X_CW, T_DC);
+  glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  if (list.feature_lines) {
+    clock_.Mark("feature lines");
+    DrawFeatureLines(list, T_DW);
+  }
 
   // the translucent ones in any order (weighted blended OIT): weighted premultiplied colour
   // summed into the accumulation, revealage multiplied by (1 - opacity), against the opaque depth
-  // without writing it. They are composited after the occlusion, which sees opaque depth only.
+  // without writing it, then composited over the opaque colour
   if (oit) {
+    clock_.Mark("translucent (OIT)");
     glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo_);
     const GLfloat zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     const GLfloat one[4] = {1.0f, 1.0f, 1.0f, 1.0f};
     glClearBufferfv(GL_COLOR, 0, zero);
     glClearBufferfv(GL_COLOR, 1, one);
     glUseProgram(mesh_.id());
-    glUniform1i(mu_.oit, 1);
     glEnable(GL_BLEND);
     glBlendFunci(0, GL_ONE, GL_ONE);
     glBlendFunci(1, GL_ZERO, GL_ONE_MINUS_SRC_COLOR);
     glDepthMask(GL_FALSE);
-    draw_items(true);
+    draw_items(true, mu_);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+    clock_.Mark("composite");
+    Composite();
   }
-  if (list.ambient_occlusion) DrawAmbientOcclusion(list.camera, T_DC);
-  if (oit || list.ambient_occlusion) Composite(oit, list.ambient_occlusion);
   glBindVertexArray(0);
+}
+
+void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC) {
+  // once a pixel (multisampling off), into every sample of the scene's colour; no depth
+  glBindFramebuffer(GL_FRAMEBUFFER, shade_fbo_);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_MULTISAMPLE);
+  glUseProgram(deferred_.id());
+  glUniform1i(du_.multisampled, samples_ > 1 ? 1 : 0);
+  glUniform1i(du_.samples, samples_);
+  glUniform4f(du_.projection, static_cast<GLfloat>(T_DC(0, 0)), static_cast<GLfloat>(T_DC(1, 1)),
+              static_cast<GLfloat>(T_DC(2, 2)), static_cast<GLfloat>(T_DC(2, 3)));
+  glUniform1i(du_.orthographic, list.camera.orthographic ? 1 : 0);
+  const Eigen::Matrix3f R_WC = X_CW.topLeftCorner<3, 3>().transpose().cast<float>();
+  glUniformMatrix3fv(du_.R_WC, 1, GL_FALSE, R_WC.data());  // Eigen is column-major, as GL
+  glUniform2f(du_.size_px, static_cast<GLfloat>(options_.width), static_cast<GLfloat>(options_.height));
+  glUniform3fv(du_.top_linear, 1, list.background_top_linear.data());
+  glUniform3fv(du_.bottom_linear, 1, list.background_bottom_linear.data());
+  glUniform1i(du_.ao, list.ambient_occlusion ? 1 : 0);
+  // T_DC(1, 1) is the NDC y per mm at depth 1 (perspective) or per mm (orthographic)
+  glUniform1f(du_.mm_per_px, static_cast<GLfloat>(2.0 / (T_DC(1, 1) * options_.height)));
+  const GLenum target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+  const GLuint units[3] = {samples_ > 1 ? kNormalMsUnit : kNormalUnit, samples_ > 1 ? kMaterialMsUnit : kMaterialUnit,
+                           samples_ > 1 ? kDepthMsUnit : kDepthUnit};
+  const GLuint textures[3] = {gbuffer_normal_, gbuffer_material_, samples_ > 1 ? msaa_depth_ : final_depth_};
+  for (int k = 0; k < 3; ++k) {
+    glActiveTexture(GL_TEXTURE0 + units[k]);
+    glBindTexture(target, textures[k]);
+  }
+  glActiveTexture(GL_TEXTURE0 + kAoUnit);
+  glBindTexture(GL_TEXTURE_2D, ao_);
+  glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+  glBindVertexArray(empty_vao_);
+  // only where the opaque items can be: a pixel shaded costs even when it finds no surface
+  const std::array<int, 4> box = OpaqueWindowBox(list, T_DC * X_CW);
+  if (box[2] > 0 && box[3] > 0) {
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(box[0], box[1], box[2], box[3]);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+  }
+  glEnable(GL_MULTISAMPLE);
+  glEnable(GL_DEPTH_TEST);
+}
+
+std::array<int, 4> Renderer::Impl::OpaqueWindowBox(const DrawList& list, const Eigen::Matrix4d& T_DW) const {
+  const int w = options_.width;
+  const int h = options_.height;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const DrawItem& item : list.items) {
+    if (item.mesh == nullptr || item.material.opacity < 1.0f) continue;
+    const GpuMesh& gpu = meshes_.at(item.mesh);
+    if (gpu.index_count == 0 || gpu.bounds_M.isEmpty()) continue;
+    const Eigen::Matrix4d T_DM = T_DW * item.X_WM.matrix();
+    for (int c = 0; c < 8; ++c) {
+      const Eigen::Vector4d p_M(gpu.bounds_M.corner(static_cast<Eigen::AlignedBox3f::CornerType>(c)).cast<double>().homogeneous());
+      const Eigen::Vector4d p_D = T_DM * p_M;
+      // a corner at or behind the eye's plane projects nowhere useful: the whole picture
+      if (!(p_D.w() > 1e-9)) return {0, 0, w, h};
+      x0 = std::min(x0, p_D.x() / p_D.w());
+      x1 = std::max(x1, p_D.x() / p_D.w());
+      y0 = std::min(y0, p_D.y() / p_D.w());
+      y1 = std::max(y1, p_D.y() / p_D.w());
+    }
+  }
+  if (!(x0 <= x1 && y0 <= y1)) return {0, 0, 0, 0};
+  // NDC to whole pixels, a pixel's margin either way, within the picture
+  const int left = std::clamp(static_cast<int>(std::floor((x0 * 0.5 + 0.5) * w)) - 1, 0, w);
+  const int right = std::clamp(static_cast<int>(std::ceil((x1 * 0.5 + 0.5) * w)) + 1, 0, w);
+  const int bottom = std::clamp(static_cast<int>(std::floor((y0 * 0.5 + 0.5) * h)) - 1, 0, h);
+  const int top = std::clamp(static_cast<int>(std::ceil((y1 * 0.5 + 0.5) * h)) + 1, 0, h);
+  return {left, bottom, right - left, top - bottom};
 }
 
 bool Renderer::Impl::TranslucentDepthRange(const DrawList& list, const Eigen::Matrix4d& X_CW,
@@ -790,7 +1021,7 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   const int w = options_.width;
   const int h = options_.height;
   // one depth sample a pixel (the blit takes one of the samples, not an average)
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ao_depth_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
   glDisable(GL_DEPTH_TEST);
@@ -826,7 +1057,7 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
 }
 
-void Renderer::Impl::Composite(bool oit, bool ao) {
+void Renderer::Impl::Composite() {
   // once a pixel, blended into every sample (see shaders/oit_composite.frag)
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
   glDisable(GL_DEPTH_TEST);
@@ -835,10 +1066,8 @@ void Renderer::Impl::Composite(bool oit, bool ao) {
   // colour = src + dst * src.a; the frame's alpha stays 1
   glBlendFuncSeparate(GL_ONE, GL_SRC_ALPHA, GL_ZERO, GL_ONE);
   glUseProgram(composite_program_.id());
-  glUniform1i(composite_program_.Uniform("u_oit"), oit ? 1 : 0);
   glUniform1i(composite_program_.Uniform("u_multisampled"), samples_ > 1 ? 1 : 0);
   glUniform1i(composite_program_.Uniform("u_samples"), samples_);
-  glUniform1i(composite_program_.Uniform("u_ao"), ao ? 1 : 0);
   if (samples_ > 1) {
     glActiveTexture(GL_TEXTURE0 + kAccumMsUnit);
     glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, oit_accum_);
@@ -850,8 +1079,6 @@ void Renderer::Impl::Composite(bool oit, bool ao) {
     glActiveTexture(GL_TEXTURE0 + kRevealUnit);
     glBindTexture(GL_TEXTURE_2D, oit_reveal_);
   }
-  glActiveTexture(GL_TEXTURE0 + kAoUnit);
-  glBindTexture(GL_TEXTURE_2D, ao_);
   glBindVertexArray(empty_vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDisable(GL_BLEND);
@@ -944,13 +1171,18 @@ void Renderer::Impl::Release() {
   ao_program_ = ShaderProgram();
   ao_blur_program_ = ShaderProgram();
   composite_program_ = ShaderProgram();
-  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_, oit_fbo_, ao_depth_fbo_, ao_raw_fbo_, ao_fbo_};
-  glDeleteFramebuffers(7, framebuffers);
-  const GLuint renderbuffers[] = {msaa_color_, msaa_depth_, final_color_, final_depth_};
-  glDeleteRenderbuffers(4, renderbuffers);
-  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_, ao_depth_, ao_raw_, ao_};
-  glDeleteTextures(6, textures);
+  gbuffer_ = ShaderProgram();
+  deferred_ = ShaderProgram();
+  const GLuint framebuffers[] = {msaa_fbo_,     final_fbo_,  shadow_fbo_, oit_fbo_,    ao_depth_fbo_,
+                                 ao_raw_fbo_,   ao_fbo_,     gbuffer_fbo_, shade_fbo_};
+  glDeleteFramebuffers(9, framebuffers);
+  const GLuint renderbuffers[] = {msaa_color_, final_color_};
+  glDeleteRenderbuffers(2, renderbuffers);
+  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_,     ao_depth_,   ao_raw_,
+                             ao_,           msaa_depth_, final_depth_, gbuffer_normal_, gbuffer_material_};
+  glDeleteTextures(10, textures);
   glDeleteVertexArrays(1, &empty_vao_);
+  clock_.Delete();
 }
 
 Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
@@ -974,6 +1206,7 @@ Renderer::Renderer(const RenderOptions& options) : impl_(std::make_unique<Impl>(
     impl_->CreateFramebuffers();
     impl_->CreatePrograms();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    impl_->clock_.Create();
   } catch (...) {
     impl_->Release();
     throw;
@@ -1009,6 +1242,8 @@ void Renderer::Render(const DrawList& list, Image* image) {
     Impl& im;
     ~FrameMeshes() { im.ReleaseFrameMeshes(); }
   } frame_meshes{im};
+  im.clock_.Start();
+  im.clock_.Mark("uploads");
   for (const DrawItem& item : list.items) {
     if (item.mesh != nullptr) im.Upload(*item.mesh, item.frame_mesh != nullptr);
   }
@@ -1021,20 +1256,26 @@ void Renderer::Render(const DrawList& list, Image* image) {
     shadowed =
         im.ShadowTransform(list, list.lights[0].direction_W.cast<double>(), &T_SW, &texel_mm);
   }
-  if (shadowed) im.DrawShadowMap(list, T_SW);
+  if (shadowed) {
+    im.clock_.Mark("shadow map");
+    im.DrawShadowMap(list, T_SW);
+  }
   im.DrawScene(list, shadowed, T_SW, texel_mm);
 
   // resolve: with GL_FRAMEBUFFER_SRGB on, samples are averaged in linear light, then encoded
   const int w = im.options_.width;
   const int h = im.options_.height;
   if (im.samples_ > 1) {
+    im.clock_.Mark("MSAA resolve");
     glBindFramebuffer(GL_READ_FRAMEBUFFER, im.msaa_fbo_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, im.final_fbo_);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
   // read the stored sRGB bytes as they are (no decode on the way out); the draw is timed to its
   // end (glFinish changes no pixel), the read-back from there
+  im.clock_.Stop();
   glFinish();
+  im.clock_.Read(&im.last_times_.passes);
   const std::chrono::steady_clock::time_point drawn = std::chrono::steady_clock::now();
   glDisable(GL_FRAMEBUFFER_SRGB);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, im.final_fbo_);

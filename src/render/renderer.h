@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "animate/draw_list.h"
 #include "core/image.h"
@@ -12,11 +13,23 @@
 
 namespace unfurl {
 
+// One pass of a frame: the calling thread's wall time issuing it (on llvmpipe that includes vertex
+// shading and binning, which run on the calling thread) and the GL timeline's, from a timestamp
+// query at its start to one at the next pass's start (llvmpipe stamps them as its raster threads
+// reach them, so it is the rasterisation and shading of the pass, plus any wait for the next).
+struct PassTime {
+  const char* name = "";  // a string literal of the renderer's
+  double cpu_s = 0.0;
+  double gl_s = 0.0;
+};
+
 // Wall time of one Render() call's stages, seconds: uploading and drawing until glFinish returns
-// (shadow map, scene, MSAA resolve), then reading the pixels back into the Image.
+// (shadow map, scene, MSAA resolve), then reading the pixels back into the Image; and the passes
+// in the order drawn (only those the frame drew).
 struct RenderTimes {
   double draw_s = 0.0;
   double read_back_s = 0.0;
+  std::vector<PassTime> passes;
 };
 
 struct RenderOptions {

@@ -71,28 +71,44 @@ std::string InfoLog(GLuint object, bool is_program) {
   throw SystemError(subject, message + rest);
 }
 
-GLuint Compile(GLenum stage, const ShaderFile& common, const ShaderFile& file) {
+GLuint Compile(GLenum stage, const std::vector<ShaderFile>& files) {
   const GLuint shader = glCreateShader(stage);
-  const std::string common_text = WithFinalNewline(common.source);
-  const std::string stage_text = WithFinalNewline(file.source);
-  const char* sources[3] = {kPrelude, common_text.c_str(), stage_text.c_str()};
-  glShaderSource(shader, 3, sources, nullptr);
+  std::vector<std::string> texts;
+  std::vector<const char*> sources = {kPrelude};
+  std::vector<std::pair<std::string, int>> lines;
+  texts.reserve(files.size());
+  for (const ShaderFile& file : files) {
+    texts.push_back(WithFinalNewline(file.source));
+    lines.emplace_back(file.path, CountLines(texts.back()));
+  }
+  for (const std::string& text : texts) sources.push_back(text.c_str());
+  glShaderSource(shader, static_cast<GLsizei>(sources.size()), sources.data(), nullptr);
   glCompileShader(shader);
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok != GL_TRUE) {
-    const std::string log =
-        RewriteShaderLog(InfoLog(shader, false), common.path, CountLines(common_text), file.path);
+    const std::string log = RewriteShaderLog(InfoLog(shader, false), lines);
     glDeleteShader(shader);
-    ThrowFromLog(log, file.path);
+    ThrowFromLog(log, files.back().path);
   }
   return shader;
+}
+
+ShaderFile LoadEmbedded(const std::string& path) {
+  const char* text = FindEmbeddedShader(path);
+  UNFURL_CHECK(text != nullptr);  // every shader is embedded at build time (src/render/CMakeLists.txt)
+  return ShaderFile{path, text};
 }
 
 }  // namespace
 
 std::string RewriteShaderLog(const std::string& log, const std::string& common_path,
                              int common_lines, const std::string& stage_path) {
+  // the stage's own file as long as any line could be
+  return RewriteShaderLog(log, {{common_path, common_lines}, {stage_path, 1 << 30}});
+}
+
+std::string RewriteShaderLog(const std::string& log, const std::vector<std::pair<std::string, int>>& files) {
   std::istringstream in(log);
   std::string line;
   std::string out;
@@ -107,17 +123,18 @@ std::string RewriteShaderLog(const std::string& log, const std::string& common_p
       const std::string source = line.substr(0, colon);
       const std::string number = line.substr(colon + 1, paren - colon - 1);
       parsed = source.find_first_not_of("0123456789") == std::string::npos && !number.empty() &&
-               number.find_first_not_of("0123456789") == std::string::npos;
+               number.find_first_not_of("0123456789") == std::string::npos && number.size() < 10;
       if (parsed) {
         int at = std::atoi(number.c_str()) - 1;  // line 1 is the prelude's #version
         std::string path = "<prelude>";
-        if (at > common_lines) {
-          path = stage_path;
-          at -= common_lines;
-        } else if (at >= 1) {
-          path = common_path;
-        } else {
+        if (at < 1) {
           at = 1;
+        } else {
+          for (const auto& [file_path, file_lines] : files) {
+            path = file_path;
+            if (at <= file_lines) break;
+            at -= file_lines;
+          }
         }
         line = path + ":" + std::to_string(at) + ": " + line.substr(close + 3);
       }
@@ -129,11 +146,15 @@ std::string RewriteShaderLog(const std::string& log, const std::string& common_p
 }
 
 ShaderProgram::ShaderProgram(const ShaderFile& common, const ShaderFile& vertex,
-                             const ShaderFile& fragment) {
-  const GLuint vs = Compile(GL_VERTEX_SHADER, common, vertex);
+                             const ShaderFile& fragment)
+    : ShaderProgram(std::vector<ShaderFile>{common, vertex}, std::vector<ShaderFile>{common, fragment}) {}
+
+ShaderProgram::ShaderProgram(const std::vector<ShaderFile>& vertex, const std::vector<ShaderFile>& fragment) {
+  UNFURL_CHECK(!vertex.empty() && !fragment.empty());
+  const GLuint vs = Compile(GL_VERTEX_SHADER, vertex);
   GLuint fs = 0;
   try {
-    fs = Compile(GL_FRAGMENT_SHADER, common, fragment);
+    fs = Compile(GL_FRAGMENT_SHADER, fragment);
   } catch (...) {
     glDeleteShader(vs);
     throw;
@@ -152,18 +173,27 @@ ShaderProgram::ShaderProgram(const ShaderFile& common, const ShaderFile& vertex,
     const std::string log = InfoLog(id_, true);
     glDeleteProgram(id_);
     id_ = 0;
-    throw SystemError(vertex.path + " + " + fragment.path, "link failed: " + log);
+    throw SystemError(vertex.back().path + " + " + fragment.back().path, "link failed: " + log);
   }
 }
 
-ShaderProgram ShaderProgram::FromEmbedded(const std::string& name) {
-  auto load = [](const std::string& path) {
-    const char* text = FindEmbeddedShader(path);
-    UNFURL_CHECK(text != nullptr);  // every shader is embedded at build time (shaders/CMakeLists.txt)
-    return ShaderFile{path, text};
-  };
-  return ShaderProgram(load(kCommonPath), load("shaders/" + name + ".vert"),
-                       load("shaders/" + name + ".frag"));
+namespace {
+ShaderProgram FromFiles(const std::string& vertex_path, const std::string& fragment_path,
+                        const std::vector<std::string>& fragment_includes) {
+  const ShaderFile common = LoadEmbedded(kCommonPath);
+  std::vector<ShaderFile> fragment = {common};
+  for (const std::string& include : fragment_includes) fragment.push_back(LoadEmbedded(include));
+  fragment.push_back(LoadEmbedded(fragment_path));
+  return ShaderProgram(std::vector<ShaderFile>{common, LoadEmbedded(vertex_path)}, fragment);
+}
+}  // namespace
+
+ShaderProgram ShaderProgram::FromEmbedded(const std::string& name, const std::vector<std::string>& fragment_includes) {
+  return FromFiles("shaders/" + name + ".vert", "shaders/" + name + ".frag", fragment_includes);
+}
+
+ShaderProgram ShaderProgram::FullScreen(const std::string& name, const std::vector<std::string>& fragment_includes) {
+  return FromFiles("shaders/background.vert", "shaders/" + name + ".frag", fragment_includes);
 }
 
 ShaderProgram::~ShaderProgram() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "render/gl_api.h"
 
@@ -21,9 +22,15 @@ class ShaderProgram {
   // Throws SystemError "shaders/mesh.frag:12: error: <driver's text>" on a compile error,
   // and SystemError naming both files on a link error.
   ShaderProgram(const ShaderFile& common, const ShaderFile& vertex, const ShaderFile& fragment);
-  // The embedded "shaders/<name>.vert" and ".frag" with "shaders/common.glsl".
+  // Each stage from its files in order (the common file first, the stage's own last), as above.
+  ShaderProgram(const std::vector<ShaderFile>& vertex, const std::vector<ShaderFile>& fragment);
+  // The embedded "shaders/<name>.vert" and ".frag" with "shaders/common.glsl", and the embedded
+  // `fragment_includes` ("shaders/lighting.glsl") between the common file and the fragment file.
   // Throws SystemError when a file was not embedded, or as above.
-  static ShaderProgram FromEmbedded(const std::string& name);
+  static ShaderProgram FromEmbedded(const std::string& name, const std::vector<std::string>& fragment_includes = {});
+  // A full-screen pass: shaders/background.vert's triangle and "shaders/<name>.frag", with the
+  // common file and `fragment_includes` as above.
+  static ShaderProgram FullScreen(const std::string& name, const std::vector<std::string>& fragment_includes = {});
 
   ~ShaderProgram();
   ShaderProgram(ShaderProgram&& other) noexcept;
@@ -44,5 +51,7 @@ class ShaderProgram {
 // Exposed for tests.
 std::string RewriteShaderLog(const std::string& log, const std::string& common_path,
                              int common_lines, const std::string& stage_path);
+// The same for any number of files: each one's path and line count, in the order compiled.
+std::string RewriteShaderLog(const std::string& log, const std::vector<std::pair<std::string, int>>& files);
 
 }  // namespace unfurl

@@ -242,6 +242,24 @@ TEST(StatsTest, RenderPrintsTheStagesAfterTheRun) {
   }
   EXPECT_TRUE(std::regex_search(r.err, std::regex("end to end: [0-9.]+ s, [0-9.]+ frames/s"))) << r.err;
   EXPECT_TRUE(std::regex_search(r.err, std::regex("peak memory: [0-9.]+ MiB \\(ru_maxrss\\)"))) << r.err;
+  // the GL draw's passes in the order drawn, each with the GL thread's and the GL timeline's ms a
+  // frame: the six-bar scene has a key light, feature lines, the knit (translucent), occlusion
+  // and 4 samples, so it draws every pass there is
+  const std::size_t table = r.err.find("\n  GL pass               CPU ms     GL ms\n");
+  ASSERT_NE(table, std::string::npos) << r.err;
+  std::size_t at = table;
+  for (const char* pass : {"uploads", "shadow map", "clear \\+ background", "opaque surfaces", "occlusion \\+ blur",
+                           "opaque shading", "feature lines", "translucent \\(OIT\\)", "composite", "MSAA resolve"}) {
+    std::smatch m;
+    const std::string rest = r.err.substr(at);
+    ASSERT_TRUE(std::regex_search(rest, m, std::regex(std::string("\n  ") + pass + " +([0-9]+\\.[0-9]{2}) +([0-9]+\\.[0-9]{2})\n")))
+        << pass << " after the previous pass in\n" << r.err;
+    at += static_cast<std::size_t>(m.position(0)) + 1;
+    // the timer queries answered: drawing the opaque surfaces takes time on the GL timeline
+    if (std::string(pass) == "opaque surfaces") {
+      EXPECT_GT(std::stod(m[2].str()), 0.0) << r.err;
+    }
+  }
 }
 
 // A disk that fills while the writer thread writes frame 2 (frames/ is a tmpfs with room for two

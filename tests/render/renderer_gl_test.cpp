@@ -441,6 +441,11 @@ TEST(RendererGl, ShaderLogRewrite) {
       RewriteShaderLog("0:23(5): error: `x' undeclared\n0:4(1): warning: w\nplain",
                        "shaders/common.glsl", 10, "shaders/mesh.frag"),
       "shaders/mesh.frag:12: error: `x' undeclared\nshaders/common.glsl:3: warning: w\nplain");
+  // any number of files (common, an include, the stage's file): each line to its own file
+  EXPECT_EQ(RewriteShaderLog("0:11(1): error: a\n0:12(2): error: b\n0:30(3): error: c\n0:1(1): error: d",
+                             {{"shaders/common.glsl", 10}, {"shaders/lighting.glsl", 1}, {"shaders/deferred.frag", 40}}),
+            "shaders/common.glsl:10: error: a\nshaders/lighting.glsl:1: error: b\nshaders/deferred.frag:18: error: c\n"
+            "<prelude>:1: error: d");
 }
 
 }  // namespace

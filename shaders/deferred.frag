@@ -1,0 +1,107 @@
+// The opaque items shaded once a pixel from shaders/gbuffer.frag's surfaces (after
+// shaders/lighting.glsl), in one full-screen pass drawn with multisampling off, so that its
+// colour goes into every sample of the pixel. Where the pixel's samples show one surface (the
+// same material, normals and depth alike) it is shaded once, at the pixel's centre; where they
+// differ (an edge, a silhouette, the background behind) each sample is shaded (the background's
+// its gradient) and the pixel is their mean in linear light, which is what the colour buffer's
+// resolve would have made of per-sample shading. A pixel with no surface in any sample keeps the
+// background. The ambient occlusion, when on, darkens the result.
+
+uniform bool u_multisampled;
+uniform int u_samples;
+uniform sampler2DMS u_normal_ms;    // gbuffer.frag's outputs and the depth, per sample
+uniform sampler2DMS u_material_ms;
+uniform sampler2DMS u_depth_ms;
+uniform sampler2D u_normal;          // the same, one sample a pixel
+uniform sampler2D u_material;
+uniform sampler2D u_depth;
+
+uniform vec4 u_projection;     // T_DC's (0,0), (1,1), (2,2), (2,3): NDC back to camera frame C
+uniform bool u_orthographic;
+uniform mat3 u_R_WC;           // camera frame C's axes in the world; its origin is u_p_WEye
+uniform vec2 u_size_px;
+uniform float u_mm_per_px;     // a pixel's height in the world: at view depth 1 mm (perspective),
+                               // or anywhere (orthographic)
+uniform vec2 u_sample_xy[16];  // each sample's position in its pixel, 0..1 (GL_SAMPLE_POSITION)
+uniform vec3 u_top_linear;     // the background's gradient, as shaders/background.frag draws it
+uniform vec3 u_bottom_linear;
+uniform bool u_ao;
+uniform sampler2D u_ao_map;    // visibility 0..1 from ao_blur.frag, half size, bilinear
+
+layout(location = 0) out vec4 o_color;
+
+
+// the world point at window position xy (pixels) and window depth 0..1
+vec3 WorldPoint(vec2 xy, float depth) {
+  vec2 ndc = xy / u_size_px * 2.0 - 1.0;
+  float ndc_z = depth * 2.0 - 1.0;
+  vec3 p_C;
+  if (u_orthographic) {
+    p_C = vec3(ndc.x / u_projection.x, ndc.y / u_projection.y, (ndc_z - u_projection.w) / u_projection.z);
+  } else {
+    float z_C = -u_projection.w / (ndc_z + u_projection.z);
+    p_C = vec3(ndc * (-z_C) / u_projection.xy, z_C);
+  }
+  // orthographic cameras have their eye on the far side of the picture plane too: the same frame
+  return u_p_WEye + u_R_WC * p_C;
+}
+
+// the colour of one surface sample, linear light, tone mapped as the forward pass does
+vec3 Shade(vec2 xy, float depth, vec4 normal, vec4 material) {
+  if (normal.w < 0.0) return material.rgb;  // unlit
+  vec3 p_W = WorldPoint(xy, depth);
+  // the pixel's footprint, for the shadow lookup (see KeyLightVisibility)
+  float footprint_mm = u_mm_per_px * (u_orthographic ? 1.0 : distance(p_W, u_p_WEye));
+  return ToneMap(ShadeSurface(p_W, normalize(normal.xyz), material.rgb, material.a, normal.w, footprint_mm));
+}
+
+vec3 Background(float y) {
+  float t = Saturate((y - 0.5) / max(u_size_px.y - 1.0, 1.0));
+  return mix(u_bottom_linear, u_top_linear, t);
+}
+
+// two samples of a surface close enough to shade as one
+bool Alike(vec4 n0, vec4 m0, float d0, vec4 n1, vec4 m1, float d1) {
+  vec4 dm = abs(m1 - m0);
+  return n1.w == n0.w && dot(n0.xyz, n1.xyz) > 0.995 && max(max(dm.r, dm.g), max(dm.b, dm.a)) < 0.004 &&
+         abs(d1 - d0) < 2e-5;
+}
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  vec3 color;
+  if (!u_multisampled) {
+    float depth = texelFetch(u_depth, p, 0).r;
+    if (depth >= 1.0) discard;
+    color = Shade(gl_FragCoord.xy, depth, texelFetch(u_normal, p, 0), texelFetch(u_material, p, 0));
+  } else {
+    float d0 = texelFetch(u_depth_ms, p, 0).r;
+    vec4 n0 = texelFetch(u_normal_ms, p, 0);
+    vec4 m0 = texelFetch(u_material_ms, p, 0);
+    bool any_surface = d0 < 1.0;
+    bool alike = any_surface;
+    for (int s = 1; s < u_samples; ++s) {
+      float d = texelFetch(u_depth_ms, p, s).r;
+      any_surface = any_surface || d < 1.0;
+      alike = alike && d < 1.0 && Alike(n0, m0, d0, texelFetch(u_normal_ms, p, s), texelFetch(u_material_ms, p, s), d);
+    }
+    if (!any_surface) discard;
+    // a loop, not a branch: llvmpipe runs both sides of a branch that varies across a block of
+    // pixels, but leaves a loop when no pixel of the block goes on, so a block of pixels that are
+    // all alike shades once
+    int shaded = alike ? 1 : u_samples;
+    vec3 background = Background(gl_FragCoord.y);
+    color = vec3(0.0);
+    for (int s = 0; s < shaded; ++s) {
+      float d = texelFetch(u_depth_ms, p, s).r;
+      // each at its own position, where its depth was found: at the pixel's centre a sample of a
+      // steep face would be put inside the part and shadow itself
+      vec3 shade = Shade(floor(gl_FragCoord.xy) + u_sample_xy[s], min(d, 0.999999), texelFetch(u_normal_ms, p, s),
+                         texelFetch(u_material_ms, p, s));
+      color += d < 1.0 ? shade : background;
+    }
+    color /= float(shaded);
+  }
+  if (u_ao) color *= texture(u_ao_map, gl_FragCoord.xy / vec2(2 * textureSize(u_ao_map, 0))).r;
+  o_color = vec4(color, 1.0);
+}
