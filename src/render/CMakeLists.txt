@@ -49,6 +49,7 @@ add_custom_target(unfurl_gl_functions DEPENDS ${gl_functions_h} ${gl_functions_c
 
 add_library(unfurl_render STATIC
   renderer.cpp
+  cull_order.cpp
   shader_program.cpp
   gl_context.cpp
   gl_context_osmesa.cpp

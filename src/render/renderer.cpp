@@ -23,6 +23,7 @@
 #include "core/warning.h"
 #include "render/embedded_shaders.h"
 #include "render/gl_api.h"
+#include "render/cull_order.h"
 #include "render/gl_context.h"
 #include "render/shader_program.h"
 
@@ -137,10 +138,34 @@ struct GpuMesh {
   GLuint vbo = 0;
   GLuint ibo = 0;
   GLsizei index_count = 0;
+  // the index buffer's triangles in OrderForCulling's order: closed parts wound outward, then
+  // inward, then the rest (a frame's own mesh: all the rest)
+  GLsizei outward_count = 0, inward_count = 0;
   Eigen::AlignedBox3f bounds_M;  // empty for an empty mesh
   bool frame_only = false;       // a DrawItem::frame_mesh: deleted when the frame is done
   bool vertex_colors = false;    // the buffer holds a colour per vertex
 };
+
+// Draws an opaque mesh (its vertex array bound): its closed parts with the faces turned away from
+// the eye culled (they are hidden behind the near side), the rest whole. Only for opaque draws:
+// through a translucent shell its far side shows.
+void DrawCulled(const GpuMesh& gpu) {
+  GLsizei first = 0;
+  auto draw = [&first](GLsizei count) {
+    if (count <= 0) return;
+    glDrawElements(GL_TRIANGLES, count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first) * sizeof(std::uint32_t)));
+    first += count;
+  };
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  draw(gpu.outward_count);
+  glCullFace(GL_FRONT);  // inside-out shells: their back faces are the ones seen
+  draw(gpu.inward_count);
+  glDisable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  draw(gpu.index_count - gpu.outward_count - gpu.inward_count);
+}
 
 // A mesh's edges for feature lines, corners joined by position: each with the normals of the one
 // or two faces on it. An edge is always drawn when it is open, shared by more than two faces or a
@@ -398,7 +423,8 @@ struct Renderer::Impl {
   void DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& T_SW);
   void DrawScene(const DrawList& list, bool shadowed, const Eigen::Matrix4d& T_SW, double texel_mm);
   // the opaque items shaded from their surfaces, into the scene's colour (see shaders/deferred.frag)
-  void DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC);
+  void DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC,
+                    const std::array<int, 4>& box);
   // the window rectangle (x, y, width, height; y up) that holds every opaque item's bounds, or
   // the whole picture when one reaches behind the eye; empty when there is none
   std::array<int, 4> OpaqueWindowBox(const DrawList& list, const Eigen::Matrix4d& T_DW) const;
@@ -407,7 +433,8 @@ struct Renderer::Impl {
   bool TranslucentDepthRange(const DrawList& list, const Eigen::Matrix4d& X_CW, float* near_mm,
                              float* far_mm) const;
   // the occlusion of the opaque depth now in the scene's framebuffer, blurred, into ao_
-  void DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC);
+  // (only within `box`, the opaque items' window box: see OpaqueWindowBox)
+  void DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC, const std::array<int, 4>& box);
   // the translucent layers over the opaque colour, in the scene's framebuffer
   void Composite();
   // the feature lines of every opaque item, in world space, drawn over the opaque pass
@@ -674,11 +701,19 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
     glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
     glBufferStorage(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GLfloat)),
                     vertices.data(), 0);
+    // a mesh kept for the run has its closed parts found once, to be drawn culled; a frame's own
+    // (the reflector, a rope) is drawn whole, not worth the search every frame
+    CullOrder order;
+    if (!frame_only) {
+      order = OrderForCulling(m);
+      gpu.outward_count = static_cast<GLsizei>(order.outward_indices);
+      gpu.inward_count = static_cast<GLsizei>(order.inward_indices);
+    }
+    const std::vector<std::uint32_t>& indices = frame_only ? m.indices : order.indices;
     glGenBuffers(1, &gpu.ibo);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);  // recorded in the vertex array
-    glBufferStorage(GL_ELEMENT_ARRAY_BUFFER,
-                    static_cast<GLsizeiptr>(m.indices.size() * sizeof(std::uint32_t)),
-                    m.indices.data(), 0);
+    glBufferStorage(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                    indices.data(), 0);
     glBindVertexBuffer(0, gpu.vbo, 0, static_cast<GLsizei>(stride * sizeof(GLfloat)));
     for (GLuint attribute = 0; attribute < (gpu.vertex_colors ? 3u : 2u); ++attribute) {
       glEnableVertexAttribArray(attribute);
@@ -767,7 +802,7 @@ void Renderer::Impl::DrawShadowMap(const DrawList& list, const Eigen::Matrix4d& 
     const std::array<GLfloat, 16> X_WM_f = ToFloat(item.X_WM.matrix());
     glUniformMatrix4fv(shadow_X_WM_, 1, GL_FALSE, X_WM_f.data());
     glBindVertexArray(gpu.vao);
-    glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+    DrawCulled(gpu);  // a closed part's far side from the light is behind its near side
   }
   glDisable(GL_POLYGON_OFFSET_FILL);
 }
@@ -870,7 +905,11 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
       glUniform1f(u.roughness, item.material.roughness);
       glUniform1f(u.knit_pitch_mm, translucent ? std::max(item.material.knit_pitch_mm, 0.0f) : 0.0f);
       glBindVertexArray(gpu.vao);
-      glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+      if (translucent) {
+        glDrawElements(GL_TRIANGLES, gpu.index_count, GL_UNSIGNED_INT, nullptr);
+      } else {
+        DrawCulled(gpu);
+      }
     }
   };
   // the opaque surfaces, into the surface buffers and the scene's depth (cleared above); with
@@ -884,13 +923,18 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   }
   draw_items(false, gu_);
   glDisable(GL_POLYGON_OFFSET_FILL);
-  // occlusion from the opaque depth, then the opaque shading, which it darkens
-  if (list.ambient_occlusion) {
-    clock_.Mark("occlusion + blur");
-    DrawAmbientOcclusion(list.camera, T_DC);
+  // occlusion from the opaque depth, then the opaque shading, which it darkens: both only where
+  // the opaque items can be, since a pixel shaded costs even when it finds no surface (llvmpipe
+  // runs both sides of a branch, so an early return saves nothing)
+  const std::array<int, 4> box = OpaqueWindowBox(list, T_DW);
+  if (box[2] > 0 && box[3] > 0) {
+    if (list.ambient_occlusion) {
+      clock_.Mark("occlusion + blur");
+      DrawAmbientOcclusion(list.camera, T_DC, box);
+    }
+    clock_.Mark("opaque shading");
+    DrawDeferred(list, X_CW, T_DC, box);
   }
-  clock_.Mark("opaque shading");
-  DrawDeferred(list, X_CW, T_DC);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
   if (list.feature_lines) {
     clock_.Mark("feature lines");
@@ -922,7 +966,8 @@ void Renderer::Impl::DrawScene(const DrawList& list, bool shadowed, const Eigen:
   glBindVertexArray(0);
 }
 
-void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC) {
+void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X_CW, const Eigen::Matrix4d& T_DC,
+                                  const std::array<int, 4>& box) {
   // once a pixel (multisampling off), into every sample of the scene's colour; no depth
   glBindFramebuffer(GL_FRAMEBUFFER, shade_fbo_);
   glDisable(GL_DEPTH_TEST);
@@ -953,14 +998,10 @@ void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X
   glBindTexture(GL_TEXTURE_2D, ao_);
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
   glBindVertexArray(empty_vao_);
-  // only where the opaque items can be: a pixel shaded costs even when it finds no surface
-  const std::array<int, 4> box = OpaqueWindowBox(list, T_DC * X_CW);
-  if (box[2] > 0 && box[3] > 0) {
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(box[0], box[1], box[2], box[3]);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glDisable(GL_SCISSOR_TEST);
-  }
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(box[0], box[1], box[2], box[3]);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_SCISSOR_TEST);
   glEnable(GL_MULTISAMPLE);
   glEnable(GL_DEPTH_TEST);
 }
@@ -1017,21 +1058,32 @@ bool Renderer::Impl::TranslucentDepthRange(const DrawList& list, const Eigen::Ma
   return true;
 }
 
-void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC) {
+void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Matrix4d& T_DC,
+                                          const std::array<int, 4>& box) {
   const int w = options_.width;
   const int h = options_.height;
   // one depth sample a pixel (the blit takes one of the samples, not an average)
   glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_fbo_);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ao_depth_fbo_);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  // the half-size passes within the box, halved, with margins for what reads around a pixel:
+  // the composite's bilinear tap (1), the blur's 4x4 (2 more), the normal's neighbours
+  const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
+  auto scissor = [&](int margin) {
+    const int x0 = std::clamp(box[0] / 2 - margin, 0, ao_w), y0 = std::clamp(box[1] / 2 - margin, 0, ao_h);
+    const int x1 = std::clamp((box[0] + box[2] + 1) / 2 + margin, 0, ao_w);
+    const int y1 = std::clamp((box[1] + box[3] + 1) / 2 + margin, 0, ao_h);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+  };
+  glEnable(GL_SCISSOR_TEST);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
   glBindVertexArray(empty_vao_);
 
   // occlusion at half size: the camera frame from the depth, the disc's radius in pixels from
   // the projection
-  const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
   glViewport(0, 0, ao_w, ao_h);
+  scissor(4);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_raw_fbo_);
   glUseProgram(ao_program_.id());
   glUniform4f(ao_program_.Uniform("u_projection"), static_cast<GLfloat>(T_DC(0, 0)),
@@ -1047,12 +1099,14 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   glDrawArrays(GL_TRIANGLES, 0, 3);
 
   // the 4x4 depth-aware blur
+  scissor(2);
   glBindFramebuffer(GL_FRAMEBUFFER, ao_fbo_);
   glUseProgram(ao_blur_program_.id());
   glUniform1f(ao_blur_program_.Uniform("u_tolerance_mm"), kAoBlurToleranceMm);
   glActiveTexture(GL_TEXTURE0 + kAoRawUnit);
   glBindTexture(GL_TEXTURE_2D, ao_raw_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDisable(GL_SCISSOR_TEST);
   glViewport(0, 0, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, samples_ > 1 ? msaa_fbo_ : final_fbo_);
 }

@@ -1,3 +1,4 @@
+unfurl_test(cull_order_test cull_order_test.cpp unfurl_render)
 unfurl_test(renderer_gl_test renderer_gl_test.cpp unfurl_render)
 unfurl_test(gl_context_gl_test gl_context_gl_test.cpp unfurl_render)
 unfurl_test(renderer_effects_gl_test renderer_effects_gl_test.cpp unfurl_render unfurl_animate)
