@@ -9,11 +9,9 @@
 
 uniform bool u_multisampled;
 uniform int u_samples;
-uniform sampler2DMS u_normal_ms;    // gbuffer.frag's outputs and the depth, per sample
-uniform sampler2DMS u_material_ms;
+uniform usampler2DMS u_surface_ms;  // gbuffer.frag's packed surface and the depth, per sample
 uniform sampler2DMS u_depth_ms;
-uniform sampler2D u_normal;          // the same, one sample a pixel
-uniform sampler2D u_material;
+uniform usampler2D u_surface;        // the same, one sample a pixel
 uniform sampler2D u_depth;
 
 uniform vec4 u_projection;     // T_DC's (0,0), (1,1), (2,2), (2,3): NDC back to camera frame C
@@ -47,12 +45,12 @@ vec3 WorldPoint(vec2 xy, float depth) {
 }
 
 // the colour of one surface sample, linear light, tone mapped as the forward pass does
-vec3 Shade(vec2 xy, float depth, vec4 normal, vec4 material) {
-  if (normal.w < 0.0) return material.rgb;  // unlit
+vec3 Shade(vec2 xy, float depth, Surface surface) {
+  if (surface.roughness < 0.0) return surface.base_linear;  // unlit
   vec3 p_W = WorldPoint(xy, depth);
   // the pixel's footprint, for the shadow lookup (see KeyLightVisibility)
   float footprint_mm = u_mm_per_px * (u_orthographic ? 1.0 : distance(p_W, u_p_WEye));
-  return ToneMap(ShadeSurface(p_W, normalize(normal.xyz), material.rgb, material.a, normal.w, footprint_mm));
+  return ToneMap(ShadeSurface(p_W, surface.n_W, surface.base_linear, surface.metallic, surface.roughness, footprint_mm));
 }
 
 vec3 Background(float y) {
@@ -61,10 +59,10 @@ vec3 Background(float y) {
 }
 
 // two samples of a surface close enough to shade as one
-bool Alike(vec4 n0, vec4 m0, float d0, vec4 n1, vec4 m1, float d1) {
-  vec4 dm = abs(m1 - m0);
-  return n1.w == n0.w && dot(n0.xyz, n1.xyz) > 0.995 && max(max(dm.r, dm.g), max(dm.b, dm.a)) < 0.004 &&
-         abs(d1 - d0) < 2e-5;
+bool Alike(Surface s0, float d0, Surface s1, float d1) {
+  vec3 dc = abs(s1.base_linear - s0.base_linear);
+  return s1.roughness == s0.roughness && s1.metallic == s0.metallic && dot(s0.n_W, s1.n_W) > 0.995 &&
+         max(max(dc.r, dc.g), dc.b) < 0.004 && abs(d1 - d0) < 2e-5;
 }
 
 void main() {
@@ -73,17 +71,16 @@ void main() {
   if (!u_multisampled) {
     float depth = texelFetch(u_depth, p, 0).r;
     if (depth >= 1.0) discard;
-    color = Shade(gl_FragCoord.xy, depth, texelFetch(u_normal, p, 0), texelFetch(u_material, p, 0));
+    color = Shade(gl_FragCoord.xy, depth, UnpackSurface(texelFetch(u_surface, p, 0)));
   } else {
     float d0 = texelFetch(u_depth_ms, p, 0).r;
-    vec4 n0 = texelFetch(u_normal_ms, p, 0);
-    vec4 m0 = texelFetch(u_material_ms, p, 0);
+    Surface s0 = UnpackSurface(texelFetch(u_surface_ms, p, 0));
     bool any_surface = d0 < 1.0;
     bool alike = any_surface;
     for (int s = 1; s < u_samples; ++s) {
       float d = texelFetch(u_depth_ms, p, s).r;
       any_surface = any_surface || d < 1.0;
-      alike = alike && d < 1.0 && Alike(n0, m0, d0, texelFetch(u_normal_ms, p, s), texelFetch(u_material_ms, p, s), d);
+      alike = alike && d < 1.0 && Alike(s0, d0, UnpackSurface(texelFetch(u_surface_ms, p, s)), d);
     }
     if (!any_surface) discard;
     // a loop, not a branch: llvmpipe runs both sides of a branch that varies across a block of
@@ -96,8 +93,8 @@ void main() {
       float d = texelFetch(u_depth_ms, p, s).r;
       // each at its own position, where its depth was found: at the pixel's centre a sample of a
       // steep face would be put inside the part and shadow itself
-      vec3 shade = Shade(floor(gl_FragCoord.xy) + u_sample_xy[s], min(d, 0.999999), texelFetch(u_normal_ms, p, s),
-                         texelFetch(u_material_ms, p, s));
+      vec3 shade = Shade(floor(gl_FragCoord.xy) + u_sample_xy[s], min(d, 0.999999),
+                         UnpackSurface(texelFetch(u_surface_ms, p, s)));
       color += d < 1.0 ? shade : background;
     }
     color /= float(shaded);

@@ -1,6 +1,5 @@
 // The opaque items' surface, for shaders/deferred.frag to shade once a pixel: the unit normal
-// turned toward the eye and the material. Drawn with GL_FRAMEBUFFER_SRGB, so the base colour is
-// stored sRGB-encoded (8 bits a channel lose nothing visible in the dark) and read back linear.
+// turned toward the eye and the material, packed (PackSurface, shaders/common.glsl).
 
 in vec3 v_n_W;
 in vec3 v_color_linear;
@@ -12,14 +11,13 @@ uniform float u_metallic;
 uniform float u_roughness;
 uniform vec3 u_view_dir_W;     // unit view direction (camera -z) in W
 
-layout(location = 0) out vec4 o_normal;    // n_W, then the roughness (-1: unlit)
-layout(location = 1) out vec4 o_material;  // base colour (linear in, sRGB stored), metallic
+layout(location = 0) out uvec4 o_surface;
 
 void main() {
   // turned toward the viewer on back faces: parts may be open shells; a vertex without a normal
   // faces the eye
   vec3 n_W = -u_view_dir_W;
   if (dot(v_n_W, v_n_W) >= 1e-12) n_W = gl_FrontFacing ? normalize(v_n_W) : -normalize(v_n_W);
-  o_normal = vec4(n_W, u_unlit ? -1.0 : clamp(u_roughness, 0.045, 1.0));
-  o_material = vec4(u_vertex_colors ? v_color_linear : u_base_color_linear, Saturate(u_metallic));
+  o_surface = PackSurface(n_W, u_unlit, clamp(u_roughness, 0.045, 1.0),
+                          u_vertex_colors ? v_color_linear : u_base_color_linear, u_metallic);
 }

@@ -40,8 +40,8 @@ constexpr GLuint kShadowTextureUnit = 0;
 constexpr GLuint kAccumMsUnit = 1, kRevealMsUnit = 2, kAccumUnit = 3, kRevealUnit = 4;
 constexpr GLuint kAoDepthUnit = 5, kAoRawUnit = 6, kAoUnit = 7;
 // the deferred pass's surfaces, multisampled or not (a unit serves one sampler type a program)
-constexpr GLuint kNormalMsUnit = 8, kMaterialMsUnit = 9, kDepthMsUnit = 10;
-constexpr GLuint kNormalUnit = 11, kMaterialUnit = 12, kDepthUnit = 13;
+constexpr GLuint kSurfaceMsUnit = 8, kDepthMsUnit = 10;
+constexpr GLuint kSurfaceUnit = 11, kDepthUnit = 13;
 
 // Ambient occlusion: the radius of the neighbourhood that occludes (world mm: a rib's depth,
 // the gap between a rib root and the hub), how strongly, and the blur's depth tolerance
@@ -377,7 +377,10 @@ struct Renderer::Impl {
   GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
   // the opaque items' surfaces (shaders/gbuffer.frag) at the scene's samples, with its depth; and
   // the scene's colour alone, which the deferred pass draws into while it reads that depth
-  GLuint gbuffer_fbo_ = 0, gbuffer_normal_ = 0, gbuffer_material_ = 0;
+  // the surface is one 64-bit texel a sample, a RGBA16UI view of the OIT accumulation's storage
+  // (it is dead once the opaque items are shaded, and the translucent pass clears it first), so it
+  // costs no memory
+  GLuint gbuffer_fbo_ = 0, gbuffer_surface_ = 0;
   GLuint shade_fbo_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
   GLuint empty_vao_ = 0;
@@ -515,15 +518,20 @@ void Renderer::Impl::CreateFramebuffers() {
 
   // the opaque surfaces: a float normal (and the roughness) and the sRGB-stored material, drawn
   // with the scene's depth; the deferred pass shades them into the scene's colour alone
-  gbuffer_normal_ = RenderTexture(w, h, samples_, GL_RGBA16F);
-  gbuffer_material_ = RenderTexture(w, h, samples_, GL_SRGB8_ALPHA8);
   glGenFramebuffers(1, &gbuffer_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, scene_target, gbuffer_normal_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, scene_target, gbuffer_material_, 0);
+  oit_accum_ = RenderTexture(w, h, samples_, GL_RGBA16F);
+  glGenTextures(1, &gbuffer_surface_);
+  glTextureView(gbuffer_surface_, scene_target, oit_accum_, GL_RGBA16UI, 0, 1, 0, 1);
+  if (samples_ <= 1) {
+    // an integer texture filtered linearly (a new view's default) is incomplete and reads zero
+    glBindTexture(GL_TEXTURE_2D, gbuffer_surface_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, 0);
+  }
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, scene_target, gbuffer_surface_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, scene_target, scene_depth, 0);
-  const GLenum gbuffer_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-  glDrawBuffers(2, gbuffer_buffers);
   check(gbuffer_fbo_, "surface");
   glGenFramebuffers(1, &shade_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, shade_fbo_);
@@ -533,7 +541,6 @@ void Renderer::Impl::CreateFramebuffers() {
   // OIT targets sharing the scene's depth: RGBA16F sums (weights are at most 100 times an
   // opacity, so a few dozen layers stay far inside half floats) and R16F revealage (a product of
   // factors, so float: 8-bit unorm would round after each layer and depend on their order)
-  oit_accum_ = RenderTexture(w, h, samples_, GL_RGBA16F);
   oit_reveal_ = RenderTexture(w, h, samples_, GL_R16F);
   const GLenum oit_target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
   glGenFramebuffers(1, &oit_fbo_);
@@ -628,11 +635,9 @@ void Renderer::Impl::CreatePrograms() {
   glUniform1i(composite_program_.Uniform("u_accum"), static_cast<GLint>(kAccumUnit));
   glUniform1i(composite_program_.Uniform("u_reveal"), static_cast<GLint>(kRevealUnit));
   glUseProgram(deferred_.id());
-  glUniform1i(deferred_.Uniform("u_normal_ms"), static_cast<GLint>(kNormalMsUnit));
-  glUniform1i(deferred_.Uniform("u_material_ms"), static_cast<GLint>(kMaterialMsUnit));
+  glUniform1i(deferred_.Uniform("u_surface_ms"), static_cast<GLint>(kSurfaceMsUnit));
   glUniform1i(deferred_.Uniform("u_depth_ms"), static_cast<GLint>(kDepthMsUnit));
-  glUniform1i(deferred_.Uniform("u_normal"), static_cast<GLint>(kNormalUnit));
-  glUniform1i(deferred_.Uniform("u_material"), static_cast<GLint>(kMaterialUnit));
+  glUniform1i(deferred_.Uniform("u_surface"), static_cast<GLint>(kSurfaceUnit));
   glUniform1i(deferred_.Uniform("u_depth"), static_cast<GLint>(kDepthUnit));
   glUniform1i(deferred_.Uniform("u_ao_map"), static_cast<GLint>(kAoUnit));
   // where the colour buffer's samples lie in a pixel, for the deferred pass to put each where
@@ -987,10 +992,10 @@ void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X
   // T_DC(1, 1) is the NDC y per mm at depth 1 (perspective) or per mm (orthographic)
   glUniform1f(du_.mm_per_px, static_cast<GLfloat>(2.0 / (T_DC(1, 1) * options_.height)));
   const GLenum target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-  const GLuint units[3] = {samples_ > 1 ? kNormalMsUnit : kNormalUnit, samples_ > 1 ? kMaterialMsUnit : kMaterialUnit,
+  const GLuint units[3] = {samples_ > 1 ? kSurfaceMsUnit : kSurfaceUnit, 0,
                            samples_ > 1 ? kDepthMsUnit : kDepthUnit};
-  const GLuint textures[3] = {gbuffer_normal_, gbuffer_material_, samples_ > 1 ? msaa_depth_ : final_depth_};
-  for (int k = 0; k < 3; ++k) {
+  const GLuint textures[3] = {gbuffer_surface_, 0, samples_ > 1 ? msaa_depth_ : final_depth_};
+  for (int k = 0; k < 3; k += 2) {
     glActiveTexture(GL_TEXTURE0 + units[k]);
     glBindTexture(target, textures[k]);
   }
@@ -1233,8 +1238,8 @@ void Renderer::Impl::Release() {
   const GLuint renderbuffers[] = {msaa_color_, final_color_};
   glDeleteRenderbuffers(2, renderbuffers);
   const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_,     ao_depth_,   ao_raw_,
-                             ao_,           msaa_depth_, final_depth_, gbuffer_normal_, gbuffer_material_};
-  glDeleteTextures(10, textures);
+                             ao_,           msaa_depth_, final_depth_, gbuffer_surface_};
+  glDeleteTextures(9, textures);
   glDeleteVertexArrays(1, &empty_vao_);
   clock_.Delete();
 }
