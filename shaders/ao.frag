@@ -6,7 +6,13 @@
 // spiral turns by a fixed 4x4 pattern per pixel, which ao_blur.frag's 4x4 box removes:
 // deterministic, no time seed. Writes (visibility, view depth mm) for the blur.
 
+#ifdef MULTISAMPLED
+uniform sampler2DMS u_depth;   // the scene's window depth 0..1, 1 = nothing drawn: sample 0 read
+#define FULL_SIZE textureSize(u_depth)
+#else
 uniform sampler2D u_depth;     // window depth 0..1 at full resolution, 1 = nothing drawn
+#define FULL_SIZE textureSize(u_depth, 0)
+#endif
 uniform vec4 u_projection;     // T_DC's (0,0), (1,1), (2,2), (2,3): NDC back to camera frame C
 uniform vec2 u_size_px;        // this pass's (half) size; the depth is twice it
 uniform float u_radius_mm;     // world radius of the occluding neighbourhood
@@ -22,7 +28,7 @@ const float kBias = 0.12;  // cosine below which a tap does not occlude: tessell
 
 // the camera-frame point at this pass's pixel p (the full-resolution pixel 2p + (0.5, 0.5))
 vec3 PositionAt(ivec2 p) {
-  ivec2 full = textureSize(u_depth, 0);
+  ivec2 full = FULL_SIZE;
   ivec2 q = clamp(2 * p, ivec2(0), full - 1);
   float depth = texelFetch(u_depth, q, 0).r;
   vec2 ndc = (vec2(q) + 0.5) / vec2(full) * 2.0 - 1.0;

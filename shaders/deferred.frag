@@ -7,12 +7,14 @@
 // resolve would have made of per-sample shading. A pixel with no surface in any sample keeps the
 // background. The ambient occlusion, when on, darkens the result.
 
-uniform bool u_multisampled;
 uniform int u_samples;
+#ifdef MULTISAMPLED
 uniform usampler2DMS u_surface_ms;  // gbuffer.frag's packed surface and the depth, per sample
 uniform sampler2DMS u_depth_ms;
+#else
 uniform usampler2D u_surface;        // the same, one sample a pixel
 uniform sampler2D u_depth;
+#endif
 
 uniform vec4 u_projection;     // T_DC's (0,0), (1,1), (2,2), (2,3): NDC back to camera frame C
 uniform bool u_orthographic;
@@ -68,11 +70,14 @@ bool Alike(Surface s0, float d0, Surface s1, float d1) {
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   vec3 color;
-  if (!u_multisampled) {
+#ifndef MULTISAMPLED
+  {
     float depth = texelFetch(u_depth, p, 0).r;
     if (depth >= 1.0) discard;
     color = Shade(gl_FragCoord.xy, depth, UnpackSurface(texelFetch(u_surface, p, 0)));
-  } else {
+  }
+#else
+  {
     float d0 = texelFetch(u_depth_ms, p, 0).r;
     Surface s0 = UnpackSurface(texelFetch(u_surface_ms, p, 0));
     bool any_surface = d0 < 1.0;
@@ -99,6 +104,7 @@ void main() {
     }
     color /= float(shaded);
   }
+#endif
   if (u_ao) color *= texture(u_ao_map, gl_FragCoord.xy / vec2(2 * textureSize(u_ao_map, 0))).r;
   o_color = vec4(color, 1.0);
 }

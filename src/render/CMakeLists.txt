@@ -16,7 +16,8 @@ set(unfurl_shaders
   shaders/lighting.glsl
   shaders/gbuffer.vert
   shaders/gbuffer.frag
-  shaders/deferred.frag)
+  shaders/deferred.frag
+  shaders/multisampled.glsl)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

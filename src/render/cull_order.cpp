@@ -4,25 +4,13 @@
 #include <algorithm>
 #include <cstring>
 #include <numeric>
-#include <unordered_map>
+#include <array>
 
 namespace unfurl {
 namespace {
 
-// corners joined by the bits of their position
-struct PositionKey {
-  std::uint32_t bits[3];
-  bool operator==(const PositionKey& o) const { return std::memcmp(bits, o.bits, sizeof bits) == 0; }
-};
-struct PositionHash {
-  std::size_t operator()(const PositionKey& k) const {
-    std::uint64_t h = 1469598103934665603ull;
-    for (std::uint32_t b : k.bits) h = (h ^ b) * 1099511628211ull;
-    return static_cast<std::size_t>(h);
-  }
-};
-
-std::size_t Find(std::vector<std::size_t>& parent, std::size_t t) {
+// union-find over triangles, with path halving
+std::uint32_t Find(std::vector<std::uint32_t>& parent, std::uint32_t t) {
   while (parent[t] != t) t = parent[t] = parent[parent[t]];
   return t;
 }
@@ -32,19 +20,28 @@ std::size_t Find(std::vector<std::size_t>& parent, std::size_t t) {
 CullOrder OrderForCulling(const TriangleMesh& mesh) {
   const std::size_t triangles = mesh.indices.size() / 3;
   CullOrder out;
-  // corner ids by position
-  std::unordered_map<PositionKey, std::uint32_t, PositionHash> id_of;
-  id_of.reserve(mesh.positions_mm.size());
+  // corner ids by position: the vertices sorted by their coordinates' bits, equal runs one id
+  // (a sort, not a hash map: a 430k-triangle mesh's search should not cost more memory than it)
   std::vector<std::uint32_t> id(mesh.positions_mm.size());
-  for (std::size_t v = 0; v < mesh.positions_mm.size(); ++v) {
-    PositionKey key;
-    std::memcpy(key.bits, mesh.positions_mm[v].data(), sizeof key.bits);
-    id[v] = id_of.emplace(key, static_cast<std::uint32_t>(id_of.size())).first->second;
+  {
+    std::vector<std::uint32_t> order(mesh.positions_mm.size());
+    std::iota(order.begin(), order.end(), 0u);
+    auto bits = [&mesh](std::uint32_t v) {
+      std::array<std::uint32_t, 3> b;
+      std::memcpy(b.data(), mesh.positions_mm[v].data(), sizeof b);
+      return b;
+    };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return bits(a) < bits(b); });
+    std::uint32_t next = 0;
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      if (k > 0 && bits(order[k]) != bits(order[k - 1])) ++next;
+      id[order[k]] = next;
+    }
   }
   // every directed edge with its triangle, sorted by edge; a triangle with two corners at one
   // position is degenerate
   std::vector<bool> degenerate(triangles, false);
-  struct DirectedEdge {
+  struct __attribute__((packed)) DirectedEdge {  // 12 bytes: 1.3 M of them for 430k triangles
     std::uint64_t key;  // from << 32 | to
     std::uint32_t triangle;
     bool operator<(const DirectedEdge& o) const { return key < o.key || (key == o.key && triangle < o.triangle); }
@@ -63,8 +60,8 @@ CullOrder OrderForCulling(const TriangleMesh& mesh) {
   std::sort(edges.begin(), edges.end());
   // parts: triangles joined through an edge either way; a triangle is on an open edge when its
   // edge is not met exactly once each way
-  std::vector<std::size_t> parent(triangles);
-  std::iota(parent.begin(), parent.end(), std::size_t{0});
+  std::vector<std::uint32_t> parent(triangles);
+  std::iota(parent.begin(), parent.end(), 0u);
   std::vector<bool> open_triangle(triangles, false);
   for (std::size_t i = 0; i < edges.size();) {
     std::size_t end = i + 1;
@@ -88,7 +85,7 @@ CullOrder OrderForCulling(const TriangleMesh& mesh) {
   std::vector<bool> part_open(triangles, false);
   std::vector<double> part_volume(triangles, 0.0);
   for (std::size_t t = 0; t < triangles; ++t) {
-    const std::size_t root = Find(parent, t);
+    const std::uint32_t root = Find(parent, static_cast<std::uint32_t>(t));
     if (degenerate[t]) continue;
     if (open_triangle[t]) part_open[root] = true;
     const Eigen::Vector3d a = mesh.positions_mm[mesh.indices[3 * t]].cast<double>();
@@ -99,7 +96,7 @@ CullOrder OrderForCulling(const TriangleMesh& mesh) {
   // 0: closed outward, 1: closed inward, 2: the rest
   auto group = [&](std::size_t t) {
     if (degenerate[t]) return 2;
-    const std::size_t root = Find(parent, t);
+    const std::uint32_t root = Find(parent, static_cast<std::uint32_t>(t));
     if (part_open[root] || part_volume[root] == 0.0) return 2;
     return part_volume[root] > 0.0 ? 0 : 1;
   };

@@ -278,12 +278,11 @@ struct MeshUniforms {
 
 // shaders/deferred.frag's own uniforms
 struct DeferredUniforms {
-  GLint multisampled = -1, samples = -1, projection = -1, orthographic = -1, R_WC = -1, size_px = -1;
+  GLint samples = -1, projection = -1, orthographic = -1, R_WC = -1, size_px = -1;
   GLint top_linear = -1, bottom_linear = -1, ao = -1, sample_xy = -1, mm_per_px = -1;
   void Find(const ShaderProgram& program) {
     mm_per_px = program.Uniform("u_mm_per_px");
     sample_xy = program.Uniform("u_sample_xy");
-    multisampled = program.Uniform("u_multisampled");
     samples = program.Uniform("u_samples");
     projection = program.Uniform("u_projection");
     orthographic = program.Uniform("u_orthographic");
@@ -388,7 +387,6 @@ struct Renderer::Impl {
   // with its depth buffer (test, no write)
   GLuint oit_fbo_ = 0, oit_accum_ = 0, oit_reveal_ = 0;
   // ambient occlusion: a single-sample copy of depth, the raw occlusion and its blur
-  GLuint ao_depth_fbo_ = 0, ao_depth_ = 0;
   GLuint ao_raw_fbo_ = 0, ao_raw_ = 0;
   GLuint ao_fbo_ = 0, ao_ = 0;
 
@@ -555,13 +553,6 @@ void Renderer::Impl::CreateFramebuffers() {
   // ambient occlusion: depth copied out of the scene's (one sample a pixel), then at half size
   // (a quarter of the pixels to shade: occlusion varies slowly) the raw (occlusion, view depth)
   // and the blurred occlusion, which the composite reads with bilinear filtering
-  ao_depth_ = RenderTexture(w, h, 1, GL_DEPTH_COMPONENT24);
-  glGenFramebuffers(1, &ao_depth_fbo_);
-  glBindFramebuffer(GL_FRAMEBUFFER, ao_depth_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, ao_depth_, 0);
-  glDrawBuffer(GL_NONE);
-  glReadBuffer(GL_NONE);
-  check(ao_depth_fbo_, "occlusion depth");
   const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
   ao_raw_ = RenderTexture(ao_w, ao_h, 1, GL_RG32F);
   glGenFramebuffers(1, &ao_raw_fbo_);
@@ -606,7 +597,12 @@ void Renderer::Impl::CreatePrograms() {
   background_ = ShaderProgram::FromEmbedded("background");
   mesh_ = ShaderProgram::FromEmbedded("mesh", {"shaders/lighting.glsl"});
   gbuffer_ = ShaderProgram::FromEmbedded("gbuffer");
-  deferred_ = ShaderProgram::FullScreen("deferred", {"shaders/lighting.glsl"});
+  // the programs that read the scene's depth and surfaces, compiled for its sample count
+  std::vector<std::string> sampled_includes;
+  if (samples_ > 1) sampled_includes.push_back("shaders/multisampled.glsl");
+  std::vector<std::string> deferred_includes = sampled_includes;
+  deferred_includes.push_back("shaders/lighting.glsl");
+  deferred_ = ShaderProgram::FullScreen("deferred", deferred_includes);
   shadow_ = ShaderProgram::FromEmbedded("shadow");
   line_ = ShaderProgram::FromEmbedded("line");
   line_T_DW_ = line_.Uniform("u_T_DW");
@@ -621,7 +617,7 @@ void Renderer::Impl::CreatePrograms() {
   gu_.Find(gbuffer_);
   deferred_lights_.Find(deferred_);
   du_.Find(deferred_);
-  ao_program_ = ShaderProgram::FullScreen("ao");
+  ao_program_ = ShaderProgram::FullScreen("ao", sampled_includes);
   ao_blur_program_ = ShaderProgram::FullScreen("ao_blur");
   composite_program_ = ShaderProgram::FullScreen("oit_composite");
   // samplers never change unit
@@ -689,36 +685,41 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
   gpu.index_count = static_cast<GLsizei>(m.indices.size());
   gpu.vertex_colors = !m.colors_linear.empty();
   if (gpu.index_count > 0) {
+    glGenVertexArrays(1, &gpu.vao);
+    glBindVertexArray(gpu.vao);
+    // the triangles first, then the vertices, each built, copied to GL and freed before the next,
+    // so that a large mesh's peak holds one of them at a time
+    {
+      // a mesh kept for the run has its closed parts found once, to be drawn culled; a frame's
+      // own (the reflector, a rope) is drawn whole, not worth the search every frame
+      CullOrder order;
+      if (!frame_only) {
+        order = OrderForCulling(m);
+        gpu.outward_count = static_cast<GLsizei>(order.outward_indices);
+        gpu.inward_count = static_cast<GLsizei>(order.inward_indices);
+      }
+      const std::vector<std::uint32_t>& indices = frame_only ? m.indices : order.indices;
+      glGenBuffers(1, &gpu.ibo);
+      glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);  // recorded in the vertex array
+      glBufferStorage(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
+                      indices.data(), 0);
+    }
     // interleaved p_MV, n_M and, if the mesh has them, colours: six or nine floats a vertex,
     // every byte written
     const std::size_t stride = gpu.vertex_colors ? 9 : 6;
-    std::vector<GLfloat> vertices(n * stride);
-    for (std::size_t v = 0; v < n; ++v) {
-      for (int k = 0; k < 3; ++k) {
-        vertices[v * stride + static_cast<std::size_t>(k)] = m.positions_mm[v][k];
-        vertices[v * stride + 3 + static_cast<std::size_t>(k)] = m.normals[v][k];
-        if (gpu.vertex_colors) vertices[v * stride + 6 + static_cast<std::size_t>(k)] = m.colors_linear[v][k];
+    {
+      std::vector<GLfloat> vertices(n * stride);
+      for (std::size_t v = 0; v < n; ++v) {
+        for (int k = 0; k < 3; ++k) {
+          vertices[v * stride + static_cast<std::size_t>(k)] = m.positions_mm[v][k];
+          vertices[v * stride + 3 + static_cast<std::size_t>(k)] = m.normals[v][k];
+          if (gpu.vertex_colors) vertices[v * stride + 6 + static_cast<std::size_t>(k)] = m.colors_linear[v][k];
+        }
       }
+      glGenBuffers(1, &gpu.vbo);
+      glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
+      glBufferStorage(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GLfloat)), vertices.data(), 0);
     }
-    glGenVertexArrays(1, &gpu.vao);
-    glBindVertexArray(gpu.vao);
-    glGenBuffers(1, &gpu.vbo);
-    glBindBuffer(GL_ARRAY_BUFFER, gpu.vbo);
-    glBufferStorage(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(GLfloat)),
-                    vertices.data(), 0);
-    // a mesh kept for the run has its closed parts found once, to be drawn culled; a frame's own
-    // (the reflector, a rope) is drawn whole, not worth the search every frame
-    CullOrder order;
-    if (!frame_only) {
-      order = OrderForCulling(m);
-      gpu.outward_count = static_cast<GLsizei>(order.outward_indices);
-      gpu.inward_count = static_cast<GLsizei>(order.inward_indices);
-    }
-    const std::vector<std::uint32_t>& indices = frame_only ? m.indices : order.indices;
-    glGenBuffers(1, &gpu.ibo);
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu.ibo);  // recorded in the vertex array
-    glBufferStorage(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(indices.size() * sizeof(std::uint32_t)),
-                    indices.data(), 0);
     glBindVertexBuffer(0, gpu.vbo, 0, static_cast<GLsizei>(stride * sizeof(GLfloat)));
     for (GLuint attribute = 0; attribute < (gpu.vertex_colors ? 3u : 2u); ++attribute) {
       glEnableVertexAttribArray(attribute);
@@ -978,7 +979,6 @@ void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_MULTISAMPLE);
   glUseProgram(deferred_.id());
-  glUniform1i(du_.multisampled, samples_ > 1 ? 1 : 0);
   glUniform1i(du_.samples, samples_);
   glUniform4f(du_.projection, static_cast<GLfloat>(T_DC(0, 0)), static_cast<GLfloat>(T_DC(1, 1)),
               static_cast<GLfloat>(T_DC(2, 2)), static_cast<GLfloat>(T_DC(2, 3)));
@@ -1067,10 +1067,8 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
                                           const std::array<int, 4>& box) {
   const int w = options_.width;
   const int h = options_.height;
-  // one depth sample a pixel (the blit takes one of the samples, not an average)
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, gbuffer_fbo_);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, ao_depth_fbo_);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+  // the scene's depth read where it is (sample 0 of each pixel when multisampled): no copy, and
+  // so no wait here for the surfaces to be drawn before the passes after them are issued
   // the half-size passes within the box, halved, with margins for what reads around a pixel:
   // the composite's bilinear tap (1), the blur's 4x4 (2 more), the normal's neighbours
   const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
@@ -1100,7 +1098,7 @@ void Renderer::Impl::DrawAmbientOcclusion(const Camera& camera, const Eigen::Mat
   glUniform1i(ao_program_.Uniform("u_orthographic"), camera.orthographic ? 1 : 0);
   glUniform1f(ao_program_.Uniform("u_strength"), kAoStrength);
   glActiveTexture(GL_TEXTURE0 + kAoDepthUnit);
-  glBindTexture(GL_TEXTURE_2D, ao_depth_);
+  glBindTexture(samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, samples_ > 1 ? msaa_depth_ : final_depth_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
 
   // the 4x4 depth-aware blur
@@ -1232,14 +1230,12 @@ void Renderer::Impl::Release() {
   composite_program_ = ShaderProgram();
   gbuffer_ = ShaderProgram();
   deferred_ = ShaderProgram();
-  const GLuint framebuffers[] = {msaa_fbo_,     final_fbo_,  shadow_fbo_, oit_fbo_,    ao_depth_fbo_,
-                                 ao_raw_fbo_,   ao_fbo_,     gbuffer_fbo_, shade_fbo_};
-  glDeleteFramebuffers(9, framebuffers);
+  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_, oit_fbo_, ao_raw_fbo_, ao_fbo_, gbuffer_fbo_, shade_fbo_};
+  glDeleteFramebuffers(8, framebuffers);
   const GLuint renderbuffers[] = {msaa_color_, final_color_};
   glDeleteRenderbuffers(2, renderbuffers);
-  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_,     ao_depth_,   ao_raw_,
-                             ao_,           msaa_depth_, final_depth_, gbuffer_surface_};
-  glDeleteTextures(9, textures);
+  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_, ao_raw_, ao_, msaa_depth_, final_depth_, gbuffer_surface_};
+  glDeleteTextures(8, textures);
   glDeleteVertexArrays(1, &empty_vao_);
   clock_.Delete();
 }
