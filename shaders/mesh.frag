@@ -85,9 +85,19 @@ float KnitOpacity(float opacity) {
   float hole_opacity = max(0.0, (opacity - kKnitCoverage * wire_opacity) / (1.0 - kKnitCoverage));
   float coverage = kKnitCoverage;  // the mean, where a plane's pattern has faded out
   vec3 c = vec3(kKnitCoverage);
-  if (b.x * (1.0 - fade.x) > 0.0) c.x = mix(KnitWire(p.yz, fw.x), kKnitCoverage, fade.x);
-  if (b.y * (1.0 - fade.y) > 0.0) c.y = mix(KnitWire(p.xz, fw.y), kKnitCoverage, fade.y);
-  if (b.z * (1.0 - fade.z) > 0.0) c.z = mix(KnitWire(p.xy, fw.z), kKnitCoverage, fade.z);
+  // the projections whose pattern still shows, listed, then drawn in a loop: llvmpipe runs both
+  // sides of a branch that varies across a block of pixels, but leaves a loop when no pixel of the
+  // block goes on, so where the weave has faded out (any view of the whole dish) no wire is traced
+  ivec3 shows = ivec3(0);
+  int count = 0;
+  for (int k = 0; k < 3; ++k) {
+    if (b[k] * (1.0 - fade[k]) > 0.0) shows[count++] = k;
+  }
+  for (int i = 0; i < count; ++i) {
+    int k = shows[i];
+    vec2 uv = k == 0 ? p.yz : (k == 1 ? p.xz : p.xy);
+    c[k] = mix(KnitWire(uv, fw[k]), kKnitCoverage, fade[k]);
+  }
   coverage = dot(b, c);
   return mix(hole_opacity, wire_opacity, coverage);
 }

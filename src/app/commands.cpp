@@ -130,6 +130,7 @@ RenderOptions ReadRenderOptions(const SceneDesc& scene, const ParsedArgs& parsed
   options.msaa = scene.render.msaa.value;
   if (parsed.Has("--size")) ParseSize("--size", parsed.Get("--size"), &options.width, &options.height);
   if (parsed.Has("--msaa")) options.msaa = ParseMsaa("--msaa", parsed.Get("--msaa"));
+  options.fxaa = parsed.Has("--fxaa");
   if (parsed.Has("--gl")) {
     const std::optional<GlBackend> backend = ParseGlBackend(parsed.Get("--gl"));
     if (!backend) throw InputError("--gl " + parsed.Get("--gl") + ": must be osmesa or egl");
@@ -355,7 +356,7 @@ void PrintStats(const StageTimes& gl, const FramePipeline::Times& writer, int fr
 const char kRenderHelp[] =
     "usage: unfurl render [SCENE] [--out DIR] [--size WxH] [--frames N | A:B] [--fps F] [--shard K/N]\n"
     "                     [--resume] [--quiet] [--video mp4|gif|none] [--view NAME] [--msaa S]\n"
-    "                     [--png-level L] [--deviation] [--stats] [--gl osmesa|egl]\n"
+    "                     [--fxaa] [--png-level L] [--deviation] [--stats] [--gl osmesa|egl]\n"
     "\n"
     "Solves the scene's mechanism over its drive and writes, under DIR (default out/<scene name>/):\n"
     "  frames/<view>_NNNNN.png          N frames evenly spaced in time, stowed to deployed\n"
@@ -373,6 +374,8 @@ const char kRenderHelp[] =
     "prints to stderr, after the run, the wall time of each stage summed over the frames, their\n"
     "shares, frames per second and the peak memory. --gl egl renders through EGL instead of OSMesa (Mesa >= 25.1 has no OSMesa; EGL\n"
     "also reaches a GPU). --fps F: as many frames as the timeline holds at F, and the video's rate.\n"
+    "--fxaa smooths edges after the samples are resolved (fast approximate anti-aliasing): with\n"
+    "--msaa 1, about the speed of one sample and smoother edges, if softer ones than --msaa 4.\n"
     "--quiet says nothing when the run succeeds: no progress, no summary (warnings and errors\n"
     "still go to stderr, a failing --compare figure to stdout).\n"
     "Long renders: progress on stderr; Ctrl-C stops with every written frame whole,\n"
@@ -650,6 +653,7 @@ int RunRender(const std::vector<std::string>& args) {
                                        {"--video", true, ""},
                                        {"--view", true, ""},
                                        {"--msaa", true, ""},
+                                       {"--fxaa", false, ""},
                                        {"--png-level", true, ""},
                                        {"--deviation", false, ""},
                                        {"--stats", false, ""},
@@ -735,6 +739,7 @@ int RunRender(const std::vector<std::string>& args) {
                                                              {"renderer", JsonString(renderer.Description())},
                                                              {"size", JsonString(size_text)},
                                                              {"msaa", std::to_string(renderer.Samples())},
+                                                             {"fxaa", options.fxaa ? "true" : "false"},
                                                              {"png_level", std::to_string(png.compression_level)},
                                                              {"deviation", animation.color_by_deviation() ? "true" : "false"},
                                                              {"frames", std::to_string(frames)},
@@ -994,7 +999,7 @@ int RunRender(const std::vector<std::string>& args) {
 int RunStill(const std::vector<std::string>& args) {
   static const char kHelp[] =
       "usage: unfurl still SCENE (--at FRACTION [--view NAME] | --figure NAME) [--size WxH] [--msaa S]\n"
-      "                    [--png-level L] [--deviation] [--gl osmesa|egl] -o FILE.png\n"
+      "                    [--fxaa] [--png-level L] [--deviation] [--gl osmesa|egl] -o FILE.png\n"
       "\n"
       "Renders one picture at deployment FRACTION in [0, 1] (0 stowed, 0.5 halfway in time,\n"
       "1 deployed) from the scene's first view, or the one --view names; a [[composite]]'s name\n"
@@ -1009,6 +1014,7 @@ int RunStill(const std::vector<std::string>& args) {
                                        {"--view", true, ""},
                                        {"--size", true, ""},
                                        {"--msaa", true, ""},
+                                       {"--fxaa", false, ""},
                                        {"--png-level", true, ""},
                                        {"--deviation", false, ""},
                                        {"--gl", true, ""},
@@ -1338,9 +1344,9 @@ int RunAssemble(const std::vector<std::string>& args) {
   // one render: the same scene, settings and renderer in every part
   const Manifest& first = parts.front().manifest;
   // (the inputs a manifest of an older unfurl did not record are compared where recorded)
-  const std::vector<std::string> optional_keys = {"mesh_sha256", "png_level", "deviation", "video", "views"};
+  const std::vector<std::string> optional_keys = {"mesh_sha256", "png_level", "deviation", "video", "views", "fxaa"};
   for (const std::string key : {"unfurl", "scene_sha256", "renderer", "size", "msaa", "frames", "fps", "mesh_sha256",
-                                "png_level", "deviation", "video", "views"}) {
+                                "png_level", "deviation", "video", "views", "fxaa"}) {
     const bool optional = std::find(optional_keys.begin(), optional_keys.end(), key) != optional_keys.end();
     if (first.Field(key).empty() && !optional) {
       throw InputError(SourceLoc{(fs::path(parts.front().dir) / "manifest.json").string(), 0, 0},

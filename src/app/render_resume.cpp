@@ -11,7 +11,7 @@ namespace unfurl {
 
 namespace fs = std::filesystem;
 
-const char* const kResumeKeys[] = {"unfurl", "scene_sha256", "mesh_sha256", "renderer", "size",  "msaa",
+const char* const kResumeKeys[] = {"unfurl", "scene_sha256", "mesh_sha256", "renderer", "size",  "msaa", "fxaa",
                                    "png_level", "deviation", "frames",    "fps",      "video", "views",
                                    nullptr};
 

@@ -17,7 +17,8 @@ set(unfurl_shaders
   shaders/gbuffer.vert
   shaders/gbuffer.frag
   shaders/deferred.frag
-  shaders/multisampled.glsl)
+  shaders/multisampled.glsl
+  shaders/fxaa.frag)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

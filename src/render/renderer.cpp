@@ -42,6 +42,7 @@ constexpr GLuint kAoDepthUnit = 5, kAoRawUnit = 6, kAoUnit = 7;
 // the deferred pass's surfaces, multisampled or not (a unit serves one sampler type a program)
 constexpr GLuint kSurfaceMsUnit = 8, kDepthMsUnit = 10;
 constexpr GLuint kSurfaceUnit = 11, kDepthUnit = 13;
+constexpr GLuint kFxaaUnit = 14;  // the FXAA pass's picture
 
 // Ambient occlusion: the radius of the neighbourhood that occludes (world mm: a rib's depth,
 // the gap between a rib root and the hub), how strongly, and the blur's depth tolerance
@@ -373,7 +374,10 @@ struct Renderer::Impl {
   // the scene's colour and depth: msaa_* when samples_ > 1, else final_*; the depth is a texture,
   // read by the deferred pass
   GLuint msaa_fbo_ = 0, msaa_color_ = 0, msaa_depth_ = 0;  // only when samples_ > 1
-  GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;
+  GLuint final_fbo_ = 0, final_color_ = 0, final_depth_ = 0;  // final_color_ a texture
+  // --fxaa: final_color_'s bytes as they are stored (an RGBA8 view: no sRGB decode), read by the
+  // FXAA pass into fxaa_color_, which is then read back
+  GLuint final_bytes_ = 0, fxaa_fbo_ = 0, fxaa_color_ = 0;
   // the opaque items' surfaces (shaders/gbuffer.frag) at the scene's samples, with its depth; and
   // the scene's colour alone, which the deferred pass draws into while it reads that depth
   // the surface is one 64-bit texel a sample, a RGBA16UI view of the OIT accumulation's storage
@@ -395,7 +399,7 @@ struct Renderer::Impl {
   ShaderProgram gbuffer_;   // the opaque items' surfaces
   ShaderProgram deferred_;  // and their shading
   ShaderProgram shadow_;
-  ShaderProgram ao_program_, ao_blur_program_, composite_program_;
+  ShaderProgram ao_program_, ao_blur_program_, composite_program_, fxaa_;
   GLint bg_top_ = -1, bg_bottom_ = -1, bg_height_ = -1;
   GLint shadow_X_WM_ = -1, shadow_T_SW_ = -1;
   MeshUniforms mu_, gu_;  // mesh_'s and gbuffer_'s
@@ -487,10 +491,10 @@ void Renderer::Impl::CreateFramebuffers() {
   };
 
   // the single-sample target: drawn into directly without MSAA, else the resolve destination
-  make_renderbuffer(&final_color_, 1, GL_SRGB8_ALPHA8);
+  final_color_ = RenderTexture(w, h, 1, GL_SRGB8_ALPHA8);
   glGenFramebuffers(1, &final_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, final_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, final_color_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, final_color_, 0);
   if (wanted <= 1) {
     final_depth_ = RenderTexture(w, h, 1, GL_DEPTH_COMPONENT24);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, final_depth_, 0);
@@ -533,7 +537,11 @@ void Renderer::Impl::CreateFramebuffers() {
   check(gbuffer_fbo_, "surface");
   glGenFramebuffers(1, &shade_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, shade_fbo_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scene_color);
+  if (samples_ > 1) {
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, scene_color);
+  } else {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, scene_color, 0);
+  }
   check(shade_fbo_, "shading");
 
   // OIT targets sharing the scene's depth: RGBA16F sums (weights are at most 100 times an
@@ -588,6 +596,23 @@ void Renderer::Impl::CreateFramebuffers() {
   check(shadow_fbo_, "shadow");
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 
+  if (options_.fxaa) {
+    glGenTextures(1, &final_bytes_);
+    glTextureView(final_bytes_, GL_TEXTURE_2D, final_color_, GL_RGBA8, 0, 1, 0, 1);
+    glBindTexture(GL_TEXTURE_2D, final_bytes_);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    fxaa_color_ = RenderTexture(w, h, 1, GL_RGBA8);
+    glGenFramebuffers(1, &fxaa_fbo_);
+    glBindFramebuffer(GL_FRAMEBUFFER, fxaa_fbo_);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, fxaa_color_, 0);
+    check(fxaa_fbo_, "anti-aliasing");
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }
+
   // core profile draws need a bound vertex array, even the full-screen triangle's
   glGenVertexArrays(1, &empty_vao_);
   readback_.assign(static_cast<std::size_t>(w) * h * 4, 0);
@@ -618,6 +643,11 @@ void Renderer::Impl::CreatePrograms() {
   deferred_lights_.Find(deferred_);
   du_.Find(deferred_);
   ao_program_ = ShaderProgram::FullScreen("ao", sampled_includes);
+  if (options_.fxaa) {
+    fxaa_ = ShaderProgram::FullScreen("fxaa");
+    glUseProgram(fxaa_.id());
+    glUniform1i(fxaa_.Uniform("u_color"), static_cast<GLint>(kFxaaUnit));
+  }
   ao_blur_program_ = ShaderProgram::FullScreen("ao_blur");
   composite_program_ = ShaderProgram::FullScreen("oit_composite");
   // samplers never change unit
@@ -1232,8 +1262,11 @@ void Renderer::Impl::Release() {
   deferred_ = ShaderProgram();
   const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_, oit_fbo_, ao_raw_fbo_, ao_fbo_, gbuffer_fbo_, shade_fbo_};
   glDeleteFramebuffers(8, framebuffers);
-  const GLuint renderbuffers[] = {msaa_color_, final_color_};
-  glDeleteRenderbuffers(2, renderbuffers);
+  fxaa_ = ShaderProgram();
+  glDeleteRenderbuffers(1, &msaa_color_);
+  glDeleteFramebuffers(1, &fxaa_fbo_);
+  const GLuint fxaa_textures[] = {final_color_, final_bytes_, fxaa_color_};
+  glDeleteTextures(3, fxaa_textures);
   const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_, ao_raw_, ao_, msaa_depth_, final_depth_, gbuffer_surface_};
   glDeleteTextures(8, textures);
   glDeleteVertexArrays(1, &empty_vao_);
@@ -1326,6 +1359,25 @@ void Renderer::Render(const DrawList& list, Image* image) {
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, im.final_fbo_);
     glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   }
+  // --fxaa: the picture's bytes through the FXAA pass (in sRGB, as stored: no decode, no encode)
+  GLuint read_fbo = im.final_fbo_;
+  if (im.options_.fxaa) {
+    im.clock_.Mark("FXAA");
+    glDisable(GL_FRAMEBUFFER_SRGB);
+    glBindFramebuffer(GL_FRAMEBUFFER, im.fxaa_fbo_);
+    glViewport(0, 0, w, h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_BLEND);
+    glUseProgram(im.fxaa_.id());
+    glActiveTexture(GL_TEXTURE0 + kFxaaUnit);
+    glBindTexture(GL_TEXTURE_2D, im.final_bytes_);
+    glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+    glBindVertexArray(im.empty_vao_);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
+    glEnable(GL_DEPTH_TEST);
+    read_fbo = im.fxaa_fbo_;
+  }
   // read the stored sRGB bytes as they are (no decode on the way out); the draw is timed to its
   // end (glFinish changes no pixel), the read-back from there
   im.clock_.Stop();
@@ -1333,7 +1385,7 @@ void Renderer::Render(const DrawList& list, Image* image) {
   im.clock_.Read(&im.last_times_.passes);
   const std::chrono::steady_clock::time_point drawn = std::chrono::steady_clock::now();
   glDisable(GL_FRAMEBUFFER_SRGB);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, im.final_fbo_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, read_fbo);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   if (image->width != w || image->height != h || image->rgba.size() != static_cast<std::size_t>(w) * h * 4) {
     *image = Image(w, h);

@@ -37,6 +37,9 @@ struct RenderOptions {
   int height = 540;
   int msaa = 4;  // 1 = no multisampling; clamped to GL_MAX_SAMPLES
   GlBackend backend = GlBackend::kOsMesa;  // the library that makes the context (--gl)
+  // after the samples are resolved, fast approximate anti-aliasing (shaders/fxaa.frag) over the
+  // picture (--fxaa): a cheaper smoothing of edges than more samples
+  bool fxaa = false;
 };
 
 class Renderer {

@@ -147,6 +147,7 @@ TEST(OutputFolderCliTest, ResumeRefusesADifferentRenderSayingWhatDiffers) {
   const std::string manifest = ReadText(out / "manifest.json");
   EXPECT_NE(manifest.find("\"png_level\": 1,"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"deviation\": false,"), std::string::npos) << manifest;
+  EXPECT_NE(manifest.find("\"fxaa\": false,"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"views\": [\"iso\"],"), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"status\": \"stopped\","), std::string::npos) << manifest;
   EXPECT_NE(manifest.find("\"mesh_sha256\": {\"" + (dir / "assets/base_plate.glb").string() + "\": \"" +
@@ -159,6 +160,7 @@ TEST(OutputFolderCliTest, ResumeRefusesADifferentRenderSayingWhatDiffers) {
       {" --deviation", "deviation was false, now true"},
       {" --view review", "views was [\"iso\"], now [\"review\"]"},
       {" --msaa 4", "msaa was 1, now 4"},  // the samples drawn: llvmpipe draws 2 as 4
+      {" --fxaa", "fxaa was false, now true"},
   };
   for (const auto& [option, what] : refused) {
     r = RunUnfurl(render + " --resume" + option);

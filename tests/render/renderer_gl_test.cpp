@@ -223,6 +223,72 @@ TEST_F(RendererTest, VertexColoursReplaceTheBaseColour) {
   }
 }
 
+// An unlit opaque item shows its base colour as it is, through the deferred pass's packed surface
+// (colour stored square-root encoded in 8 bits): dark, middle and bright colours, per vertex and
+// per material, at 1 and 4 samples, each within one sRGB step of the exact encoding.
+TEST_F(RendererTest, UnlitOpaqueColoursSurviveTheSurfacePacking) {
+  for (const int msaa : {1, 4}) {
+    for (const float v : {0.001f, 0.02f, 0.18f, 0.5f, 0.97f}) {
+      for (const bool per_vertex : {false, true}) {
+        const Eigen::Vector3f colour(v, 0.5f * v, 1.0f - v);
+        TriangleMesh mesh = cube_;
+        DrawList list = list_;
+        list.ambient_occlusion = false;
+        list.items[0].material.unlit = true;
+        if (per_vertex) {
+          mesh.colors_linear.assign(mesh.positions_mm.size(), colour);
+          list.items[0].mesh = &mesh;
+        } else {
+          list.items[0].material.base_color_linear = colour;
+        }
+        const Image image = Render(list, msaa);
+        const std::uint8_t* p = image.Pixel(kW / 2, kH / 2);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_NEAR(int{p[k]}, SrgbByte(colour[k]), 1) << "msaa " << msaa << ", " << v << ", channel " << k
+                                                         << (per_vertex ? ", per vertex" : "");
+        }
+      }
+    }
+  }
+}
+
+// FXAA (--fxaa) smooths the cube's silhouette at one sample a pixel and leaves the rest alone: the
+// faces' middles and the background are the same bytes as without it, the edge gets pixels
+// between the two sides it did not have, every pixel stays within its 3x3 neighbourhood's range,
+// and it is deterministic.
+TEST_F(RendererTest, FxaaSmoothsEdgesAndLeavesFlatAreasAlone) {
+  const Image plain = Render(list_, 1);
+  RenderOptions options{kW, kH, 1};
+  options.fxaa = true;
+  Renderer renderer(options);
+  const Image smoothed = renderer.Render(list_);
+  EXPECT_EQ(renderer.Render(list_).rgba, smoothed.rgba);
+  int changed = 0;
+  for (int y = 1; y + 1 < kH; ++y) {
+    for (int x = 1; x + 1 < kW; ++x) {
+      int low = 255, high = 0;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const int l = static_cast<int>(Luma(plain.Pixel(x + dx, y + dy)));
+          low = std::min(low, l);
+          high = std::max(high, l);
+        }
+      }
+      const int change = MaxChannelDifference(plain.Pixel(x, y), smoothed.Pixel(x, y));
+      if (change > 2) ++changed;
+      // a flat neighbourhood (the gradient's rows differ by a step at most) is left as it is
+      if (high - low <= 2) {
+        EXPECT_EQ(change, 0) << x << "," << y;
+      }
+      const float l = Luma(smoothed.Pixel(x, y));
+      EXPECT_GE(l, low - 2.0f) << x << "," << y;
+      EXPECT_LE(l, high + 2.0f) << x << "," << y;
+    }
+  }
+  EXPECT_GT(changed, 10);            // the silhouette was smoothed
+  EXPECT_LT(changed, kW * kH / 4);   // the faces and background were not
+}
+
 // A translucent item blends over what is behind it, premultiplied: half-opaque white over the
 // background lands between the two, and it casts no shadow on what is under it.
 TEST_F(RendererTest, TranslucentItemsBlendOverTheBackground) {
