@@ -1,6 +1,12 @@
-// The renderer: a shadow pass for the key light, then the background gradient and the meshes into
-// a multisampled sRGB framebuffer (screen-space ambient occlusion over the opaque ones, weighted
-// blended OIT for the translucent ones), resolved and read back top to bottom.
+// The renderer: a shadow pass for the key light; the background gradient into a multisampled sRGB
+// framebuffer; the opaque meshes' surfaces (normal and material, packed) at every sample, then
+// screen-space ambient occlusion from their depth and one full-screen deferred pass that shades
+// each pixel once (each sample where its samples differ); feature lines; the translucent meshes
+// shaded forward into weighted blended OIT and composited; the samples resolved, FXAA when asked,
+// and the picture read back top to bottom. Closed parts are drawn with back faces culled.
+// llvmpipe (the target) runs both sides of a branch that varies across a block of pixels, so the
+// shaders put optional work in loops, which it leaves early, and full-screen passes are scissored
+// to where the items can be.
 #include "render/renderer.h"
 
 #include <malloc.h>
