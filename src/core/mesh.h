@@ -4,13 +4,36 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <atomic>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace unfurl {
 
+// An identity for what caches derive from a mesh (the renderer's copy on the GPU, its edges):
+// unique to each mesh object, and new for a copy or an assignment (the mesh may differ then), so
+// that a mesh freed and another made at the same address are never taken for each other.
+class MeshIdentity {
+ public:
+  MeshIdentity() : value_(Next()) {}
+  MeshIdentity(const MeshIdentity&) : value_(Next()) {}
+  MeshIdentity& operator=(const MeshIdentity&) {
+    value_ = Next();
+    return *this;
+  }
+  std::uint64_t value() const { return value_; }
+
+ private:
+  static std::uint64_t Next() {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+  }
+  std::uint64_t value_;
+};
+
 struct TriangleMesh {
+  MeshIdentity identity;  // not part of the geometry: see MeshIdentity
   std::string name;
   std::vector<Eigen::Vector3f> positions_mm;  // p_MV, one per vertex
   std::vector<Eigen::Vector3f> normals;       // n_M, one per vertex, unit length

@@ -141,6 +141,7 @@ Eigen::Matrix4d ClipFromCamera(const Camera& camera, double aspect) {
 }
 
 struct GpuMesh {
+  std::uint64_t identity = 0;  // the TriangleMesh's, whose address keys it (MeshIdentity)
   GLuint vao = 0;
   GLuint vbo = 0;
   GLuint ibo = 0;
@@ -692,7 +693,13 @@ void Renderer::Impl::CreatePrograms() {
 
 const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
   const auto found = meshes_.find(&m);
-  if (found != meshes_.end()) return found->second;
+  if (found != meshes_.end()) {
+    if (found->second.identity == m.identity.value()) return found->second;
+    // another mesh where a freed one was: the old copy goes
+    Delete(found->second);
+    meshes_.erase(found);
+    edges_.erase(&m);
+  }
 
   // a bad mesh would make llvmpipe read out of bounds: refuse it here, naming it
   const std::size_t n = m.positions_mm.size();
@@ -716,6 +723,7 @@ const GpuMesh& Renderer::Impl::Upload(const TriangleMesh& m, bool frame_only) {
   }
 
   GpuMesh gpu;
+  gpu.identity = m.identity.value();
   gpu.frame_only = frame_only;
   gpu.bounds_M = m.Bounds();
   gpu.index_count = static_cast<GLsizei>(m.indices.size());

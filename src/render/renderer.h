@@ -52,8 +52,9 @@ class Renderer {
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
-  // Draws one frame and reads it back, rows top to bottom. Meshes are keyed by address: a mesh
-  // must not change while the renderer lives, unless the item holds it as its frame_mesh, which is
+  // Draws one frame and reads it back, rows top to bottom. Meshes are kept on the GPU by address
+  // and MeshIdentity (another mesh made where a freed one was is uploaded anew): a mesh must not
+  // change in place while the renderer lives, unless the item holds it as its frame_mesh, which is
   // uploaded for this frame alone. Deterministic for the same inputs. Precondition: at most 8
   // lights (shaders/mesh.frag's kMaxLights), none of zero direction (else InternalError: a bug of
   // the caller). A camera it cannot use is a bug (InternalError): animate's

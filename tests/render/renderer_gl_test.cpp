@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 #include "core/error.h"
@@ -197,6 +198,27 @@ TEST_F(RendererTest, FrameMeshesAreUploadedForTheirFrameOnly) {
   }
   // and persistent meshes stay as they were uploaded alongside
   EXPECT_EQ(renderer.Render(list_).rgba, Render(list_).rgba);
+}
+
+// A mesh freed and another made at the same address is drawn as itself, not as the first one's
+// copy on the GPU (the renderer's cache is keyed by address and checked by MeshIdentity).
+TEST_F(RendererTest, AnotherMeshAtAFreedMeshsAddressIsDrawnAsItself) {
+  std::optional<TriangleMesh> slot;
+  slot.emplace(Cube(100.0f));
+  const TriangleMesh* first = &*slot;
+  DrawList list = list_;
+  list.items[0].mesh = first;
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  const Image big = renderer.Render(list);
+  slot.reset();
+  slot.emplace(Cube(40.0f));
+  ASSERT_EQ(&*slot, first);  // the same address
+  const Image small = renderer.Render(list);
+  DrawList fresh = list_;
+  const TriangleMesh small_cube = Cube(40.0f);
+  fresh.items[0].mesh = &small_cube;
+  EXPECT_EQ(small.rgba, Render(fresh, 1).rgba);
+  EXPECT_NE(small.rgba, big.rgba);
 }
 
 // Per-vertex colours replace the material's base colour: a cube coloured red per vertex renders
