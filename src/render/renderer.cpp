@@ -189,40 +189,85 @@ struct MeshEdges {
 
 constexpr double kCreaseDeg = 30.0;  // faces meeting at more than this draw their edge
 
-MeshEdges FindEdges(const TriangleMesh& m) {
+// Which corners and faces a mesh's edges join: what FindEdges searches for (corners joined by
+// exact position, the faces on each edge), kept apart from the positions so that a frame's own
+// mesh, rebuilt every frame with the same triangles (a rope, the gores coloured by deviation),
+// is searched once.
+struct EdgeTopology {
+  struct Edge {
+    std::uint32_t a = 0, b = 0;           // a vertex at each end
+    std::int64_t face1 = -1, face2 = -1;  // the faces on it; face2 -1 unless exactly two
+    bool shared_by_more = false;          // more than two faces: always drawn
+  };
+  std::vector<Edge> edges;
+};
+
+EdgeTopology FindEdgeTopology(const TriangleMesh& m) {
   // corners joined by exact position, then each edge's faces
   std::map<std::array<float, 3>, std::uint32_t> id_of;
   std::vector<std::uint32_t> id(m.positions_mm.size());
+  std::vector<std::uint32_t> vertex_of;  // a vertex for each joined corner
   for (std::size_t v = 0; v < m.positions_mm.size(); ++v) {
     const Eigen::Vector3f& p = m.positions_mm[v];
-    id[v] = id_of.emplace(std::array<float, 3>{p.x(), p.y(), p.z()}, static_cast<std::uint32_t>(id_of.size())).first->second;
+    const auto [at, added] = id_of.emplace(std::array<float, 3>{p.x(), p.y(), p.z()}, static_cast<std::uint32_t>(id_of.size()));
+    if (added) vertex_of.push_back(static_cast<std::uint32_t>(v));
+    id[v] = at->second;
   }
   std::map<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::size_t>> faces_of;
-  std::vector<Eigen::Vector3f> normal(m.indices.size() / 3);
-  for (std::size_t t = 0; t < normal.size(); ++t) {
+  for (std::size_t t = 0; t < m.indices.size() / 3; ++t) {
     const std::uint32_t i[3] = {m.indices[3 * t], m.indices[3 * t + 1], m.indices[3 * t + 2]};
-    normal[t] = (m.positions_mm[i[1]] - m.positions_mm[i[0]]).cross(m.positions_mm[i[2]] - m.positions_mm[i[0]]);
-    if (normal[t].norm() < 1e-12f) continue;  // a degenerate face has no side
-    normal[t].normalize();
+    const Eigen::Vector3f n = (m.positions_mm[i[1]] - m.positions_mm[i[0]]).cross(m.positions_mm[i[2]] - m.positions_mm[i[0]]);
+    if (n.norm() < 1e-12f) continue;  // a degenerate face has no side
     for (int k = 0; k < 3; ++k) {
       const std::uint32_t a = id[i[k]], b = id[i[(k + 1) % 3]];
       faces_of[{std::min(a, b), std::max(a, b)}].push_back(t);
     }
   }
-  std::vector<Eigen::Vector3f> position(id_of.size());
-  for (std::size_t v = 0; v < m.positions_mm.size(); ++v) position[id[v]] = m.positions_mm[v];
-  const float cos_crease = static_cast<float>(std::cos(kCreaseDeg * M_PI / 180.0));
-  MeshEdges out;
+  EdgeTopology out;
+  out.edges.reserve(faces_of.size());
   for (const auto& [key, faces] : faces_of) {
-    MeshEdges::Edge e;
-    e.a = position[key.first];
-    e.b = position[key.second];
-    e.n1 = normal[faces[0]];
-    e.n2 = faces.size() == 2 ? normal[faces[1]] : Eigen::Vector3f::Zero();
-    e.always = faces.size() != 2 || e.n1.dot(e.n2) < cos_crease;
+    EdgeTopology::Edge e;
+    e.a = vertex_of[key.first];
+    e.b = vertex_of[key.second];
+    e.face1 = static_cast<std::int64_t>(faces[0]);
+    if (faces.size() == 2) e.face2 = static_cast<std::int64_t>(faces[1]);
+    e.shared_by_more = faces.size() > 2;
     out.edges.push_back(e);
   }
   return out;
+}
+
+// the edges of `m` as it is now, on the joins `topology` found (FindEdgeTopology of a mesh with
+// the same triangles)
+MeshEdges EdgesOf(const TriangleMesh& m, const EdgeTopology& topology) {
+  auto face_normal = [&m](std::int64_t t) {
+    const std::size_t k = static_cast<std::size_t>(3 * t);
+    const Eigen::Vector3f& p0 = m.positions_mm[m.indices[k]];
+    const Eigen::Vector3f n = (m.positions_mm[m.indices[k + 1]] - p0).cross(m.positions_mm[m.indices[k + 2]] - p0);
+    return n.norm() < 1e-12f ? Eigen::Vector3f::Zero().eval() : n.normalized().eval();
+  };
+  const float cos_crease = static_cast<float>(std::cos(kCreaseDeg * M_PI / 180.0));
+  MeshEdges out;
+  out.edges.reserve(topology.edges.size());
+  for (const EdgeTopology::Edge& t : topology.edges) {
+    MeshEdges::Edge e;
+    e.a = m.positions_mm[t.a];
+    e.b = m.positions_mm[t.b];
+    e.n1 = face_normal(t.face1);
+    e.n2 = t.face2 >= 0 ? face_normal(t.face2) : Eigen::Vector3f::Zero();
+    e.always = t.shared_by_more || t.face2 < 0 || e.n1.dot(e.n2) < cos_crease;
+    out.edges.push_back(e);
+  }
+  return out;
+}
+
+MeshEdges FindEdges(const TriangleMesh& m) { return EdgesOf(m, FindEdgeTopology(m)); }
+
+// what identifies a frame mesh's topology from frame to frame: its vertex count and triangles
+std::uint64_t TopologyKey(const TriangleMesh& m) {
+  std::uint64_t h = 1469598103934665603ull ^ m.positions_mm.size();
+  for (const std::uint32_t i : m.indices) h = (h ^ i) * 1099511628211ull;
+  return (h ^ m.indices.size()) * 1099511628211ull;
 }
 
 // shaders/lighting.glsl's uniforms, in each program that includes it
@@ -415,6 +460,9 @@ struct Renderer::Impl {
 
   std::unordered_map<const TriangleMesh*, GpuMesh> meshes_;
   std::unordered_map<const TriangleMesh*, MeshEdges> edges_;  // for feature lines, on first need
+  // frame meshes' edge topologies by TopologyKey (a few: the scene's ropes, the gores)
+  std::unordered_map<std::uint64_t, EdgeTopology> frame_topologies_;
+  static constexpr std::size_t kMaxFrameTopologies = 64;
   ShaderProgram line_;
   GLint line_T_DW_ = -1, line_color_ = -1;
   std::vector<std::uint8_t> readback_;
@@ -1198,8 +1246,19 @@ void Renderer::Impl::DrawFeatureLines(const DrawList& list, const Eigen::Matrix4
     auto found = edges_.find(item.mesh);
     const bool stale = item.frame_mesh != nullptr && std::find(fresh.begin(), fresh.end(), item.mesh) == fresh.end();
     if (found == edges_.end() || stale) {
-      found = edges_.insert_or_assign(item.mesh, FindEdges(*item.mesh)).first;
-      if (item.frame_mesh != nullptr) fresh.push_back(item.mesh);
+      if (item.frame_mesh != nullptr) {
+        // a frame's own mesh has this frame's positions on the triangles an earlier frame's had
+        const std::uint64_t key = TopologyKey(*item.mesh);
+        auto topology = frame_topologies_.find(key);
+        if (topology == frame_topologies_.end()) {
+          if (frame_topologies_.size() >= kMaxFrameTopologies) frame_topologies_.clear();
+          topology = frame_topologies_.emplace(key, FindEdgeTopology(*item.mesh)).first;
+        }
+        found = edges_.insert_or_assign(item.mesh, EdgesOf(*item.mesh, topology->second)).first;
+        fresh.push_back(item.mesh);
+      } else {
+        found = edges_.insert_or_assign(item.mesh, FindEdges(*item.mesh)).first;
+      }
     }
     const Eigen::Vector3f p_MEye = (item.X_WM.inverse() * list.camera.p_WEye).cast<float>();
     for (const MeshEdges::Edge& e : found->second.edges) {

@@ -200,6 +200,23 @@ TEST_F(RendererTest, FrameMeshesAreUploadedForTheirFrameOnly) {
   EXPECT_EQ(renderer.Render(list_).rgba, Render(list_).rgba);
 }
 
+// A frame's own mesh, rebuilt each frame on the same triangles (a rope, the gores), has its edges'
+// joins found once and its lines drawn where its corners are this frame: a smaller cube the next
+// frame draws the same bytes as a fresh renderer draws it.
+TEST_F(RendererTest, AFrameMeshsLinesFollowItsCornersFromFrameToFrame) {
+  DrawList list = list_;
+  list.feature_lines = true;
+  Renderer renderer(RenderOptions{kW, kH, 1});
+  for (const float half : {100.0f, 40.0f, 70.0f}) {
+    auto mesh = std::make_shared<TriangleMesh>(Cube(half));
+    list.items[0].frame_mesh = mesh;
+    list.items[0].mesh = mesh.get();
+    const Image drawn = renderer.Render(list);
+    Renderer fresh(RenderOptions{kW, kH, 1});
+    EXPECT_EQ(drawn.rgba, fresh.Render(list).rgba) << half;
+  }
+}
+
 // A mesh freed and another made at the same address is drawn as itself, not as the first one's
 // copy on the GPU (the renderer's cache is keyed by address and checked by MeshIdentity).
 TEST_F(RendererTest, AnotherMeshAtAFreedMeshsAddressIsDrawnAsItself) {
