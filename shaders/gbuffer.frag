@@ -1,5 +1,5 @@
 // The opaque items' surface, for shaders/deferred.frag to shade once a pixel: the unit normal
-// turned toward the eye and the material, packed (PackSurface, shaders/common.glsl).
+// turned toward the eye and the material, packed (PackSurface, shaders/surface.glsl, which comes before this file).
 
 in vec3 v_n_W;
 in vec3 v_color_linear;

@@ -18,7 +18,8 @@ set(unfurl_shaders
   shaders/gbuffer.frag
   shaders/deferred.frag
   shaders/multisampled.glsl
-  shaders/fxaa.frag)
+  shaders/fxaa.frag
+  shaders/surface.glsl)
 set(shader_paths "")
 foreach(shader IN LISTS unfurl_shaders)
   list(APPEND shader_paths ${PROJECT_SOURCE_DIR}/${shader})

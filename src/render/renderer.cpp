@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <string>
@@ -45,10 +46,8 @@ constexpr GLuint kShadowTextureUnit = 0;
 // the full-screen passes' inputs (unit 0 stays the shadow map's)
 constexpr GLuint kAccumMsUnit = 1, kRevealMsUnit = 2, kAccumUnit = 3, kRevealUnit = 4;
 constexpr GLuint kAoDepthUnit = 5, kAoRawUnit = 6, kAoUnit = 7;
-// the deferred pass's surfaces, multisampled or not (a unit serves one sampler type a program)
-constexpr GLuint kSurfaceMsUnit = 8, kDepthMsUnit = 10;
-constexpr GLuint kSurfaceUnit = 11, kDepthUnit = 13;
-constexpr GLuint kFxaaUnit = 14;  // the FXAA pass's picture
+// the deferred pass's surface and depth, and the FXAA pass's picture
+constexpr GLuint kSurfaceUnit = 8, kDepthUnit = 9, kFxaaUnit = 10;
 
 // Ambient occlusion: the radius of the neighbourhood that occludes (world mm: a rib's depth,
 // the gap between a rib root and the hub), how strongly, and the blur's depth tolerance
@@ -430,11 +429,10 @@ struct Renderer::Impl {
   // --fxaa: final_color_'s bytes as they are stored (an RGBA8 view: no sRGB decode), read by the
   // FXAA pass into fxaa_color_, which is then read back
   GLuint final_bytes_ = 0, fxaa_fbo_ = 0, fxaa_color_ = 0;
-  // the opaque items' surfaces (shaders/gbuffer.frag) at the scene's samples, with its depth; and
-  // the scene's colour alone, which the deferred pass draws into while it reads that depth
-  // the surface is one 64-bit texel a sample, a RGBA16UI view of the OIT accumulation's storage
-  // (it is dead once the opaque items are shaded, and the translucent pass clears it first), so it
-  // costs no memory
+  // the opaque items' surfaces (shaders/gbuffer.frag) at the scene's samples, with its depth: one
+  // 64-bit texel a sample, a RGBA16UI view of the OIT accumulation's storage (dead once the opaque
+  // items are shaded; the translucent pass clears it first), so it costs no memory. And the
+  // scene's colour alone, which the deferred pass draws into while it reads that depth.
   GLuint gbuffer_fbo_ = 0, gbuffer_surface_ = 0;
   GLuint shade_fbo_ = 0;
   GLuint shadow_fbo_ = 0, shadow_depth_ = 0;
@@ -442,7 +440,7 @@ struct Renderer::Impl {
   // weighted blended OIT: accumulation and revealage at the colour buffer's sample count, drawn
   // with its depth buffer (test, no write)
   GLuint oit_fbo_ = 0, oit_accum_ = 0, oit_reveal_ = 0;
-  // ambient occlusion: a single-sample copy of depth, the raw occlusion and its blur
+  // ambient occlusion at half size, from the scene's depth: the raw occlusion and its blur
   GLuint ao_raw_fbo_ = 0, ao_raw_ = 0;
   GLuint ao_fbo_ = 0, ao_ = 0;
 
@@ -573,8 +571,8 @@ void Renderer::Impl::CreateFramebuffers() {
   const GLuint scene_depth = samples_ > 1 ? msaa_depth_ : final_depth_;
   const GLuint scene_color = samples_ > 1 ? msaa_color_ : final_color_;
 
-  // the opaque surfaces: a float normal (and the roughness) and the sRGB-stored material, drawn
-  // with the scene's depth; the deferred pass shades them into the scene's colour alone
+  // the opaque surfaces, packed (shaders/surface.glsl), drawn with the scene's depth; the deferred
+  // pass shades them into the scene's colour alone
   glGenFramebuffers(1, &gbuffer_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fbo_);
   oit_accum_ = RenderTexture(w, h, samples_, GL_RGBA16F);
@@ -603,19 +601,18 @@ void Renderer::Impl::CreateFramebuffers() {
   // opacity, so a few dozen layers stay far inside half floats) and R16F revealage (a product of
   // factors, so float: 8-bit unorm would round after each layer and depend on their order)
   oit_reveal_ = RenderTexture(w, h, samples_, GL_R16F);
-  const GLenum oit_target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
   glGenFramebuffers(1, &oit_fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, oit_fbo_);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, oit_target, oit_accum_, 0);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, oit_target, oit_reveal_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, scene_target, oit_accum_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, scene_target, oit_reveal_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, scene_target, scene_depth, 0);
   const GLenum oit_buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
   glDrawBuffers(2, oit_buffers);
   check(oit_fbo_, "transparency");
 
-  // ambient occlusion: depth copied out of the scene's (one sample a pixel), then at half size
-  // (a quarter of the pixels to shade: occlusion varies slowly) the raw (occlusion, view depth)
-  // and the blurred occlusion, which the composite reads with bilinear filtering
+  // ambient occlusion from the scene's depth (sample 0 of a pixel), at half size (a quarter of the
+  // pixels to shade: occlusion varies slowly): the raw (occlusion, view depth) and the blurred
+  // occlusion, which the deferred pass reads with bilinear filtering
   const int ao_w = (w + 1) / 2, ao_h = (h + 1) / 2;
   ao_raw_ = RenderTexture(ao_w, ao_h, 1, GL_RG32F);
   glGenFramebuffers(1, &ao_raw_fbo_);
@@ -676,11 +673,12 @@ void Renderer::Impl::CreateFramebuffers() {
 void Renderer::Impl::CreatePrograms() {
   background_ = ShaderProgram::FromEmbedded("background");
   mesh_ = ShaderProgram::FromEmbedded("mesh", {"shaders/lighting.glsl"});
-  gbuffer_ = ShaderProgram::FromEmbedded("gbuffer");
+  gbuffer_ = ShaderProgram::FromEmbedded("gbuffer", {"shaders/surface.glsl"});
   // the programs that read the scene's depth and surfaces, compiled for its sample count
   std::vector<std::string> sampled_includes;
   if (samples_ > 1) sampled_includes.push_back("shaders/multisampled.glsl");
   std::vector<std::string> deferred_includes = sampled_includes;
+  deferred_includes.push_back("shaders/surface.glsl");
   deferred_includes.push_back("shaders/lighting.glsl");
   deferred_ = ShaderProgram::FullScreen("deferred", deferred_includes);
   shadow_ = ShaderProgram::FromEmbedded("shadow");
@@ -716,10 +714,8 @@ void Renderer::Impl::CreatePrograms() {
   glUniform1i(composite_program_.Uniform("u_accum"), static_cast<GLint>(kAccumUnit));
   glUniform1i(composite_program_.Uniform("u_reveal"), static_cast<GLint>(kRevealUnit));
   glUseProgram(deferred_.id());
-  glUniform1i(deferred_.Uniform("u_surface_ms"), static_cast<GLint>(kSurfaceMsUnit));
-  glUniform1i(deferred_.Uniform("u_depth_ms"), static_cast<GLint>(kDepthMsUnit));
   glUniform1i(deferred_.Uniform("u_surface"), static_cast<GLint>(kSurfaceUnit));
-  glUniform1i(deferred_.Uniform("u_depth"), static_cast<GLint>(kDepthUnit));
+  glUniform1i(deferred_.Uniform("u_depth"), static_cast<GLint>(kDepthUnit));  // either form
   glUniform1i(deferred_.Uniform("u_ao_map"), static_cast<GLint>(kAoUnit));
   // where the colour buffer's samples lie in a pixel, for the deferred pass to put each where
   // its depth was found
@@ -1084,13 +1080,10 @@ void Renderer::Impl::DrawDeferred(const DrawList& list, const Eigen::Matrix4d& X
   // T_DC(1, 1) is the NDC y per mm at depth 1 (perspective) or per mm (orthographic)
   glUniform1f(du_.mm_per_px, static_cast<GLfloat>(2.0 / (T_DC(1, 1) * options_.height)));
   const GLenum target = samples_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
-  const GLuint units[3] = {samples_ > 1 ? kSurfaceMsUnit : kSurfaceUnit, 0,
-                           samples_ > 1 ? kDepthMsUnit : kDepthUnit};
-  const GLuint textures[3] = {gbuffer_surface_, 0, samples_ > 1 ? msaa_depth_ : final_depth_};
-  for (int k = 0; k < 3; k += 2) {
-    glActiveTexture(GL_TEXTURE0 + units[k]);
-    glBindTexture(target, textures[k]);
-  }
+  glActiveTexture(GL_TEXTURE0 + kSurfaceUnit);
+  glBindTexture(target, gbuffer_surface_);
+  glActiveTexture(GL_TEXTURE0 + kDepthUnit);
+  glBindTexture(target, samples_ > 1 ? msaa_depth_ : final_depth_);
   glActiveTexture(GL_TEXTURE0 + kAoUnit);
   glBindTexture(GL_TEXTURE_2D, ao_);
   glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
@@ -1333,15 +1326,15 @@ void Renderer::Impl::Release() {
   composite_program_ = ShaderProgram();
   gbuffer_ = ShaderProgram();
   deferred_ = ShaderProgram();
-  const GLuint framebuffers[] = {msaa_fbo_, final_fbo_, shadow_fbo_, oit_fbo_, ao_raw_fbo_, ao_fbo_, gbuffer_fbo_, shade_fbo_};
-  glDeleteFramebuffers(8, framebuffers);
   fxaa_ = ShaderProgram();
+  const GLuint framebuffers[] = {msaa_fbo_,  final_fbo_,   shadow_fbo_, oit_fbo_, ao_raw_fbo_,
+                                 ao_fbo_,    gbuffer_fbo_, shade_fbo_,  fxaa_fbo_};
+  glDeleteFramebuffers(static_cast<GLsizei>(std::size(framebuffers)), framebuffers);
   glDeleteRenderbuffers(1, &msaa_color_);
-  glDeleteFramebuffers(1, &fxaa_fbo_);
-  const GLuint fxaa_textures[] = {final_color_, final_bytes_, fxaa_color_};
-  glDeleteTextures(3, fxaa_textures);
-  const GLuint textures[] = {shadow_depth_, oit_accum_, oit_reveal_, ao_raw_, ao_, msaa_depth_, final_depth_, gbuffer_surface_};
-  glDeleteTextures(8, textures);
+  // the views before the textures whose storage they show
+  const GLuint textures[] = {gbuffer_surface_, final_bytes_, shadow_depth_, oit_accum_, oit_reveal_, ao_raw_,
+                             ao_,              msaa_depth_,  final_depth_,  final_color_, fxaa_color_};
+  glDeleteTextures(static_cast<GLsizei>(std::size(textures)), textures);
   glDeleteVertexArrays(1, &empty_vao_);
   clock_.Delete();
 }

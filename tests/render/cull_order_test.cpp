@@ -1,5 +1,6 @@
 // Which triangles may be culled: closed shells (outward or inside-out) apart from open ones.
 #include "render/cull_order.h"
+#include "render/test_meshes.h"
 
 #include <gtest/gtest.h>
 
@@ -8,24 +9,14 @@
 namespace unfurl {
 namespace {
 
-// an axis-aligned box, 12 triangles wound counter-clockwise seen from outside, corners shared
-// by position only (four vertices a face, as a flat-shaded CAD part has them)
+// a box of half-side `half` about `centre` (test_meshes.h's, corners shared by position only)
+// appended to `mesh`
 void AddBox(TriangleMesh* mesh, const Eigen::Vector3f& centre, float half) {
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int sign = -1; sign <= 1; sign += 2) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = static_cast<float>(sign);
-      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3) * static_cast<float>(sign);
-      const Eigen::Vector3f v = n.cross(u);
-      const std::uint32_t base = static_cast<std::uint32_t>(mesh->positions_mm.size());
-      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-      for (const auto& c : corners) {
-        mesh->positions_mm.push_back(centre + half * (n + c[0] * u + c[1] * v));
-        mesh->normals.push_back(n);
-      }
-      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh->indices.push_back(base + i);
-    }
-  }
+  const TriangleMesh box = testing::Box(centre - Eigen::Vector3f::Constant(half), centre + Eigen::Vector3f::Constant(half));
+  const std::uint32_t base = static_cast<std::uint32_t>(mesh->positions_mm.size());
+  mesh->positions_mm.insert(mesh->positions_mm.end(), box.positions_mm.begin(), box.positions_mm.end());
+  mesh->normals.insert(mesh->normals.end(), box.normals.begin(), box.normals.end());
+  for (const std::uint32_t i : box.indices) mesh->indices.push_back(base + i);
 }
 
 void AddQuad(TriangleMesh* mesh, float z) {

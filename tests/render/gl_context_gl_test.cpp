@@ -12,10 +12,13 @@
 #include "core/error.h"
 #include "render/gl_context.h"
 #include "render/renderer.h"
+#include "render/test_meshes.h"
 #include "tool_check.h"
 
 namespace unfurl {
 namespace {
+
+using testing::Cube;
 
 // empty when libEGL.so.1 loads, else dlerror's reason
 std::string EglMissing() {
@@ -44,28 +47,6 @@ bool HasRenderNode() {
   return false;
 }
 
-// the cube of renderer_gl_test.cpp: 24 vertices so that each face has its own flat normal,
-// triangles counter-clockwise seen from outside
-TriangleMesh Cube(float half_mm) {
-  TriangleMesh mesh;
-  mesh.name = "cube";
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int sign = -1; sign <= 1; sign += 2) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = static_cast<float>(sign);
-      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3) * static_cast<float>(sign);
-      const Eigen::Vector3f v = n.cross(u);
-      const std::uint32_t base = static_cast<std::uint32_t>(mesh.positions_mm.size());
-      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-      for (const auto& c : corners) {
-        mesh.positions_mm.push_back(half_mm * (n + c[0] * u + c[1] * v));
-        mesh.normals.push_back(n);
-      }
-      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
-    }
-  }
-  return mesh;
-}
 
 constexpr int kW = 64;
 constexpr int kH = 48;

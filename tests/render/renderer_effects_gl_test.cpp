@@ -8,9 +8,12 @@
 
 #include "animate/materials.h"
 #include "render/renderer.h"
+#include "render/test_meshes.h"
 
 namespace unfurl {
 namespace {
+
+using testing::Box;
 
 // A square of side 2 * half_mm in M's x-z plane facing -y, two triangles.
 TriangleMesh Square(float half_mm) {
@@ -24,28 +27,6 @@ TriangleMesh Square(float half_mm) {
   return m;
 }
 
-// An axis-aligned box from lo to hi, flat normals (24 vertices), counter-clockwise from outside.
-TriangleMesh Box(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi) {
-  TriangleMesh mesh;
-  mesh.name = "box";
-  const Eigen::Vector3f c = 0.5f * (lo + hi), e = 0.5f * (hi - lo);
-  for (int axis = 0; axis < 3; ++axis) {
-    for (int sign = -1; sign <= 1; sign += 2) {
-      Eigen::Vector3f n = Eigen::Vector3f::Zero();
-      n[axis] = static_cast<float>(sign);
-      const Eigen::Vector3f u = Eigen::Vector3f::Unit((axis + 1) % 3) * static_cast<float>(sign);
-      const Eigen::Vector3f v = n.cross(u);
-      const std::uint32_t base = static_cast<std::uint32_t>(mesh.positions_mm.size());
-      const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-      for (const auto& k : corners) {
-        mesh.positions_mm.push_back(c + (n + k[0] * u + k[1] * v).cwiseProduct(e));
-        mesh.normals.push_back(n);
-      }
-      for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
-    }
-  }
-  return mesh;
-}
 
 float Linear(int srgb_byte) {
   const float c = srgb_byte / 255.0f;
